@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages subgrade needs, and nothing when they are all present.
+# Run as root (CI and the README commands do). Idempotent and quick on a machine that has them.
+set -euo pipefail
+pkgs=(
+  build-essential cmake pkg-config
+  libbullet-dev          # collision detection (double precision: pkg-config bullet-float64)
+  libeigen3-dev          # linear algebra, matrix exponential for the Burgers propagator
+  libboost-dev           # Boost.Odeint for the independent reference solution
+  libassimp-dev          # plate mesh loading
+  libosmesa6-dev libglu1-mesa-dev  # off-screen rendering
+  libfreetype-dev fonts-dejavu-core libpng-dev  # text and PNG output of the figures
+  libtomlplusplus-dev    # scenario config files
+  libcli11-dev           # command lines
+  nlohmann-json3-dev     # summary.json / scene.json
+  libgtest-dev libbenchmark-dev  # tests and benchmarks
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

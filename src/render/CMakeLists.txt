@@ -1,0 +1,1 @@
+# Render: off-screen figures (OSMesa). Being written (issue 3).

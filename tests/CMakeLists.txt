@@ -1,0 +1,6 @@
+add_subdirectory(rheology)
+add_subdirectory(reference)
+add_subdirectory(world)
+add_subdirectory(scenarios)
+add_subdirectory(io)
+add_subdirectory(render)

@@ -1,0 +1,3 @@
+subgrade_test(rheology_test
+  SOURCES burgers_test.cpp linear_contact_test.cpp hertz_mindlin_test.cpp
+  LIBS subgrade_rheology)
