@@ -1,1 +1,3 @@
-# tests of src/scenarios
+subgrade_test(scenarios_test
+  SOURCES packing_test.cpp
+  LIBS subgrade_scenarios)
