@@ -29,6 +29,9 @@ struct SoftContactSample {
   double y = 0.0;   ///< displacement of m_II (the box's top face), positive down [m]
   double z = 0.0;   ///< Kelvin-Voigt displacement [m]
   double R = 0.0;   ///< contact force [N]
+  double x_dot = 0.0;       ///< velocity of m_I, positive down [m/s]
+  double y_dot = 0.0;       ///< velocity of m_II, positive down [m/s]
+  double dissipated = 0.0;  ///< energy dissipated by the dashpot c2 since t = 0 [J]
 };
 
 /// A located contact switch (x - y crossing zero).
@@ -40,8 +43,13 @@ struct SoftContactEvent {
 struct SoftContactSolution {
   std::vector<SoftContactSample> samples;  ///< at the requested times
   std::vector<SoftContactEvent> events;    ///< every contact switch in [0, t_end]
+  long accepted_steps = 0;                 ///< accepted integrator steps (diagnostic) [-]
   int contactEpisodes() const;             ///< number of contact starts
 };
+
+/// Every problem with the inputs of solveSoftContact, one line each naming the parameter, its value
+/// and the allowed range; empty when all is well.
+std::vector<std::string> validateSoftContact(const SoftContactParams& p, double t_end, double sample_dt);
 
 /// Solves on [0, t_end] and samples at t = i * sample_dt (i = 0, 1, ...). Throws InputError on bad
 /// parameters.
