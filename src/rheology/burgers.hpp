@@ -48,7 +48,8 @@ BurgersModel classify(const BurgersParams& p);
 /// Lower-case name of a model ("elastic", "maxwell", "kelvin-voigt", "zener", "burgers").
 const char* modelName(BurgersModel m);
 
-/// Internal state of one scalar element between steps.
+/// Internal state of one scalar element between steps. The zero state is the element relaxed at
+/// u = 0. With k1 = inf a state must satisfy s + z = u_prev (the stepper keeps it so).
 struct BurgersState {
   double s = 0.0;       ///< displacement of Maxwell dashpot c1 [m]
   double z = 0.0;       ///< displacement of the Kelvin-Voigt branch [m]
@@ -92,7 +93,9 @@ class BurgersStepper {
   /// The model the parameters degenerate to.
   BurgersModel model() const { return m_model; }
 
+  /// The (validated) parameters [N/m, N s/m].
   const BurgersParams& params() const { return m_p; }
+  /// The time step the propagator was built for [s].
   double dt() const { return m_dt; }
 
  private:

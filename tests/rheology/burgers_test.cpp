@@ -391,6 +391,9 @@ TEST_P(BurgersModels, StableAndCorrectLimitAtHundredTimesShortestTimeConstant) {
   }
   if (c.p.c1 > 0.0) {
     EXPECT_NEAR((u - u_before) / dt, f0 / c.p.c1, 1e-9 * f0 / c.p.c1);
+    // The offset: in the first step u is linear while the exact creep of the fast parts is not, so
+    // dashpot c1 may miss at most one step's worth of creep, F0 dt/c1 (Burgers: measured 7 % of it).
+    EXPECT_NEAR(u, f0 * creepCompliance(c.p, steps * dt), f0 * dt / c.p.c1);
   } else {
     const double u_inf = f0 * creepCompliance(c.p, 1e30);
     EXPECT_NEAR(u, u_inf, 1e-9 * u_inf);
