@@ -14,7 +14,8 @@ namespace {
 // A dashpot value is valid when it is finite and non-zero: > 0 switches the part on, < 0 (also
 // -inf) off. Zero is ambiguous (a dashpot of zero viscosity would carry no force, which is not what
 // "off" means here: off = locked), and +inf is a locked dashpot, which a negative value expresses.
-void checkDashpot(std::vector<std::string>& problems, const char* name, double c, const char* part) {
+void checkDashpot(std::vector<std::string>& problems, const char* name, double c,
+                  const char* part) {
   if (std::isnan(c) || c == 0.0 || c == kInf) {
     problems.push_back(std::string(name) + " [N s/m] = " + formatValue(c) +
                        " is invalid: allowed finite > 0 (" + part + " on) or < 0 (" + part +
@@ -33,12 +34,13 @@ std::vector<std::string> validate(const BurgersParams& p) {
   checkDashpot(problems, "c1", p.c1, "Maxwell dashpot");
   checkDashpot(problems, "c2", p.c2, "Kelvin-Voigt branch");
   if (p.kelvinVoigtOn() && !(p.k2 > 0.0 && std::isfinite(p.k2))) {
-    problems.push_back("k2 [N/m] = " + formatValue(p.k2) +
-                       " is invalid while the Kelvin-Voigt branch is on (c2 > 0): allowed finite > 0");
+    problems.push_back(
+        "k2 [N/m] = " + formatValue(p.k2) +
+        " is invalid while the Kelvin-Voigt branch is on (c2 > 0): allowed finite > 0");
   }
   if (p.k1 == kInf && p.c1 < 0.0 && p.c2 < 0.0) {
-    problems.push_back("k1 [N/m] = inf is invalid with both dashpots off (c1 = " + formatValue(p.c1) +
-                       ", c2 = " + formatValue(p.c2) +
+    problems.push_back("k1 [N/m] = inf is invalid with both dashpots off (c1 = " +
+                       formatValue(p.c1) + ", c2 = " + formatValue(p.c2) +
                        "): that is a rigid constraint; allowed finite > 0 (elastic support), or "
                        "inf with c1 > 0 or c2 > 0");
   }
@@ -46,23 +48,30 @@ std::vector<std::string> validate(const BurgersParams& p) {
 }
 
 BurgersModel classify(const BurgersParams& p) {
-  if (p.maxwellDashpotOn()) return p.kelvinVoigtOn() ? BurgersModel::Burgers : BurgersModel::Maxwell;
+  if (p.maxwellDashpotOn())
+    return p.kelvinVoigtOn() ? BurgersModel::Burgers : BurgersModel::Maxwell;
   if (p.kelvinVoigtOn()) return std::isinf(p.k1) ? BurgersModel::KelvinVoigt : BurgersModel::Zener;
   return BurgersModel::Elastic;
 }
 
 const char* modelName(BurgersModel m) {
   switch (m) {
-    case BurgersModel::Elastic: return "elastic";
-    case BurgersModel::Maxwell: return "maxwell";
-    case BurgersModel::KelvinVoigt: return "kelvin-voigt";
-    case BurgersModel::Zener: return "zener";
-    case BurgersModel::Burgers: return "burgers";
+    case BurgersModel::Elastic:
+      return "elastic";
+    case BurgersModel::Maxwell:
+      return "maxwell";
+    case BurgersModel::KelvinVoigt:
+      return "kelvin-voigt";
+    case BurgersModel::Zener:
+      return "zener";
+    case BurgersModel::Burgers:
+      return "burgers";
   }
   return "unknown";
 }
 
-BurgersStepper::BurgersStepper(const BurgersParams& p, double dt) : m_p(p), m_dt(dt), m_model(classify(p)) {
+BurgersStepper::BurgersStepper(const BurgersParams& p, double dt)
+    : m_p(p), m_dt(dt), m_model(classify(p)) {
   Problems problems;
   problems.addAll(validate(p));
   if (!(dt > 0.0 && std::isfinite(dt))) {
@@ -74,8 +83,8 @@ BurgersStepper::BurgersStepper(const BurgersParams& p, double dt) : m_p(p), m_dt
   const bool on_z = p.kelvinVoigtOn();
 
   if (std::isinf(p.k1)) {
-    // Rigid Maxwell spring: u = s + z, and the rate over the step v = (u_{n+1} - u_n)/dt is constant
-    // for linear u, so each sub-case has a closed form.
+    // Rigid Maxwell spring: u = s + z, and the rate over the step v = (u_{n+1} - u_n)/dt is
+    // constant for linear u, so each sub-case has a closed form.
     if (on_s && !on_z) {
       // Pure dashpot: s = u, F = c1 v.
       m_g1[0] = 1.0;
@@ -111,7 +120,8 @@ BurgersStepper::BurgersStepper(const BurgersParams& p, double dt) : m_p(p), m_dt
   } else {
     // x = [s, z]:  s' = (k1/c1) (u - s - z),  z' = (k1/c2) (u - s - z) - (k2/c2) z.
     // Switched-off variables get zero rows and columns. With normalised time theta = t/dt and
-    // u(theta) = u_n + theta (u_{n+1} - u_n), the augmented system [x, u, w]' = N [x, u, w], w = du/dtheta,
+    // u(theta) = u_n + theta (u_{n+1} - u_n), the augmented system [x, u, w]' = N [x, u, w], w =
+    // du/dtheta,
     //   N = [[A dt, b dt, 0], [0, 0, 1], [0, 0, 0]],
     // gives exp(N) = [[Phi, E2, E3], ...] and x_{n+1} = Phi x_n + E2 u_n + E3 (u_{n+1} - u_n)
     // (Van Loan's block formula). The scaling keeps all entries of N of order dt/tau.

@@ -5,18 +5,18 @@
 /// Internal variables: s = displacement of dashpot c1, z = displacement of the Kelvin-Voigt branch;
 /// the total displacement u is the input and the element force is
 ///   F = k1 (u - s - z) = c1 ds/dt = k2 z + c2 dz/dt.
-/// Switched-off parts keep their variable at zero (c1 < 0: s = 0; c2 < 0: z = 0). With k1 = +inf the
-/// Maxwell spring is rigid, u = s + z, and F depends on the displacement rate.
+/// Switched-off parts keep their variable at zero (c1 < 0: s = 0; c2 < 0: z = 0). With k1 = +inf
+/// the Maxwell spring is rigid, u = s + z, and F depends on the displacement rate.
 ///
 /// Supported parameter sets (validate() rejects everything else):
 ///   k1 finite: Elastic/Winkler (c1 < 0, c2 < 0), Maxwell (c1 > 0, c2 < 0), Zener (c1 < 0, c2 > 0),
 ///              Burgers (c1 > 0, c2 > 0).
 ///   k1 = inf:  Kelvin-Voigt (c1 < 0, c2 > 0), a pure dashpot c1 (c1 > 0, c2 < 0; classified as
-///              Maxwell, its k1 -> inf limit) and dashpot c1 in series with Kelvin-Voigt (c1 > 0, c2 > 0;
-///              classified as Burgers, its k1 -> inf limit). k1 = inf with both dashpots off would be
-///              a rigid constraint and is rejected.
-///   c1 = 0 or c2 = 0 exactly is rejected (ambiguous: use a negative value to switch a part off), and
-///   so is an infinite dashpot (a locked dashpot is a switched-off one: use a negative value).
+///              Maxwell, its k1 -> inf limit) and dashpot c1 in series with Kelvin-Voigt (c1 > 0,
+///              c2 > 0; classified as Burgers, its k1 -> inf limit). k1 = inf with both dashpots
+///              off would be a rigid constraint and is rejected.
+///   c1 = 0 or c2 = 0 exactly is rejected (ambiguous: use a negative value to switch a part off),
+///   and so is an infinite dashpot (a locked dashpot is a switched-off one: use a negative value).
 ///   k2 is ignored while the Kelvin-Voigt branch is off.
 #include <string>
 #include <vector>
@@ -25,10 +25,10 @@ namespace subgrade::rheology {
 
 /// Parameters of one Burgers element, as in the paper. Negative dashpots switch parts off.
 struct BurgersParams {
-  double k1 = 1.0e4;   ///< Maxwell spring stiffness [N/m]; +inf = rigid (Kelvin-Voigt model)
-  double c1 = -1.0;    ///< Maxwell dashpot [N s/m]; negative: dashpot off (locked)
-  double k2 = 1.0e4;   ///< Kelvin-Voigt spring stiffness [N/m]; unused when the branch is off
-  double c2 = -1.0;    ///< Kelvin-Voigt dashpot [N s/m]; negative: whole Kelvin-Voigt branch off
+  double k1 = 1.0e4;  ///< Maxwell spring stiffness [N/m]; +inf = rigid (Kelvin-Voigt model)
+  double c1 = -1.0;   ///< Maxwell dashpot [N s/m]; negative: dashpot off (locked)
+  double k2 = 1.0e4;  ///< Kelvin-Voigt spring stiffness [N/m]; unused when the branch is off
+  double c2 = -1.0;   ///< Kelvin-Voigt dashpot [N s/m]; negative: whole Kelvin-Voigt branch off
 
   bool maxwellDashpotOn() const { return c1 > 0.0; }
   bool kelvinVoigtOn() const { return c2 > 0.0; }
@@ -42,8 +42,8 @@ enum class BurgersModel { Elastic, Maxwell, KelvinVoigt, Zener, Burgers };
 std::vector<std::string> validate(const BurgersParams& p);
 
 /// The model of a valid parameter set: decided by which dashpots are on; with c1 off and c2 on,
-/// k1 finite is Zener and k1 = inf Kelvin-Voigt. k1 = inf with c1 on gives Maxwell (pure dashpot) or
-/// Burgers (dashpot + Kelvin-Voigt), the k1 -> inf limits of those models.
+/// k1 finite is Zener and k1 = inf Kelvin-Voigt. k1 = inf with c1 on gives Maxwell (pure dashpot)
+/// or Burgers (dashpot + Kelvin-Voigt), the k1 -> inf limits of those models.
 BurgersModel classify(const BurgersParams& p);
 /// Lower-case name of a model ("elastic", "maxwell", "kelvin-voigt", "zener", "burgers").
 const char* modelName(BurgersModel m);
@@ -63,8 +63,9 @@ struct BurgersState {
 /// With x = [s, z] the internal variables obey x' = A x + b u(t); for u linear over the step the
 /// exact solution is x_{n+1} = Phi x_n + G0 u_n + G1 u_{n+1}, Phi = exp(A dt) (eigenvalues of A are
 /// negative: |Phi| < 1 for every dt). The force at the end of the step, F_{n+1}, is consistent with
-/// u_{n+1} (no one-step lag) and affine in it. For k1 = inf the force contains the displacement rate,
-/// which the scheme takes as (u_{n+1} - u_n)/dt: exact for linear u, first order for curved u.
+/// u_{n+1} (no one-step lag) and affine in it. For k1 = inf the force contains the displacement
+/// rate, which the scheme takes as (u_{n+1} - u_n)/dt: exact for linear u, first order for curved
+/// u.
 class BurgersStepper {
  public:
   /// Throws InputError if the parameters are invalid or dt <= 0 (every problem listed).

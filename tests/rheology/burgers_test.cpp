@@ -42,11 +42,11 @@ struct ModelCase {
 
 const ModelCase kCases[] = {
     {"Elastic", {1.0e4, -1.0, 1.0e4, -1.0}, BurgersModel::Elastic},
-    {"Maxwell", {1.0e4, 2.0e3, 1.0e4, -1.0}, BurgersModel::Maxwell},       // tau = c1/k1 = 0.2 s
-    {"Zener", {1.0e4, -1.0, 1.0e4, 1.0e3}, BurgersModel::Zener},           // paper §2.2.2, tau = 0.05 s
-    {"Burgers", {1.0e4, 5.0e3, 2.0e4, 1.0e3}, BurgersModel::Burgers},      // tau = 0.77 s and 0.033 s
+    {"Maxwell", {1.0e4, 2.0e3, 1.0e4, -1.0}, BurgersModel::Maxwell},  // tau = c1/k1 = 0.2 s
+    {"Zener", {1.0e4, -1.0, 1.0e4, 1.0e3}, BurgersModel::Zener},      // paper §2.2.2, tau = 0.05 s
+    {"Burgers", {1.0e4, 5.0e3, 2.0e4, 1.0e3}, BurgersModel::Burgers},  // tau = 0.77 s and 0.033 s
     {"KelvinVoigt", {kInf, -1.0, 1.0e4, 1.0e3}, BurgersModel::KelvinVoigt},  // tau = c2/k2 = 0.1 s
-    {"Dashpot", {kInf, 2.0e3, 1.0e4, -1.0}, BurgersModel::Maxwell},        // rigid spring: F = c1 du/dt
+    {"Dashpot", {kInf, 2.0e3, 1.0e4, -1.0}, BurgersModel::Maxwell},  // rigid spring: F = c1 du/dt
     {"DashpotKelvinVoigt", {kInf, 5.0e3, 1.0e4, 1.0e3}, BurgersModel::Burgers},  // tau = 0.6 s
 };
 
@@ -83,8 +83,8 @@ struct Relaxation {
   double eta = 0.0;  // impulse per unit step [N s/m] (only with a rigid Maxwell spring)
   double g0 = 0.0;   // long-time stiffness [N/m]
   int n = 0;
-  double a[2] = {0.0, 0.0};  // [N/m]
-  double r[2] = {0.0, 0.0};  // [1/s], negative
+  double a[2] = {0.0, 0.0};   // [N/m]
+  double r[2] = {0.0, 0.0};   // [1/s], negative
   double s0 = 0.0, z0 = 0.0;  // state at t = 0+ per unit u0 [-]
 
   double modulus(double t) const {
@@ -176,7 +176,8 @@ double longestTimeConstant(const ModelCase& c) {
   return tau;
 }
 
-// Complex stiffness K* = 1/J*, J* = 1/k1 + 1/(i w c1) + 1/(k2 + i w c2), parts switched off dropped.
+// Complex stiffness K* = 1/J*, J* = 1/k1 + 1/(i w c1) + 1/(k2 + i w c2), parts switched off
+// dropped.
 std::complex<double> complexStiffness(const BurgersParams& p, double omega) {
   const std::complex<double> i(0.0, 1.0);
   std::complex<double> j = 0.0;
@@ -282,19 +283,22 @@ TEST_P(BurgersModels, RampMatchesClosedFormToRoundOff) {
     BurgersState st;
     const int steps = static_cast<int>(std::lround(2.0 / dt));
     const double scale = std::abs(v * rel.rampForce(2.0)) + std::abs(v * rel.eta);
-    const double cancel = 8.0 * std::numeric_limits<double>::epsilon() * stepper.effectiveStiffness() * v * 2.0;
+    const double cancel =
+        8.0 * std::numeric_limits<double>::epsilon() * stepper.effectiveStiffness() * v * 2.0;
     for (int n = 1; n <= steps; ++n) {
       const double f = stepper.step(st, v * n * dt);
-      ASSERT_NEAR(f, v * rel.rampForce(n * dt), 1e-12 * scale + cancel) << "dt " << dt << " step " << n;
+      ASSERT_NEAR(f, v * rel.rampForce(n * dt), 1e-12 * scale + cancel)
+          << "dt " << dt << " step " << n;
     }
   }
 }
 
 TEST_P(BurgersModels, CreepMatchesClosedForm) {
-  // Force control at dt = tau_min/100 over 5 longest time constants. Finite k1: the scheme is second
-  // order in dt/tau, error ~ (dt/tau)^2 = 1e-4 times a constant below 1, hence 1e-5 relative. With a
-  // rigid spring the rate is the step average, first order: (dt/tau)/2 = 5e-3 at most, hence 1e-2.
-  // Elastic and Maxwell (u piecewise linear) and the pure dashpot are exact: 1e-12.
+  // Force control at dt = tau_min/100 over 5 longest time constants. Finite k1: second order,
+  // measured 3.8e-7 (Zener) and 4.8e-8 (Burgers) relative; 1e-5 leaves margin and still fails a
+  // first-order scheme (~ (dt/tau)/2 = 5e-3). With a rigid spring the rate is the step average,
+  // first order: measured 1.8e-3 (Kelvin-Voigt), 3.0e-4 (dashpot + Kelvin-Voigt); tolerance 1e-2.
+  // Elastic, Maxwell (u piecewise linear after the jump) and the pure dashpot are exact: 1e-12.
   const ModelCase& c = GetParam();
   const double tau = shortestTimeConstant(c) > 0.0 ? shortestTimeConstant(c) : 0.1;
   const double t_end = 5.0 * std::max(longestTimeConstant(c), tau);
@@ -309,15 +313,17 @@ TEST_P(BurgersModels, CreepMatchesClosedForm) {
 TEST_P(BurgersModels, SinusoidReachesStorageAndLossStiffnessFromRest) {
   // u = U sin(w t) from rest, w = 2 pi x 2 rad/s, 2000 steps a period; after 30 longest time
   // constants (transients below e^-30) the first Fourier coefficients of F over one period give
-  // storage and loss stiffness. Discretisation: finite k1 second order, (w dt)^2 ~ 1e-5 of |K*|,
-  // tolerance 1e-4; rigid spring first order, the rate lags half a step: w dt/2 = 1.6e-3, tol 3e-3.
+  // storage and loss stiffness. Discretisation: finite k1 second order, below (w dt)^2 = 1e-5 of
+  // |K*| (measured <= 4.4e-7), tolerance 5e-6; rigid spring first order, the rate lags half a step,
+  // w dt/2 = 1.6e-3 of |K*| in the storage part (measured 1.2e-3 to 1.6e-3), tolerance 3e-3.
   const ModelCase& c = GetParam();
   const double omega = 2.0 * kPi * 2.0;
   const int per_period = 2000;
   const double period = 2.0 * kPi / omega;
   const double dt = period / per_period;
   const double amplitude = 1.0e-3;
-  const int periods_settle = static_cast<int>(std::ceil(30.0 * longestTimeConstant(c) / period)) + 1;
+  const int periods_settle =
+      static_cast<int>(std::ceil(30.0 * longestTimeConstant(c) / period)) + 1;
   const BurgersStepper stepper(c.p, dt);
   BurgersState st;
   long n = 0;
@@ -338,16 +344,16 @@ TEST_P(BurgersModels, SinusoidReachesStorageAndLossStiffnessFromRest) {
   const double storage = 2.0 * a_sin / (per_period * amplitude);
   const double loss = 2.0 * a_cos / (per_period * amplitude);
   const std::complex<double> k = complexStiffness(c.p, omega);
-  const double tol = (rigidSpring(c.p) ? 3e-3 : 1e-4) * std::abs(k);
+  const double tol = (rigidSpring(c.p) ? 3e-3 : 5e-6) * std::abs(k);
   EXPECT_NEAR(storage, k.real(), tol);
   EXPECT_NEAR(loss, k.imag(), tol);
 }
 
 TEST_P(BurgersModels, SinusoidConvergesAtTheExpectedOrder) {
   // Started in the exact steady state, so the error is the discretisation error alone. Halving dt
-  // four times from 20 steps a period: finite k1 measured order >= 1.9 (second order); rigid Maxwell
-  // spring >= 0.95 (the force uses the step-average rate: first order for curved u, see header);
-  // Elastic exact (round-off, 1e-13).
+  // four times from 20 steps a period: finite k1 measured order >= 1.9 (second order); rigid
+  // Maxwell spring >= 0.95 (the force uses the step-average rate: first order for curved u, see
+  // header); Elastic exact (round-off, 1e-13).
   const ModelCase& c = GetParam();
   const double omega = 2.0 * kPi * 2.0;
   std::vector<double> errs;
@@ -392,7 +398,8 @@ TEST_P(BurgersModels, StableAndCorrectLimitAtHundredTimesShortestTimeConstant) {
   if (c.p.c1 > 0.0) {
     EXPECT_NEAR((u - u_before) / dt, f0 / c.p.c1, 1e-9 * f0 / c.p.c1);
     // The offset: in the first step u is linear while the exact creep of the fast parts is not, so
-    // dashpot c1 may miss at most one step's worth of creep, F0 dt/c1 (Burgers: measured 7 % of it).
+    // dashpot c1 may miss at most one step's worth of creep, F0 dt/c1 (Burgers: measured 7 % of
+    // it).
     EXPECT_NEAR(u, f0 * creepCompliance(c.p, steps * dt), f0 * dt / c.p.c1);
   } else {
     const double u_inf = f0 * creepCompliance(c.p, 1e30);
@@ -429,7 +436,8 @@ TEST(BurgersStepper, CreepConvergesAtSecondOrderWithFiniteSpring) {
     for (double dt = 1e-2; dt > 1e-3; dt /= 2.0) errs.push_back(creepError(*c, dt, 0.5));
     const double min_order = rigidSpring(c->p) ? 0.95 : 1.9;
     for (std::size_t i = 0; i + 1 < errs.size(); ++i) {
-      EXPECT_GE(std::log2(errs[i] / errs[i + 1]), min_order) << name << " " << errs[i] << " -> " << errs[i + 1];
+      EXPECT_GE(std::log2(errs[i] / errs[i + 1]), min_order)
+          << name << " " << errs[i] << " -> " << errs[i + 1];
     }
   }
 }
@@ -455,7 +463,8 @@ TEST(BurgersStepper, ForceIsAffineInDisplacementWithEffectiveStiffness) {
     const BurgersStepper stepper(c.p, 1e-3);
     const BurgersState st{rigidSpring(c.p) ? 1e-4 : 2e-5, 1e-4, 2e-4};
     const double k = stepper.effectiveStiffness();
-    EXPECT_NEAR(stepper.peek(st, 3e-4) - stepper.peek(st, 0.0), 3e-4 * k, 1e-12 * 3e-4 * k) << c.name;
+    EXPECT_NEAR(stepper.peek(st, 3e-4) - stepper.peek(st, 0.0), 3e-4 * k, 1e-12 * 3e-4 * k)
+        << c.name;
   }
 }
 
@@ -491,33 +500,44 @@ std::vector<std::string> problemsOf(double k1, double c1, double k2, double c2) 
 
 TEST(BurgersValidate, RejectsBadMaxwellSpring) {
   EXPECT_EQ(problemsOf(-5.0, -1.0, 1e4, -1.0),
-            std::vector<std::string>{"k1 [N/m] = -5 is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
+            std::vector<std::string>{
+                "k1 [N/m] = -5 is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
   EXPECT_EQ(problemsOf(0.0, -1.0, 1e4, -1.0),
-            std::vector<std::string>{"k1 [N/m] = 0 is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
+            std::vector<std::string>{
+                "k1 [N/m] = 0 is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
   EXPECT_EQ(problemsOf(kNaN, -1.0, 1e4, -1.0),
-            std::vector<std::string>{"k1 [N/m] = nan is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
+            std::vector<std::string>{
+                "k1 [N/m] = nan is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
   EXPECT_EQ(problemsOf(-kInf, -1.0, 1e4, -1.0),
-            std::vector<std::string>{"k1 [N/m] = -inf is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
+            std::vector<std::string>{
+                "k1 [N/m] = -inf is invalid: allowed > 0 (inf for a rigid Maxwell spring)"});
 }
 
 TEST(BurgersValidate, RejectsZeroNanAndInfiniteDashpots) {
-  const std::string c1_tail = " is invalid: allowed finite > 0 (Maxwell dashpot on) or < 0 (Maxwell dashpot off; "
-                              "use a negative value to switch it off)";
-  const std::string c2_tail = " is invalid: allowed finite > 0 (Kelvin-Voigt branch on) or < 0 (Kelvin-Voigt "
-                              "branch off; use a negative value to switch it off)";
+  const std::string c1_tail =
+      " is invalid: allowed finite > 0 (Maxwell dashpot on) or < 0 (Maxwell dashpot off; "
+      "use a negative value to switch it off)";
+  const std::string c2_tail =
+      " is invalid: allowed finite > 0 (Kelvin-Voigt branch on) or < 0 (Kelvin-Voigt "
+      "branch off; use a negative value to switch it off)";
   EXPECT_EQ(problemsOf(1e4, 0.0, 1e4, -1.0), std::vector<std::string>{"c1 [N s/m] = 0" + c1_tail});
-  EXPECT_EQ(problemsOf(1e4, kNaN, 1e4, -1.0), std::vector<std::string>{"c1 [N s/m] = nan" + c1_tail});
-  EXPECT_EQ(problemsOf(1e4, kInf, 1e4, -1.0), std::vector<std::string>{"c1 [N s/m] = inf" + c1_tail});
+  EXPECT_EQ(problemsOf(1e4, kNaN, 1e4, -1.0),
+            std::vector<std::string>{"c1 [N s/m] = nan" + c1_tail});
+  EXPECT_EQ(problemsOf(1e4, kInf, 1e4, -1.0),
+            std::vector<std::string>{"c1 [N s/m] = inf" + c1_tail});
   EXPECT_EQ(problemsOf(1e4, -1.0, 1e4, 0.0), std::vector<std::string>{"c2 [N s/m] = 0" + c2_tail});
-  EXPECT_EQ(problemsOf(1e4, -1.0, 1e4, kNaN), std::vector<std::string>{"c2 [N s/m] = nan" + c2_tail});
+  EXPECT_EQ(problemsOf(1e4, -1.0, 1e4, kNaN),
+            std::vector<std::string>{"c2 [N s/m] = nan" + c2_tail});
   // c2 = +inf counts as "on", so k2 is checked too (fine here).
-  EXPECT_EQ(problemsOf(1e4, -1.0, 1e4, kInf), std::vector<std::string>{"c2 [N s/m] = inf" + c2_tail});
+  EXPECT_EQ(problemsOf(1e4, -1.0, 1e4, kInf),
+            std::vector<std::string>{"c2 [N s/m] = inf" + c2_tail});
   // -inf is a negative value: switched off, valid.
   EXPECT_TRUE(problemsOf(1e4, -kInf, 1e4, -kInf).empty());
 }
 
 TEST(BurgersValidate, RejectsBadKelvinVoigtSpringOnlyWhenBranchOn) {
-  const std::string tail = " is invalid while the Kelvin-Voigt branch is on (c2 > 0): allowed finite > 0";
+  const std::string tail =
+      " is invalid while the Kelvin-Voigt branch is on (c2 > 0): allowed finite > 0";
   EXPECT_EQ(problemsOf(1e4, -1.0, 0.0, 1e3), std::vector<std::string>{"k2 [N/m] = 0" + tail});
   EXPECT_EQ(problemsOf(1e4, -1.0, -3.0, 1e3), std::vector<std::string>{"k2 [N/m] = -3" + tail});
   EXPECT_EQ(problemsOf(1e4, -1.0, kNaN, 1e3), std::vector<std::string>{"k2 [N/m] = nan" + tail});
@@ -528,9 +548,10 @@ TEST(BurgersValidate, RejectsBadKelvinVoigtSpringOnlyWhenBranchOn) {
 
 TEST(BurgersValidate, RejectsRigidConstraint) {
   EXPECT_EQ(problemsOf(kInf, -1.0, 1e4, -2.0),
-            std::vector<std::string>{"k1 [N/m] = inf is invalid with both dashpots off (c1 = -1, c2 = -2): that is a "
-                                     "rigid constraint; allowed finite > 0 (elastic support), or inf with c1 > 0 or "
-                                     "c2 > 0"});
+            std::vector<std::string>{
+                "k1 [N/m] = inf is invalid with both dashpots off (c1 = -1, c2 = -2): that is a "
+                "rigid constraint; allowed finite > 0 (elastic support), or inf with c1 > 0 or "
+                "c2 > 0"});
   EXPECT_TRUE(problemsOf(kInf, 1e3, 1e4, -1.0).empty());
   EXPECT_TRUE(problemsOf(kInf, -1.0, 1e4, 1e3).empty());
   EXPECT_TRUE(problemsOf(kInf, 1e3, 1e4, 1e3).empty());
