@@ -1,5 +1,6 @@
 add_library(subgrade_core STATIC
   error.cpp
+  mesh.cpp
 )
 target_include_directories(subgrade_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(subgrade_core PUBLIC Eigen3::Eigen)
