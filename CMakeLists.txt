@@ -35,7 +35,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # Warnings for our own targets only (dependency headers come in as SYSTEM through imported targets).
 function(subgrade_warnings tgt)
-  target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion -Wshadow=local)
+  target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion -Wshadow=local
+    -Wno-restrict)  # GCC 12 false positives inside std::string (GCC bug 105329)
 endfunction()
 
 add_subdirectory(src/core)

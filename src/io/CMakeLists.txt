@@ -1,6 +1,7 @@
 # I/O: config files, CSV/VTK/JSON writers, assimp mesh loading, checkpoints.
 add_library(subgrade_io STATIC
   mesh_loader.cpp
+  output_file.cpp
 )
 target_link_libraries(subgrade_io PUBLIC subgrade_core PRIVATE assimp::assimp)
 subgrade_warnings(subgrade_io)

@@ -1,1 +1,11 @@
-# src/world
+# The DEM world. Bullet is linked PRIVATE and only src/world/bullet/ includes its headers.
+add_library(subgrade_world STATIC
+  dem_world.cpp
+  contact_geometry.cpp
+  burgers_support.cpp
+  bullet/collision_adapter.cpp
+)
+target_link_libraries(subgrade_world
+  PUBLIC subgrade_core subgrade_rheology
+  PRIVATE PkgConfig::BULLET OpenMP::OpenMP_CXX)
+subgrade_warnings(subgrade_world)

@@ -1,0 +1,73 @@
+#include "world/burgers_support.hpp"
+
+#include "core/error.hpp"
+
+namespace subgrade::world {
+
+namespace {
+rheology::BurgersStepper makeStepper(const rheology::BurgersParams& p, double dt) {
+  Problems pr;
+  pr.addAll(rheology::validate(p), "Burgers support: ");
+  pr.throwIfAny();
+  return rheology::BurgersStepper(p, dt);
+}
+}  // namespace
+
+BurgersSupport::BurgersSupport(const DemWorld& world, std::vector<BodyId> bodies,
+                               const rheology::BurgersParams& params, AxisMask axes)
+    : m_bodies(std::move(bodies)), m_params(params), m_axes(axes),
+      m_stepper(makeStepper(params, world.timeStep())) {
+  Problems pr;
+  for (BodyId b : m_bodies)
+    if (b < 0 || b >= world.bodyCount())
+      pr.add("Burgers support: body id " + std::to_string(b) + " does not exist (0.." +
+             std::to_string(world.bodyCount() - 1) + ")");
+  pr.throwIfAny();
+  m_reaction.assign(m_bodies.size(), Vec3::Zero());
+  m_disp.assign(m_bodies.size(), Vec3::Zero());
+  storeReference(world);
+}
+
+void BurgersSupport::storeReference(const DemWorld& world) {
+  m_ref.resize(m_bodies.size());
+  for (size_t k = 0; k < m_bodies.size(); ++k) m_ref[k] = world.position(m_bodies[k]);
+  m_state.assign(m_bodies.size(), {});
+  m_reaction.assign(m_bodies.size(), Vec3::Zero());
+  m_disp.assign(m_bodies.size(), Vec3::Zero());
+}
+
+void BurgersSupport::restore(std::vector<Vec3> reference,
+                             std::vector<std::array<rheology::BurgersState, 3>> states) {
+  SUBGRADE_ASSERT(reference.size() == m_bodies.size() && states.size() == m_bodies.size(),
+                  "checkpoint does not match the support");
+  m_ref = std::move(reference);
+  m_state = std::move(states);
+}
+
+void BurgersSupport::apply(DemWorld& world) {
+  if (world.timeStep() != m_stepper.dt()) m_stepper = rheology::BurgersStepper(m_params, world.timeStep());
+  for (size_t k = 0; k < m_bodies.size(); ++k) {
+    const BodyId b = m_bodies[k];
+    // Displacement at the force-evaluation time: the positions the contact forces just used.
+    const Vec3 u = world.position(b) - m_ref[k];
+    Vec3 r = Vec3::Zero();
+    for (int ax = 0; ax < 3; ++ax)
+      if (m_axes[ax]) r[ax] = -m_stepper.step(m_state[k][ax], u[ax]);
+    m_disp[k] = u;
+    m_reaction[k] = r;
+    world.addForce(b, r);
+  }
+}
+
+void BurgersSupport::addStiffness(std::vector<double>& per_body) const {
+  const double k = m_stepper.effectiveStiffness();
+  for (BodyId b : m_bodies) per_body[b] += k;
+}
+
+Vec3 BurgersSupport::totalReaction() const {
+  Vec3 s = Vec3::Zero();
+  for (const Vec3& r : m_reaction) s += r;
+  return s;
+}
+
+}  // namespace subgrade::world

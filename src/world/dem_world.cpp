@@ -1,0 +1,644 @@
+#include "world/dem_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/mesh.hpp"
+#include "world/bullet/collision_adapter.hpp"
+#include "world/contact_geometry.hpp"
+#include "world/parallel.hpp"
+
+namespace subgrade::world {
+
+using rheology::ContactHistory;
+using rheology::ContactKinematics;
+using rheology::ContactLoad;
+
+namespace {
+
+bool finiteVec(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+void checkPositive(Problems& pr, const char* name, double v) {
+  if (!(std::isfinite(v) && v > 0.0))
+    pr.add(std::string(name) + " = " + formatValue(v) + " is invalid: allowed finite > 0");
+}
+
+void checkFinite(Problems& pr, const char* name, const Vec3& v) {
+  if (!finiteVec(v)) pr.add(std::string(name) + " has a non-finite component: allowed finite");
+}
+
+std::uint64_t pairKey(BodyId a, BodyId b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+/// Rotation angle between two unit quaternions [rad].
+double angleBetween(const Quat& a, const Quat& b) { return a.angularDistance(b); }
+
+}  // namespace
+
+std::vector<std::string> validate(const WorldSettings& s) {
+  Problems pr;
+  checkPositive(pr, "dt [s]", s.dt);
+  checkPositive(pr, "verlet_distance [m]", s.verlet_distance);
+  checkPositive(pr, "max_overlap_fraction [-]", s.max_overlap_fraction);
+  checkFinite(pr, "gravity [m/s^2]", s.gravity);
+  if (s.threads < 1 || s.threads > 256)
+    pr.add("threads = " + std::to_string(s.threads) + " is invalid: allowed 1 to 256");
+  if (s.critical_dt_interval < 0)
+    pr.add("critical_dt_interval = " + std::to_string(s.critical_dt_interval) +
+           " is invalid: allowed >= 0 (0 = never)");
+  return pr.items();
+}
+
+DemWorld::DemWorld(const WorldSettings& settings) : m_settings(settings) {
+  Problems pr;
+  pr.addAll(validate(settings), "world: ");
+  pr.throwIfAny();
+}
+
+DemWorld::~DemWorld() = default;
+
+BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, MaterialId mat,
+                          const DofMask& d) {
+  if (mat < 0) throw InputError({"material id = " + std::to_string(mat) + " is invalid: allowed >= 0"});
+  const BodyId id = static_cast<BodyId>(m_kind.size());
+  m_kind.push_back(kind);
+  m_material.push_back(mat);
+  m_pos.push_back(x);
+  m_pos_prev.push_back(x);
+  m_vel_half.push_back(Vec3::Zero());
+  m_acc.push_back(Vec3::Zero());
+  m_angvel_half.push_back(Vec3::Zero());
+  m_angacc.push_back(Vec3::Zero());
+  m_rot.push_back(q.normalized());
+  m_force.push_back(Vec3::Zero());
+  m_torque.push_back(Vec3::Zero());
+  m_contact_force.push_back(Vec3::Zero());
+  m_contact_torque.push_back(Vec3::Zero());
+  m_persistent_force.push_back(Vec3::Zero());
+  m_mass.push_back(0.0);
+  m_inv_mass.push_back(0.0);
+  m_radius.push_back(0.0);
+  m_bound_radius.push_back(0.0);
+  m_half.push_back(Vec3::Zero());
+  m_inertia_body.push_back(Mat3::Zero());
+  m_inv_inertia_body.push_back(Mat3::Zero());
+  m_dofs.push_back(d);
+  m_pos_at_rebuild.push_back(x);
+  m_rot_at_rebuild.push_back(q.normalized());
+  m_mesh_index.push_back(-1);
+  // Force a broadphase rebuild so the new body gets candidate pairs.
+  m_candidates.clear();
+  m_pairs_need_rebuild = true;
+  return id;
+}
+
+BodyId DemWorld::addSphere(const SphereDef& def) {
+  Problems pr;
+  checkPositive(pr, "sphere radius [m]", def.radius);
+  checkPositive(pr, "sphere density [kg/m^3]", def.density);
+  checkFinite(pr, "sphere position [m]", def.position);
+  checkFinite(pr, "sphere velocity [m/s]", def.velocity);
+  pr.throwIfAny();
+  const BodyId id = pushBody(ShapeKind::Sphere, def.position, Quat::Identity(), def.material, def.dofs);
+  const double r = def.radius;
+  const double m = def.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double I = 0.4 * m * r * r;
+  m_mass[id] = m;
+  m_inv_mass[id] = def.dofs.linear.isZero() ? 0.0 : 1.0 / m;
+  m_radius[id] = r;
+  m_bound_radius[id] = r;
+  m_inertia_body[id] = Mat3::Identity() * I;
+  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(Mat3::Identity() / I);
+  m_vel_half[id] = def.velocity.cwiseProduct(def.dofs.linear);
+  m_angvel_half[id] = def.angular_velocity.cwiseProduct(def.dofs.angular);
+  if (m_collision) m_collision->addSphere(id, r);
+  return id;
+}
+
+BodyId DemWorld::addBox(const BoxDef& def) {
+  Problems pr;
+  checkPositive(pr, "box half_extents.x [m]", def.half_extents.x());
+  checkPositive(pr, "box half_extents.y [m]", def.half_extents.y());
+  checkPositive(pr, "box half_extents.z [m]", def.half_extents.z());
+  checkPositive(pr, "box mass [kg]", def.mass);
+  checkFinite(pr, "box position [m]", def.position);
+  pr.throwIfAny();
+  const BodyId id = pushBody(ShapeKind::Box, def.position, def.orientation, def.material, def.dofs);
+  const Vec3& h = def.half_extents;
+  const double m = def.mass;
+  m_mass[id] = m;
+  m_inv_mass[id] = def.dofs.linear.isZero() ? 0.0 : 1.0 / m;
+  m_half[id] = h;
+  m_bound_radius[id] = h.norm();
+  const Vec3 I(m / 3.0 * (h.y() * h.y() + h.z() * h.z()), m / 3.0 * (h.x() * h.x() + h.z() * h.z()),
+               m / 3.0 * (h.x() * h.x() + h.y() * h.y()));
+  m_inertia_body[id] = I.asDiagonal();
+  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(I.cwiseInverse().asDiagonal());
+  if (m_collision) m_collision->addBox(id, h);
+  return id;
+}
+
+BodyId DemWorld::addMesh(const MeshDef& def) {
+  Problems pr;
+  if (!def.mesh || def.mesh->triangles.empty()) pr.add("mesh: no triangles");
+  checkPositive(pr, "mesh mass [kg]", def.mass);
+  checkPositive(pr, "mesh bounding_radius [m]", def.bounding_radius);
+  checkFinite(pr, "mesh position [m]", def.position);
+  if (!def.inertia.allFinite() || def.inertia.determinant() <= 0.0)
+    pr.add("mesh inertia [kg m^2]: not a positive definite tensor");
+  pr.throwIfAny();
+  const BodyId id = pushBody(ShapeKind::Mesh, def.position, def.orientation, def.material, def.dofs);
+  m_mass[id] = def.mass;
+  m_inv_mass[id] = def.dofs.linear.isZero() ? 0.0 : 1.0 / def.mass;
+  m_bound_radius[id] = def.bounding_radius;
+  m_inertia_body[id] = def.inertia;
+  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(def.inertia.inverse());
+  m_mesh_index[id] = static_cast<int>(m_meshes.size());
+  m_meshes.push_back(std::make_unique<TriangleMesh>(*def.mesh));
+  if (m_collision) m_collision->addMesh(id, *m_meshes.back());
+  return id;
+}
+
+void DemWorld::setContactModel(MaterialId a, MaterialId b, const ContactModel& model) {
+  if (a < 0 || b < 0) throw InputError({"material ids must be >= 0"});
+  if (model.kind == ContactModel::Kind::Linear) {
+    Problems pr;
+    pr.addAll(rheology::validate(model.linear), "linear contact: ");
+    pr.throwIfAny();
+  }
+  const int n = std::max({m_n_materials, a + 1, b + 1});
+  if (n != m_n_materials) {
+    std::vector<ContactModel> grown(static_cast<size_t>(n * n));
+    for (int i = 0; i < m_n_materials; ++i)
+      for (int j = 0; j < m_n_materials; ++j) grown[i * n + j] = m_models[i * m_n_materials + j];
+    m_models = std::move(grown);
+    m_n_materials = n;
+  }
+  m_models[a * n + b] = model;
+  m_models[b * n + a] = model;
+  m_pairs_need_rebuild = true;
+}
+
+namespace {
+class LambdaCallback final : public PreIntegrationCallback {
+ public:
+  explicit LambdaCallback(std::function<void(DemWorld&)> fn) : m_fn(std::move(fn)) {}
+  void apply(DemWorld& w) override { m_fn(w); }
+
+ private:
+  std::function<void(DemWorld&)> m_fn;
+};
+}  // namespace
+
+void DemWorld::addCallback(std::function<void(DemWorld&)> fn) {
+  emplaceCallback<LambdaCallback>(std::move(fn));
+}
+
+void DemWorld::addObserver(std::function<void(const DemWorld&)> fn) {
+  m_observers.push_back(std::move(fn));
+}
+
+void DemWorld::setTimeStep(double dt) {
+  if (!(std::isfinite(dt) && dt > 0.0))
+    throw InputError({"dt [s] = " + formatValue(dt) + " is invalid: allowed finite > 0"});
+  m_settings.dt = dt;
+}
+
+void DemWorld::setPosition(BodyId i, const Vec3& x) {
+  m_pos[i] = x;
+  m_pos_prev[i] = x;
+  m_pairs_need_rebuild = true;
+}
+
+void DemWorld::setVelocity(BodyId i, const Vec3& v) {
+  m_vel_half[i] = v.cwiseProduct(m_dofs[i].linear);
+  m_acc[i].setZero();
+}
+
+void DemWorld::setDofs(BodyId i, const DofMask& d) {
+  m_dofs[i] = d;
+  m_inv_mass[i] = d.linear.isZero() ? 0.0 : 1.0 / m_mass[i];
+  m_inv_inertia_body[i] = d.angular.isZero() ? Mat3::Zero() : Mat3(m_inertia_body[i].inverse());
+  m_vel_half[i] = m_vel_half[i].cwiseProduct(d.linear);
+  m_acc[i] = m_acc[i].cwiseProduct(d.linear);
+  m_angvel_half[i] = m_angvel_half[i].cwiseProduct(d.angular);
+}
+
+// ----------------------------------------------------------------------------------------
+// The step. Phases in the paper's order (§2.1, a-e), then observers.
+// ----------------------------------------------------------------------------------------
+StepReport DemWorld::step() {
+  resetForces();          // (a) gravity and persistent forces only
+  detectContacts();       // (b) candidate pairs (Bullet) and exact geometry at the current positions
+  computeContactForces(); // (c, d) contact laws per pair, gathered per body
+  runCallbacks();         // pre-integration callbacks: Burgers supports, prescribed loads
+  integrate();            // (e) velocity Verlet with blocked degrees of freedom
+  runObservers();         // outputs see positions at time() and forces at forceTime()
+  return checkHealth();
+}
+
+void DemWorld::resetForces() {
+  const int n = bodyCount();
+  const Vec3 g = m_settings.gravity;
+  parallelFor(n, m_settings.threads, [&](int i) {
+    m_force[i] = m_mass[i] * g + m_persistent_force[i];
+    m_torque[i].setZero();
+  });
+}
+
+void DemWorld::ensureBroadphase() {
+  if (m_collision) return;
+  Vec3 lo = m_settings.domain_min, hi = m_settings.domain_max;
+  if ((lo.array() > hi.array()).any()) {
+    lo = Vec3::Constant(kInf);
+    hi = Vec3::Constant(-kInf);
+    for (int i = 0; i < bodyCount(); ++i) {
+      lo = lo.cwiseMin(m_pos[i] - Vec3::Constant(m_bound_radius[i]));
+      hi = hi.cwiseMax(m_pos[i] + Vec3::Constant(m_bound_radius[i]));
+    }
+    if (bodyCount() == 0) lo = hi = Vec3::Zero();
+    const Vec3 pad = ((hi - lo) * 0.5).cwiseMax(Vec3::Constant(1.0));
+    lo -= pad;
+    hi += pad;
+  }
+  m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, std::max(bodyCount() * 2, 1024));
+  for (int i = 0; i < bodyCount(); ++i) {
+    switch (m_kind[i]) {
+      case ShapeKind::Sphere: m_collision->addSphere(i, m_radius[i]); break;
+      case ShapeKind::Box: m_collision->addBox(i, m_half[i]); break;
+      case ShapeKind::Mesh: m_collision->addMesh(i, *m_meshes[m_mesh_index[i]]); break;
+    }
+  }
+  m_pairs_need_rebuild = true;
+}
+
+bool DemWorld::needsRebuild() const {
+  if (m_pairs_need_rebuild) return true;
+  const int n = bodyCount();
+  const double half_skin = 0.5 * m_settings.verlet_distance;
+  const double lim2 = half_skin * half_skin;
+  const int exceeded = parallelReduce(
+      n, m_settings.threads, 0,
+      [&](int i) {
+        double d = (m_pos[i] - m_pos_at_rebuild[i]).squaredNorm();
+        if (m_kind[i] != ShapeKind::Sphere) {
+          // A turning box or mesh sweeps its surface by up to angle * bounding radius.
+          const double s = std::sqrt(d) + angleBetween(m_rot[i], m_rot_at_rebuild[i]) * m_bound_radius[i];
+          d = s * s;
+        }
+        return d > lim2 ? 1 : 0;
+      },
+      [](int x, int y) { return x | y; });
+  return exceeded != 0;
+}
+
+void DemWorld::rebuildCandidates() {
+  const int n = bodyCount();
+  for (int i = 0; i < n; ++i) m_collision->setPose(i, m_pos[i], m_rot[i]);
+  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates);
+  // Canonical order: a non-sphere is always body a; pairs without a contact model are dropped,
+  // and so are pairs of two immovable bodies.
+  for (auto& [a, b] : m_candidates)
+    if (m_kind[a] == ShapeKind::Sphere && m_kind[b] != ShapeKind::Sphere) std::swap(a, b);
+  std::erase_if(m_candidates, [&](const std::pair<BodyId, BodyId>& p) {
+    const auto [a, b] = p;
+    if (m_n_materials == 0 || m_material[a] >= m_n_materials || m_material[b] >= m_n_materials) return true;
+    if (m_models[m_material[a] * m_n_materials + m_material[b]].kind == ContactModel::Kind::None) return true;
+    return m_inv_mass[a] == 0.0 && m_inv_mass[b] == 0.0 && m_inv_inertia_body[a].isZero() &&
+           m_inv_inertia_body[b].isZero();
+  });
+  std::sort(m_candidates.begin(), m_candidates.end(), [](const auto& p, const auto& q) {
+    return pairKey(p.first, p.second) < pairKey(q.first, q.second);
+  });
+  // Carry the history of pairs that stay candidates (both lists sorted by key).
+  std::swap(m_pairs, m_pairs_old);
+  m_pairs.resize(m_candidates.size());
+  size_t j = 0;
+  for (size_t k = 0; k < m_candidates.size(); ++k) {
+    const auto [a, b] = m_candidates[k];
+    const std::uint64_t key = pairKey(a, b);
+    while (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) < key) ++j;
+    m_pairs[k].a = a;
+    m_pairs[k].b = b;
+    m_pairs[k].history = (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key)
+                             ? m_pairs_old[j].history
+                             : ContactHistory{};
+  }
+  const size_t np = m_pairs.size();
+  m_kin.resize(np);
+  m_point.resize(np);
+  m_touch.assign(np, 0);
+  m_pair_force.assign(np, Vec3::Zero());
+  m_pair_torque_a.assign(np, Vec3::Zero());
+  m_pair_torque_b.assign(np, Vec3::Zero());
+  // Incidence lists (CSR) so each body gathers its own pair forces: no atomics, and the sums
+  // are in a fixed order, hence bitwise reproducible for any thread count.
+  m_inc_start.assign(static_cast<size_t>(n) + 1, 0);
+  for (const auto& p : m_pairs) {
+    ++m_inc_start[p.a + 1];
+    ++m_inc_start[p.b + 1];
+  }
+  for (int i = 0; i < n; ++i) m_inc_start[i + 1] += m_inc_start[i];
+  m_inc.resize(2 * np);
+  m_inc_is_b.resize(2 * np);
+  std::vector<int>& fill = m_inc_fill;
+  fill.assign(m_inc_start.begin(), m_inc_start.end() - 1);
+  for (size_t k = 0; k < np; ++k) {
+    const int ia = fill[m_pairs[k].a]++, ib = fill[m_pairs[k].b]++;
+    m_inc[ia] = static_cast<int>(k);
+    m_inc_is_b[ia] = 0;
+    m_inc[ib] = static_cast<int>(k);
+    m_inc_is_b[ib] = 1;
+  }
+  m_mesh_pairs.clear();
+  for (size_t k = 0; k < np; ++k)
+    if (m_kind[m_pairs[k].a] == ShapeKind::Mesh) m_mesh_pairs.push_back(static_cast<int>(k));
+  m_pos_at_rebuild = m_pos;
+  m_rot_at_rebuild = m_rot;
+  m_pairs_need_rebuild = false;
+}
+
+void DemWorld::detectContacts() {
+  ensureBroadphase();
+  if (needsRebuild()) rebuildCandidates();
+  const int np = static_cast<int>(m_pairs.size());
+  const double dt = m_settings.dt;
+  auto kinematics = [&](int k, const Vec3& point, const Vec3& normal, double overlap) {
+    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+    ContactKinematics& kin = m_kin[k];
+    kin.normal = normal;
+    kin.overlap = overlap;
+    kin.dt = dt;
+    const Vec3 wa = m_angvel_half[a] + 0.5 * dt * m_angacc[a];
+    const Vec3 wb = m_angvel_half[b] + 0.5 * dt * m_angacc[b];
+    kin.rel_velocity = (velocity(b) + wb.cross(point - m_pos[b])) - (velocity(a) + wa.cross(point - m_pos[a]));
+    kin.rel_angular_velocity = wb - wa;
+    m_point[k] = point;
+  };
+  struct Acc {
+    double max_frac;
+    int active;
+  };
+  const Acc acc = parallelReduce(
+      np, m_settings.threads, Acc{0.0, 0},
+      [&](int k) {
+        const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+        ContactGeometry g;
+        switch (m_kind[a]) {
+          case ShapeKind::Sphere: g = sphereSphere(m_pos[a], m_radius[a], m_pos[b], m_radius[b]); break;
+          case ShapeKind::Box: g = boxSphere(m_pos[a], m_rot[a], m_half[a], m_pos[b], m_radius[b]); break;
+          case ShapeKind::Mesh: return Acc{0.0, 0};  // Bullet's narrowphase, serially below
+        }
+        m_touch[k] = g.touching ? 1 : 0;
+        if (!g.touching) {
+          m_pairs[k].history = ContactHistory{};
+          return Acc{0.0, 0};
+        }
+        const double rmin = m_kind[a] == ShapeKind::Sphere ? std::min(m_radius[a], m_radius[b]) : m_radius[b];
+        kinematics(k, g.point, g.normal, g.overlap);
+        return Acc{g.overlap / rmin, 1};
+      },
+      [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; });
+  double max_frac = acc.max_frac;
+  int active = acc.active;
+  // Sphere-mesh pairs: Bullet's narrowphase is not thread-safe (pool allocator), and they are few.
+  if (!m_mesh_pairs.empty()) {
+    for (int i = 0; i < bodyCount(); ++i)
+      if (m_kind[i] == ShapeKind::Mesh) m_collision->setPose(i, m_pos[i], m_rot[i]);
+  }
+  for (int k : m_mesh_pairs) {
+    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+    m_collision->setPose(b, m_pos[b], m_rot[b]);
+    bullet::MeshContactPoint cp;
+    const bool touching = m_collision->meshContact(a, b, cp);
+    m_touch[k] = touching ? 1 : 0;
+    if (!touching) {
+      m_pairs[k].history = ContactHistory{};
+      continue;
+    }
+    ++active;
+    max_frac = std::max(max_frac, cp.overlap / m_radius[b]);
+    kinematics(k, cp.point, cp.normal, cp.overlap);
+  }
+  m_active_contacts = active;
+  m_max_overlap_fraction = max_frac;
+}
+
+void DemWorld::computeContactForces() {
+  const int np = static_cast<int>(m_pairs.size());
+  const int nm = m_n_materials;
+  parallelFor(np, m_settings.threads, [&](int k) {
+    if (!m_touch[k]) {
+      m_pair_force[k].setZero();
+      m_pair_torque_a[k].setZero();
+      m_pair_torque_b[k].setZero();
+      return;
+    }
+    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+    const ContactModel& model = m_models[m_material[a] * nm + m_material[b]];
+    ContactLoad load;
+    switch (model.kind) {
+      case ContactModel::Kind::Linear:
+        load = rheology::linearContact(model.linear, m_kin[k], m_pairs[k].history);
+        break;
+      case ContactModel::Kind::HertzMindlin: {
+        const double ra = m_kind[a] == ShapeKind::Sphere ? m_radius[a] : kInf;
+        const double ma = m_inv_mass[a] > 0.0 ? m_mass[a] : kInf;
+        const double mb = m_inv_mass[b] > 0.0 ? m_mass[b] : kInf;
+        load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, m_radius[b]),
+                                      rheology::effectiveMass(ma, mb), m_kin[k], m_pairs[k].history);
+        break;
+      }
+      case ContactModel::Kind::None: break;
+    }
+    m_pair_force[k] = load.force;
+    m_pair_torque_b[k] = (m_point[k] - m_pos[b]).cross(load.force) + load.moment;
+    m_pair_torque_a[k] = (m_point[k] - m_pos[a]).cross(-load.force) - load.moment;
+  });
+  const int n = bodyCount();
+  parallelFor(n, m_settings.threads, [&](int i) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
+      const int k = m_inc[e];
+      if (m_inc_is_b[e]) {
+        f += m_pair_force[k];
+        t += m_pair_torque_b[k];
+      } else {
+        f -= m_pair_force[k];
+        t += m_pair_torque_a[k];
+      }
+    }
+    m_contact_force[i] = f;
+    m_contact_torque[i] = t;
+    m_force[i] += f;
+    m_torque[i] += t;
+  });
+}
+
+void DemWorld::runCallbacks() {
+  for (auto& cb : m_callbacks) cb->apply(*this);
+}
+
+void DemWorld::integrate() {
+  const int n = bodyCount();
+  const double dt = m_settings.dt;
+  const bool first = !m_started;
+  // Velocity Verlet as kick-drift: v(n+1/2) = v(n-1/2) + a(n) dt (first step: v(0) + a(0) dt/2),
+  // x(n+1) = x(n) + v(n+1/2) dt. Second order in positions; velocities at t(n) and predicted at
+  // t(n+1) are v(n+1/2) -/+ a(n) dt/2.
+  parallelFor(n, m_settings.threads, [&](int i) {
+    m_pos_prev[i] = m_pos[i];
+    const DofMask& d = m_dofs[i];
+    if (m_inv_mass[i] > 0.0) {
+      const Vec3 a = (m_force[i] * m_inv_mass[i]).cwiseProduct(d.linear);
+      m_vel_half[i] += (first ? 0.5 * dt : dt) * a;
+      m_acc[i] = a;
+      m_pos[i] += m_vel_half[i] * dt;
+    }
+    if (!m_inv_inertia_body[i].isZero()) {
+      Vec3 alpha;
+      if (m_kind[i] == ShapeKind::Sphere) {
+        alpha = m_inv_inertia_body[i](0, 0) * m_torque[i];
+      } else {
+        const Mat3 R = m_rot[i].toRotationMatrix();
+        const Mat3 I_w = R * m_inertia_body[i] * R.transpose();
+        const Mat3 Iinv_w = R * m_inv_inertia_body[i] * R.transpose();
+        const Vec3& w = m_angvel_half[i];
+        alpha = Iinv_w * (m_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
+      }
+      alpha = alpha.cwiseProduct(d.angular);
+      m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
+      m_angacc[i] = alpha;
+      const Vec3 dphi = m_angvel_half[i] * dt;
+      const double ang = dphi.norm();
+      if (ang > 0.0) {
+        m_rot[i] = (Quat(Eigen::AngleAxisd(ang, dphi / ang)) * m_rot[i]).normalized();
+      }
+    }
+  });
+  m_started = true;
+  m_force_time = m_time;
+  m_time += dt;
+  ++m_steps;
+}
+
+void DemWorld::runObservers() {
+  for (auto& ob : m_observers) ob(*this);
+}
+
+double DemWorld::estimateCriticalTimeStep(BodyId& worst) const {
+  // Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2 (translation, with the
+  // rotation coupling of a tangential spring on a sphere: 1/m + r^2/I = 3.5/m).
+  const int n = bodyCount();
+  std::vector<double> k_body(static_cast<size_t>(n), 0.0), lambda(static_cast<size_t>(n), 0.0);
+  for (size_t k = 0; k < m_pairs.size(); ++k) {
+    if (!m_touch[k]) continue;
+    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+    const ContactModel& model = m_models[m_material[a] * m_n_materials + m_material[b]];
+    double kn = 0.0, kt = 0.0;
+    if (model.kind == ContactModel::Kind::Linear) {
+      kn = model.linear.kn;
+      kt = model.linear.kt;
+    } else if (model.kind == ContactModel::Kind::HertzMindlin) {
+      const double ra = m_kind[a] == ShapeKind::Sphere ? m_radius[a] : kInf;
+      const double Rs = rheology::effectiveRadius(ra, m_radius[b]);
+      kn = rheology::hertzNormalStiffness(model.hertz, Rs, m_kin[k].overlap);
+      kt = kn * 4.0 * model.hertz.G_star / model.hertz.E_star;  // 8 G* sqrt(R d) / (2 E* sqrt(R d))
+    }
+    const double kc = std::max(kn, 3.5 * kt);
+    for (int side = 0; side < 2; ++side) {
+      const BodyId i = side ? b : a, j = side ? a : b;
+      if (m_inv_mass[i] == 0.0) continue;
+      lambda[i] += kc / m_mass[i];
+      if (m_inv_mass[j] > 0.0) lambda[i] += kc / std::sqrt(m_mass[i] * m_mass[j]);
+    }
+  }
+  for (const auto& cb : m_callbacks) cb->addStiffness(k_body);
+  double lmax = 0.0;
+  worst = kNoBody;
+  for (int i = 0; i < n; ++i) {
+    if (m_inv_mass[i] == 0.0) continue;
+    const double l = lambda[i] + k_body[i] / m_mass[i];
+    if (l > lmax) {
+      lmax = l;
+      worst = i;
+    }
+  }
+  return lmax > 0.0 ? 2.0 / std::sqrt(lmax) : kInf;
+}
+
+StepReport DemWorld::checkHealth() {
+  StepReport r;
+  const int n = bodyCount();
+  const int bad = parallelReduce(
+      n, m_settings.threads, 0,
+      [&](int i) { return (finiteVec(m_pos[i]) && finiteVec(m_vel_half[i]) && finiteVec(m_angvel_half[i])) ? 0 : 1; },
+      [](int x, int y) { return x | y; });
+  if (bad) {
+    for (int i = 0; i < n; ++i) {
+      if (!(finiteVec(m_pos[i]) && finiteVec(m_vel_half[i]) && finiteVec(m_angvel_half[i]))) {
+        r.status = StepReport::Status::NonFinite;
+        r.body = i;
+        r.message = "body " + std::to_string(i) + ": position or velocity is not finite at t = " +
+                    formatValue(m_time) + " s; likely cause: time step dt = " + formatValue(m_settings.dt) +
+                    " s above the critical one, or a non-finite force from a callback";
+        return r;
+      }
+    }
+  }
+  if (m_max_overlap_fraction > m_settings.max_overlap_fraction) {
+    r.status = StepReport::Status::ExcessiveOverlap;
+    r.value = m_max_overlap_fraction;
+    r.message = "an overlap reached " + formatValue(std::round(m_max_overlap_fraction * 1000) / 10) +
+                " % of the smaller radius (limit " + formatValue(m_settings.max_overlap_fraction * 100) +
+                " %) at t = " + formatValue(m_force_time) +
+                " s; likely cause: time step too large for the impact speed, or a load beyond what "
+                "the contact stiffness can carry";
+    return r;
+  }
+  const int every = m_settings.critical_dt_interval;
+  if (every > 0 && (m_steps % every == 1 || every == 1)) {
+    BodyId worst = kNoBody;
+    const double dt_crit = estimateCriticalTimeStep(worst);
+    if (m_settings.dt > dt_crit) {
+      r.status = StepReport::Status::TimeStepTooLarge;
+      r.body = worst;
+      r.value = dt_crit;
+      r.message = "time step dt = " + formatValue(m_settings.dt) + " s is above the critical time step " +
+                  formatValue(dt_crit) + " s (stiffest body " + std::to_string(worst) + " at t = " +
+                  formatValue(m_force_time) + " s); reduce dt below the critical value";
+      return r;
+    }
+  }
+  return r;
+}
+
+std::vector<ContactInfo> DemWorld::contacts() const {
+  std::vector<ContactInfo> out;
+  for (size_t k = 0; k < m_pairs.size(); ++k) {
+    if (!m_touch[k]) continue;
+    out.push_back({m_pairs[k].a, m_pairs[k].b, m_point[k], m_kin[k].normal, m_kin[k].overlap, m_pair_force[k]});
+  }
+  return out;
+}
+
+long DemWorld::broadphaseRuns() const { return m_collision ? m_collision->broadphaseRuns() : 0; }
+
+double DemWorld::kineticEnergy() const {
+  double e = 0.0;
+  for (int i = 0; i < bodyCount(); ++i) {
+    if (m_inv_mass[i] > 0.0) e += 0.5 * m_mass[i] * velocityAtForces(i).squaredNorm();
+    const Vec3& w = m_angvel_half[i];
+    if (!m_inv_inertia_body[i].isZero()) {
+      const Mat3 R = m_rot[i].toRotationMatrix();
+      e += 0.5 * w.dot(R * m_inertia_body[i] * R.transpose() * w);
+    }
+  }
+  return e;
+}
+
+}  // namespace subgrade::world

@@ -1,0 +1,282 @@
+#pragma once
+/// The DEM world: bodies in flat arrays, Bullet for collision detection behind an adapter, penalty
+/// contact laws of our own, pre-integration callbacks (Burgers supports, loads), velocity Verlet.
+/// This header includes no Bullet header.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/types.hpp"
+#include "rheology/contact_types.hpp"
+#include "rheology/hertz_mindlin.hpp"
+#include "rheology/linear_contact.hpp"
+
+namespace subgrade {
+struct TriangleMesh;
+}
+
+namespace subgrade::world {
+
+namespace bullet {
+class CollisionAdapter;
+}
+
+enum class ShapeKind : std::uint8_t { Sphere, Box, Mesh };
+
+using MaterialId = int;
+
+/// Which degrees of freedom a body may use: 1 free, 0 blocked, per world axis.
+struct DofMask {
+  Vec3 linear = Vec3::Ones();   ///< translation factors along x, y, z [-]
+  Vec3 angular = Vec3::Ones();  ///< rotation factors about x, y, z [-]
+  static DofMask free() { return {}; }
+  static DofMask fixed() { return {Vec3::Zero(), Vec3::Zero()}; }
+  /// Translation along z only, no rotation (tiles, the soft-contact box).
+  static DofMask verticalOnly() { return {Vec3(0, 0, 1), Vec3::Zero()}; }
+};
+
+struct SphereDef {
+  Vec3 position = Vec3::Zero();          ///< centre [m]
+  double radius = 0.01;                  ///< [m]
+  double density = 2650.0;               ///< [kg/m^3]
+  Vec3 velocity = Vec3::Zero();          ///< [m/s]
+  Vec3 angular_velocity = Vec3::Zero();  ///< [rad/s]
+  MaterialId material = 0;
+  DofMask dofs = DofMask::free();
+};
+
+struct BoxDef {
+  Vec3 position = Vec3::Zero();             ///< centre [m]
+  Vec3 half_extents = Vec3::Constant(0.5);  ///< half sizes along the body axes [m]
+  Quat orientation = Quat::Identity();      ///< body to world
+  double mass = 1.0;                        ///< [kg]; ignored when dofs block everything
+  MaterialId material = 0;
+  DofMask dofs = DofMask::fixed();
+};
+
+struct MeshDef {
+  const TriangleMesh* mesh = nullptr;  ///< closed mesh in body coordinates, origin at the centroid (copied)
+  Vec3 position = Vec3::Zero();        ///< centroid [m]
+  Quat orientation = Quat::Identity(); ///< body to world
+  double mass = 1.0;                   ///< [kg]
+  Mat3 inertia = Mat3::Identity();     ///< about the centroid, body axes [kg m^2]
+  double bounding_radius = 0.0;        ///< largest vertex distance from the origin [m]
+  MaterialId material = 0;
+  DofMask dofs = DofMask::free();
+};
+
+/// How two materials interact.
+struct ContactModel {
+  enum class Kind : std::uint8_t { None, Linear, HertzMindlin };
+  Kind kind = Kind::None;
+  rheology::LinearContactParams linear;
+  rheology::HertzMindlinPair hertz;
+  static ContactModel makeLinear(const rheology::LinearContactParams& p) {
+    ContactModel m;
+    m.kind = Kind::Linear;
+    m.linear = p;
+    return m;
+  }
+  static ContactModel makeHertz(const rheology::HertzMindlinPair& p) {
+    ContactModel m;
+    m.kind = Kind::HertzMindlin;
+    m.hertz = p;
+    return m;
+  }
+};
+
+struct WorldSettings {
+  Vec3 gravity = Vec3(0, 0, -9.81);  ///< [m/s^2]
+  double dt = 1.0e-5;                ///< time step [s]
+  /// Neighbour skin: candidate pairs are kept until some body has moved by half of it [m].
+  double verlet_distance = 1.0e-3;
+  int threads = 1;  ///< OpenMP threads for the per-pair and per-body loops
+  /// Health: an overlap above this fraction of the smaller radius stops the run [-].
+  double max_overlap_fraction = 0.2;
+  /// Health: how often (steps) the critical time step is estimated; 0 = never.
+  int critical_dt_interval = 100;
+  /// Bounds for the broadphase (sweep and prune); empty box (min > max) = from the bodies at
+  /// the first step, enlarged [m].
+  Vec3 domain_min = Vec3::Constant(1.0);
+  Vec3 domain_max = Vec3::Constant(-1.0);
+};
+
+std::vector<std::string> validate(const WorldSettings& s);
+
+/// Outcome of one step; anything but Ok must stop the caller.
+struct StepReport {
+  enum class Status { Ok, NonFinite, ExcessiveOverlap, TimeStepTooLarge };
+  Status status = Status::Ok;
+  BodyId body = kNoBody;  ///< the body concerned
+  double value = 0.0;     ///< the offending value (overlap fraction, critical dt, ...)
+  std::string message;    ///< human-readable, with the likely cause
+  bool ok() const { return status == Status::Ok; }
+};
+
+class DemWorld;
+
+/// A client that adds forces after the contact forces and before integration (paper §2.1:
+/// between steps (d) and (e)).
+class PreIntegrationCallback {
+ public:
+  virtual ~PreIntegrationCallback() = default;
+  /// Called once per step with the positions and velocities of the force evaluation time.
+  virtual void apply(DemWorld& world) = 0;
+  /// Adds the stiffness [N/m] the callback couples to each body (for the critical time step).
+  virtual void addStiffness(std::vector<double>& /*per_body*/) const {}
+};
+
+/// One contact of the last force evaluation, for observers and outputs.
+struct ContactInfo {
+  BodyId a = kNoBody, b = kNoBody;
+  Vec3 point = Vec3::Zero();   ///< [m]
+  Vec3 normal = Vec3::Zero();  ///< from a to b [-]
+  double overlap = 0.0;        ///< [m]
+  Vec3 force = Vec3::Zero();   ///< force on b [N]
+};
+
+class DemWorld {
+ public:
+  explicit DemWorld(const WorldSettings& settings);  ///< throws InputError on invalid settings
+  ~DemWorld();
+  DemWorld(const DemWorld&) = delete;
+  DemWorld& operator=(const DemWorld&) = delete;
+
+  // --- set-up ---------------------------------------------------------------------------
+  BodyId addSphere(const SphereDef& def);
+  BodyId addBox(const BoxDef& def);
+  BodyId addMesh(const MeshDef& def);
+  /// The contact model between two materials (symmetric). Pairs without one do not interact.
+  void setContactModel(MaterialId a, MaterialId b, const ContactModel& model);
+  /// Registers a callback; the world owns it and calls it every step in registration order.
+  template <class T, class... Args>
+  T& emplaceCallback(Args&&... args) {
+    auto p = std::make_unique<T>(std::forward<Args>(args)...);
+    T& ref = *p;
+    m_callbacks.push_back(std::move(p));
+    return ref;
+  }
+  /// A lambda as a pre-integration callback.
+  void addCallback(std::function<void(DemWorld&)> fn);
+  /// Observers run after integration, every step.
+  void addObserver(std::function<void(const DemWorld&)> fn);
+
+  // --- stepping -------------------------------------------------------------------------
+  /// One DEM step; the caller must check the report.
+  [[nodiscard]] StepReport step();
+  void setTimeStep(double dt);  ///< [s]
+  double timeStep() const { return m_settings.dt; }
+  /// Time of the current positions [s].
+  double time() const { return m_time; }
+  /// Time at which the forces of the last step were evaluated (= time() - dt after a step) [s].
+  double forceTime() const { return m_force_time; }
+  long stepCount() const { return m_steps; }
+
+  // --- forces (valid inside callbacks; reset every step) --------------------------------
+  void addForce(BodyId i, const Vec3& f) { m_force[i] += f; }   ///< [N]
+  void addTorque(BodyId i, const Vec3& t) { m_torque[i] += t; } ///< [N m]
+  /// A force added every step until changed (e.g. the tiles' geostatic balance) [N].
+  void setPersistentForce(BodyId i, const Vec3& f) { m_persistent_force[i] = f; }
+  const Vec3& persistentForce(BodyId i) const { return m_persistent_force[i]; }
+
+  // --- state ----------------------------------------------------------------------------
+  int bodyCount() const { return static_cast<int>(m_kind.size()); }
+  ShapeKind kind(BodyId i) const { return m_kind[i]; }
+  const Vec3& position(BodyId i) const { return m_pos[i]; }        ///< at time() [m]
+  const Quat& orientation(BodyId i) const { return m_rot[i]; }
+  /// Velocity at time() predicted from the last acceleration (what contact laws use) [m/s].
+  Vec3 velocity(BodyId i) const { return m_vel_half[i] + 0.5 * m_settings.dt * m_acc[i]; }
+  /// Position at forceTime() [m].
+  const Vec3& positionAtForces(BodyId i) const { return m_pos_prev[i]; }
+  /// Velocity-Verlet velocity at forceTime() [m/s].
+  Vec3 velocityAtForces(BodyId i) const { return m_vel_half[i] - 0.5 * m_settings.dt * m_acc[i]; }
+  Vec3 angularVelocity(BodyId i) const { return m_angvel_half[i]; }  ///< at time() - dt/2 [rad/s]
+  /// Total force of the last step (gravity, contacts, persistent, callbacks) [N].
+  const Vec3& force(BodyId i) const { return m_force[i]; }
+  /// Sum of contact forces on the body at the last step [N].
+  const Vec3& contactForce(BodyId i) const { return m_contact_force[i]; }
+  double mass(BodyId i) const { return m_mass[i]; }  ///< [kg]
+  double radius(BodyId i) const { return m_radius[i]; }  ///< sphere radius, or 0 [m]
+  const Vec3& halfExtents(BodyId i) const { return m_half[i]; }  ///< boxes [m]
+  const DofMask& dofs(BodyId i) const { return m_dofs[i]; }
+  void setPosition(BodyId i, const Vec3& x);  ///< teleport (set-up only) [m]
+  void setVelocity(BodyId i, const Vec3& v);  ///< [m/s]
+  void setDofs(BodyId i, const DofMask& d);
+  const Vec3& gravity() const { return m_settings.gravity; }
+  void setGravity(const Vec3& g) { m_settings.gravity = g; }
+
+  /// Contacts (overlap > 0) of the last force evaluation.
+  std::vector<ContactInfo> contacts() const;
+  int activeContactCount() const { return m_active_contacts; }
+  long broadphaseRuns() const;
+  /// Kinetic energy at forceTime(): translation and rotation [J].
+  double kineticEnergy() const;
+
+ private:
+  struct Pair {
+    BodyId a, b;
+    rheology::ContactHistory history;
+  };
+  void resetForces();
+  void detectContacts();
+  void computeContactForces();
+  void runCallbacks();
+  void integrate();
+  void runObservers();
+  StepReport checkHealth();
+  void ensureBroadphase();
+  void rebuildCandidates();
+  bool needsRebuild() const;
+  double estimateCriticalTimeStep(BodyId& worst) const;
+  BodyId pushBody(ShapeKind kind, const Vec3& x, const Quat& q, MaterialId mat, const DofMask& d);
+
+  WorldSettings m_settings;
+  double m_time = 0.0, m_force_time = 0.0;
+  long m_steps = 0;
+  bool m_started = false;
+
+  // Hot data, indexed by body id.
+  std::vector<ShapeKind> m_kind;
+  std::vector<MaterialId> m_material;
+  std::vector<Vec3> m_pos, m_pos_prev, m_vel_half, m_acc, m_angvel_half, m_angacc;
+  std::vector<Quat> m_rot;
+  std::vector<Vec3> m_force, m_torque, m_contact_force, m_contact_torque, m_persistent_force;
+  std::vector<double> m_mass, m_inv_mass, m_radius, m_bound_radius;
+  std::vector<Vec3> m_half;
+  std::vector<Mat3> m_inertia_body, m_inv_inertia_body;
+  std::vector<DofMask> m_dofs;
+  std::vector<Vec3> m_pos_at_rebuild;
+  std::vector<Quat> m_rot_at_rebuild;
+
+  // Contacts: candidate pairs sorted by (a, b), their history, and the last evaluation.
+  std::vector<Pair> m_pairs, m_pairs_old;
+  std::vector<std::pair<BodyId, BodyId>> m_candidates;
+  std::vector<rheology::ContactKinematics> m_kin;  // per pair, valid if m_touch
+  std::vector<Vec3> m_point;                       // contact point per pair
+  std::vector<std::uint8_t> m_touch;
+  std::vector<Vec3> m_pair_force;                  // on b [N]
+  std::vector<Vec3> m_pair_torque_a, m_pair_torque_b;  // about each body's centre [N m]
+  std::vector<int> m_mesh_pairs;                   // pairs handled by Bullet's narrowphase
+  bool m_pairs_need_rebuild = true;
+  // Incidence (CSR): for body i, pairs m_inc[m_inc_start[i] .. m_inc_start[i+1]), sign in m_inc_sign.
+  std::vector<int> m_inc_start, m_inc;
+  std::vector<std::uint8_t> m_inc_is_b;
+  std::vector<int> m_inc_fill;  // scratch for building the incidence lists
+  int m_active_contacts = 0;
+  double m_max_overlap_fraction = 0.0;
+  int m_max_overlap_pair = -1;
+
+  std::vector<ContactModel> m_models;  // n_materials^2
+  int m_n_materials = 0;
+  std::vector<std::unique_ptr<TriangleMesh>> m_meshes;
+  std::vector<int> m_mesh_index;  // per body, -1 unless a mesh
+
+  std::vector<std::unique_ptr<PreIntegrationCallback>> m_callbacks;
+  std::vector<std::function<void(const DemWorld&)>> m_observers;
+  std::unique_ptr<bullet::CollisionAdapter> m_collision;
+};
+
+}  // namespace subgrade::world
