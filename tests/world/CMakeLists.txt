@@ -1,1 +1,3 @@
-# tests of src/world
+subgrade_test(world_test
+  SOURCES world_test.cpp
+  LIBS subgrade_world)
