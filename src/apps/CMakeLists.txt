@@ -1,9 +1,14 @@
 # Thin main()s.
 add_executable(render-figures render_figures_main.cpp)
-target_link_libraries(render-figures PRIVATE subgrade_render)
+target_link_libraries(render-figures PRIVATE subgrade_render CLI11::CLI11)
 subgrade_warnings(render-figures)
 set_target_properties(render-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_executable(make-packing make_packing_main.cpp)
 target_link_libraries(make-packing PRIVATE subgrade_scenarios CLI11::CLI11)
 subgrade_warnings(make-packing)
 set_target_properties(make-packing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(soft-contact soft_contact_main.cpp)
+target_link_libraries(soft-contact PRIVATE subgrade_scenarios subgrade_io CLI11::CLI11)
+subgrade_warnings(soft-contact)
+set_target_properties(soft-contact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

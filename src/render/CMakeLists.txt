@@ -1,3 +1,14 @@
-# Render: off-screen figures (OSMesa). Being written (issue 3).
-add_library(subgrade_render STATIC render_placeholder.cpp)
-target_link_libraries(subgrade_render PUBLIC subgrade_core)
+# Render: off-screen figures (OSMesa, legacy GL), FreeType text, libpng output. Reads result files only.
+add_library(subgrade_render STATIC
+  image.cpp
+  colormap.cpp
+  gl_context.cpp
+  text.cpp
+  canvas.cpp
+  result_files.cpp
+  figures.cpp
+)
+target_link_libraries(subgrade_render
+  PUBLIC subgrade_core
+  PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG nlohmann_json::nlohmann_json)
+subgrade_warnings(subgrade_render)

@@ -1,0 +1,316 @@
+#include "render/result_files.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace subgrade::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Beyond this many bad fields in one file the rest are counted, not listed.
+constexpr int kMaxListed = 5;
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur.push_back(c);
+    }
+  }
+  out.push_back(cur);
+  for (auto& s : out) {
+    const auto a = s.find_first_not_of(" \t");
+    const auto b = s.find_last_not_of(" \t");
+    s = a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  }
+  return out;
+}
+
+bool parseDouble(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const char* first = s.data();
+  if (*first == '+') ++first;
+  const auto res = std::from_chars(first, s.data() + s.size(), v);
+  return res.ec == std::errc() && res.ptr == s.data() + s.size() && std::isfinite(v);
+}
+
+// Reads a numeric CSV with the required columns (others ignored); problems name the file.
+std::map<std::string, std::vector<double>> readNumericCsv(const fs::path& path,
+                                                          const std::vector<std::string>& required,
+                                                          Problems& problems) {
+  std::map<std::string, std::vector<double>> cols;
+  const std::string name = path.string();
+  if (!fs::is_regular_file(path)) {
+    problems.add(name + ": file not found");
+    return cols;
+  }
+  std::ifstream f(path);
+  if (!f) {
+    problems.add(name + ": cannot be opened for reading");
+    return cols;
+  }
+  std::string line;
+  if (!std::getline(f, line)) {
+    problems.add(name + ": empty file (expected the header " + [&] {
+      std::string h;
+      for (const auto& c : required) h += (h.empty() ? "" : ",") + c;
+      return h;
+    }() + ")");
+    return cols;
+  }
+  const auto header = splitCsvLine(line);
+  std::vector<int> index;
+  bool missing = false;
+  for (const auto& c : required) {
+    int k = -1;
+    for (std::size_t h = 0; h < header.size(); ++h) {
+      if (header[h] == c) k = static_cast<int>(h);
+    }
+    if (k < 0) {
+      problems.add(name + ": missing column '" + c + "' in the header '" + line + "'");
+      missing = true;
+    }
+    index.push_back(k);
+  }
+  if (missing) return cols;
+  for (const auto& c : required) cols[c];
+  int bad = 0;
+  long line_no = 1;
+  long rows = 0;
+  while (std::getline(f, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto fields = splitCsvLine(line);
+    if (fields.size() != header.size()) {
+      if (bad++ < kMaxListed) {
+        problems.add(name + ": line " + std::to_string(line_no) + " has " + std::to_string(fields.size()) +
+                     " fields, the header has " + std::to_string(header.size()));
+      }
+      continue;
+    }
+    ++rows;
+    for (std::size_t c = 0; c < required.size(); ++c) {
+      double v = 0.0;
+      const auto& s = fields[static_cast<std::size_t>(index[c])];
+      if (!parseDouble(s, v)) {
+        if (bad++ < kMaxListed) {
+          problems.add(name + ": line " + std::to_string(line_no) + ", column '" + required[c] + "': '" + s +
+                       "' is not a finite number");
+        }
+        v = 0.0;
+      }
+      cols[required[c]].push_back(v);
+    }
+  }
+  if (bad > kMaxListed) problems.add(name + ": " + std::to_string(bad - kMaxListed) + " more bad fields");
+  if (rows == 0) problems.add(name + ": no data rows (the table is empty)");
+  return cols;
+}
+
+bool isInteger(double v) { return std::abs(v - std::round(v)) == 0.0 && std::abs(v) < 1e15; }
+
+}  // namespace
+
+SoftContactSeries readSoftContactCsv(const fs::path& csv) {
+  Problems problems;
+  auto cols = readNumericCsv(csv, {"t", "x_dem", "y_dem", "R_dem", "x_ref", "y_ref", "R_ref"}, problems);
+  if (problems.empty()) {
+    const auto& t = cols["t"];
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      if (!(t[k] > t[k - 1])) {
+        problems.add(csv.string() + ": column 't' must increase, but row " + std::to_string(k + 1) + " has t = " +
+                     formatValue(t[k]) + " after t = " + formatValue(t[k - 1]));
+        break;
+      }
+    }
+    if (t.size() < 2) problems.add(csv.string() + ": needs at least two rows to draw curves");
+  }
+  problems.throwIfAny();
+  return {cols["t"], cols["x_dem"], cols["y_dem"], cols["R_dem"], cols["x_ref"], cols["y_ref"], cols["R_ref"]};
+}
+
+namespace {
+
+SceneInfo readScene(const fs::path& path, Problems& problems) {
+  SceneInfo s;
+  const std::string name = path.string();
+  if (!fs::is_regular_file(path)) {
+    problems.add(name + ": file not found");
+    return s;
+  }
+  nlohmann::json j;
+  try {
+    std::ifstream f(path);
+    j = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    problems.add(name + ": not valid JSON (" + e.what() + ")");
+    return s;
+  }
+  if (!j.is_object()) {
+    problems.add(name + ": expected a JSON object");
+    return s;
+  }
+  const auto number = [&](const nlohmann::json& obj, const std::string& key, const std::string& shown,
+                          double& out, bool positive) {
+    if (!obj.contains(key)) {
+      problems.add(name + ": missing key '" + shown + "'");
+    } else if (!obj[key].is_number()) {
+      problems.add(name + ": '" + shown + "' must be a number, got " + obj[key].dump());
+    } else {
+      out = obj[key].get<double>();
+      if (!std::isfinite(out) || (positive && !(out > 0.0))) {
+        problems.add(name + ": '" + shown + "' = " + formatValue(out) + " must be " +
+                     (positive ? "positive" : "finite"));
+      }
+    }
+  };
+  const auto integer = [&](const nlohmann::json& obj, const std::string& key, const std::string& shown, int& out,
+                           int lo) {
+    double v = 0.0;
+    number(obj, key, shown, v, false);
+    if (obj.contains(key) && obj[key].is_number()) {
+      if (!isInteger(v) || v < lo || v > 1e6) {
+        problems.add(name + ": '" + shown + "' = " + formatValue(v) + " must be an integer in " +
+                     std::to_string(lo) + "..1000000");
+      } else {
+        out = static_cast<int>(v);
+      }
+    }
+  };
+  if (!j.contains("scenario") || !j["scenario"].is_string()) {
+    problems.add(name + ": missing string 'scenario' (\"fixed\" or \"viscoelastic\")");
+  } else {
+    s.scenario = j["scenario"].get<std::string>();
+    if (s.scenario != "fixed" && s.scenario != "viscoelastic") {
+      problems.add(name + ": unknown scenario '" + s.scenario + "' (allowed: fixed, viscoelastic)");
+    }
+  }
+  number(j, "box_size", "box_size", s.box_size, true);
+  integer(j, "tiles_nx", "tiles_nx", s.tiles_nx, 1);
+  integer(j, "tiles_ny", "tiles_ny", s.tiles_ny, 1);
+  number(j, "tile_size", "tile_size", s.tile_size, true);
+  number(j, "tile_height", "tile_height", s.tile_height, true);
+  number(j, "tile_top_z", "tile_top_z", s.tile_top_z, false);
+  number(j, "t", "t", s.t, false);
+  number(j, "mean_diameter", "mean_diameter", s.mean_diameter, true);
+  if (!j.contains("plate") || !j["plate"].is_object()) {
+    problems.add(name + ": missing object 'plate'");
+  } else {
+    const auto& p = j["plate"];
+    if (!p.contains("center") || !p["center"].is_array() || p["center"].size() != 3) {
+      problems.add(name + ": 'plate.center' must be an array of 3 numbers");
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const auto& e = p["center"][static_cast<std::size_t>(k)];
+        if (!e.is_number() || !std::isfinite(e.get<double>())) {
+          problems.add(name + ": 'plate.center' must be an array of 3 finite numbers, got " + p["center"].dump());
+          break;
+        }
+        s.plate_center[static_cast<std::size_t>(k)] = e.get<double>();
+      }
+    }
+    number(p, "radius", "plate.radius", s.plate_radius, true);
+    number(p, "thickness", "plate.thickness", s.plate_thickness, true);
+    integer(p, "edges", "plate.edges", s.plate_edges, 3);
+  }
+  return s;
+}
+
+}  // namespace
+
+PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems) {
+  PlateLoadScenario out;
+  out.dir = dir;
+  const std::size_t before = problems.items().size();
+  out.scene = readScene(dir / "scene.json", problems);
+  const bool scene_ok = problems.items().size() == before;
+  const std::string folder = dir.filename().string();
+  if (scene_ok && out.scene.scenario != folder) {
+    problems.add((dir / "scene.json").string() + ": scenario '" + out.scene.scenario +
+                 "' does not match its folder '" + folder + "'");
+  }
+
+  const fs::path pcsv = dir / "particles.csv";
+  auto p = readNumericCsv(pcsv, {"id", "x", "y", "z", "r", "ux", "uy", "uz", "vx", "vy", "vz"}, problems);
+  if (!p.empty()) {
+    const std::size_t n = p["id"].size();
+    out.particles.resize(n);
+    int bad_r = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      auto& q = out.particles[k];
+      q.id = static_cast<long>(p["id"][k]);
+      q.x = {p["x"][k], p["y"][k], p["z"][k]};
+      q.r = p["r"][k];
+      q.u = {p["ux"][k], p["uy"][k], p["uz"][k]};
+      q.v = {p["vx"][k], p["vy"][k], p["vz"][k]};
+      if (!(q.r > 0.0) && bad_r++ == 0) {
+        problems.add(pcsv.string() + ": line " + std::to_string(k + 2) + ": radius r = " + formatValue(q.r) +
+                     " must be positive");
+      }
+    }
+  }
+
+  const fs::path tcsv = dir / "tiles.csv";
+  auto t = readNumericCsv(tcsv, {"i", "j", "x", "y", "Fz", "uz"}, problems);
+  if (!t.empty()) {
+    const std::size_t n = t["i"].size();
+    std::set<std::pair<int, int>> seen;
+    int bad = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double i = t["i"][k], jj = t["j"][k];
+      const bool in_range = isInteger(i) && isInteger(jj) && i >= 0 && jj >= 0 &&
+                            (!scene_ok || (i < out.scene.tiles_nx && jj < out.scene.tiles_ny));
+      if (!in_range) {
+        if (bad++ < kMaxListed) {
+          problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile index (i, j) = (" +
+                       formatValue(i) + ", " + formatValue(jj) + ") must be integers in 0..tiles_nx-1, 0..tiles_ny-1");
+        }
+        continue;
+      }
+      TileRecord r{static_cast<int>(i), static_cast<int>(jj), t["x"][k], t["y"][k], t["Fz"][k], t["uz"][k]};
+      if (!seen.insert({r.i, r.j}).second && bad++ < kMaxListed) {
+        problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile (" + std::to_string(r.i) + ", " +
+                     std::to_string(r.j) + ") appears twice");
+      }
+      out.tiles.push_back(r);
+    }
+    if (scene_ok && bad == 0 &&
+        out.tiles.size() != static_cast<std::size_t>(out.scene.tiles_nx) * static_cast<std::size_t>(out.scene.tiles_ny)) {
+      problems.add(tcsv.string() + ": has " + std::to_string(out.tiles.size()) + " tiles, scene.json says " +
+                   std::to_string(out.scene.tiles_nx) + " x " + std::to_string(out.scene.tiles_ny));
+    }
+  }
+  return out;
+}
+
+std::vector<PlateLoadScenario> readPlateLoadResults(const fs::path& results_dir) {
+  Problems problems;
+  std::vector<PlateLoadScenario> out;
+  if (!fs::is_directory(results_dir)) {
+    problems.add(results_dir.string() + ": results folder not found");
+    problems.throwIfAny();
+  }
+  for (const char* name : {"fixed", "viscoelastic"}) {
+    const fs::path dir = results_dir / name;
+    if (fs::is_directory(dir)) out.push_back(readPlateLoadScenario(dir, problems));
+  }
+  if (out.empty() && problems.empty()) {
+    problems.add(results_dir.string() + ": holds neither fixed/ nor viscoelastic/ (plate-load results folder expected)");
+  }
+  problems.throwIfAny();
+  return out;
+}
+
+}  // namespace subgrade::render

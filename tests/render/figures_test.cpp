@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "core/error.hpp"
+#include "render/figures.hpp"
+
+using namespace subgrade::render;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh temporary folder per test, removed afterwards.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name) : m_path(fs::temp_directory_path() / ("subgrade_render_" + name)) {
+    fs::remove_all(m_path);
+    fs::create_directories(m_path);
+  }
+  ~TempDir() { fs::remove_all(m_path); }
+  const fs::path& path() const { return m_path; }
+
+ private:
+  fs::path m_path;
+};
+
+void writeFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// Tiny scene: 4 x 4 tiles of 0.25 m, a few particles, tile (i, j) gets force 10 i + j [N].
+void writeScenario(const fs::path& dir, const std::string& scenario, double force_scale) {
+  writeFile(dir / "scene.json", R"({"scenario": ")" + scenario + R"(", "box_size": 1.0, "tiles_nx": 4, "tiles_ny": 4,
+    "tile_size": 0.25, "tile_height": 0.05, "tile_top_z": 0.0,
+    "plate": {"center": [0.5, 0.5, 0.21], "radius": 0.15, "thickness": 0.02, "edges": 20},
+    "t": 5.0, "mean_diameter": 0.1})");
+  std::string p = "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n";
+  int id = 0;
+  for (int k = 0; k < 9; ++k) {
+    for (int l = 0; l < 2; ++l) {
+      const double x = 0.1 + 0.1 * k, z = 0.05 + 0.1 * l;
+      p += std::to_string(id++) + "," + std::to_string(x) + ",0.5," + std::to_string(z) + ",0.05,0,0," +
+           std::to_string(-0.001 * force_scale * (k + 1)) + ",0,0,0\n";
+    }
+  }
+  writeFile(dir / "particles.csv", p);
+  std::string t = "i,j,x,y,Fz,uz\n";
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      t += std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(0.125 + 0.25 * i) + "," +
+           std::to_string(0.125 + 0.25 * j) + "," + std::to_string(force_scale * (10 * i + j)) + ",-0.001\n";
+    }
+  }
+  writeFile(dir / "tiles.csv", t);
+}
+
+std::vector<std::uint8_t> readBytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+std::size_t fileCount(const fs::path& dir) {
+  if (!fs::exists(dir)) return 0;
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+// Expects InputError whose message names `file_part` and `problem_part`.
+template <class F>
+void expectInputError(F&& f, const std::string& file_part, const std::string& problem_part) {
+  try {
+    f();
+    FAIL() << "no InputError";
+  } catch (const subgrade::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(file_part), std::string::npos) << msg;
+    EXPECT_NE(msg.find(problem_part), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+
+TEST(TileForceFigure, TileCentresHaveExactlyTheMapColourOfTheirForce) {
+  TempDir tmp("tiles");
+  writeScenario(tmp.path() / "fixed", "fixed", 1.0);
+  const auto all = readPlateLoadResults(tmp.path());
+  ASSERT_EQ(all.size(), 1u);
+  const ColorScale scale = tileForceScale(all);
+  EXPECT_DOUBLE_EQ(scale.lo(), 0.0);
+  EXPECT_DOUBLE_EQ(scale.hi(), 33.0);
+  const auto fig = renderTileForces(all[0], scale, "test");
+  EXPECT_EQ(fig.image.width(), 1400);
+  EXPECT_EQ(fig.image.height(), 1200);
+  const auto& P = fig.plot;
+  for (const auto& t : all[0].tiles) {
+    // Tile centre in pixels (y up on screen); each tile is 240 px wide, its centre far from every edge.
+    // Skip the four tiles under the plate outline (it crosses the tiles around (0.5, 0.5) only near edges,
+    // but the centre tiles (1..2, 1..2) have their centres 0.177 m from the plate centre, inside the outline).
+    const int px = static_cast<int>(P.left + t.x * P.width());
+    const int py = static_cast<int>(P.bottom - t.y * P.height());
+    EXPECT_EQ(fig.image.at(px, py), scale(t.fz)) << "tile " << t.i << "," << t.j;
+  }
+  // The two ends of the colour bar are the two ends of the map.
+  const auto& B = fig.colorbar;
+  const int bx = static_cast<int>((B.left + B.right) / 2);
+  EXPECT_EQ(fig.image.at(bx, static_cast<int>(B.bottom) - 1), viridis(0.0));
+  EXPECT_EQ(fig.image.at(bx, static_cast<int>(B.top)), viridis(1.0));
+  EXPECT_EQ(fig.image.at(bx, static_cast<int>(B.bottom) - 1), (Rgb{0x44, 0x01, 0x54}));
+}
+
+TEST(SectionFigure, DrawsColouredParticlesAndAColourBarOfTheMapsEnds) {
+  TempDir tmp("section");
+  writeScenario(tmp.path() / "fixed", "fixed", 1.0);
+  writeScenario(tmp.path() / "viscoelastic", "viscoelastic", 2.0);
+  const auto all = readPlateLoadResults(tmp.path());
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(sectionParticles(all[0]).size(), 18u);
+  // The common scale spans both: the largest |u| is the viscoelastic one, 2 * 9 mm.
+  const ColorScale u = displacementScaleMm(all);
+  EXPECT_NEAR(u.hi(), 18.0, 1e-6);  // the CSV holds 6 significant digits
+  const auto fig = renderSection(all[0], u, sectionRange(all), "test");
+  EXPECT_EQ(fig.image.width(), 1750);
+  EXPECT_GT(fig.image.height(), 300);
+  EXPECT_TRUE(fig.image.hasPixelOtherThan({255, 255, 255}));
+  const auto& B = fig.colorbar;
+  const int bx = static_cast<int>((B.left + B.right) / 2);
+  EXPECT_EQ(fig.image.at(bx, static_cast<int>(B.bottom) - 1), viridis(0.0));
+  EXPECT_EQ(fig.image.at(bx, static_cast<int>(B.top)), viridis(1.0));
+  // Particle centres are shaded versions of their map colour: the hue is kept, so the
+  // lit colour at the centre of the rightmost particle (|u| = 9 mm, mid-map) is greenish-teal.
+  const auto& P = fig.plot;
+  const double x_lo = -0.015 - 0.02, x_hi = 1.0 + 0.015 + 0.02;
+  const int px = static_cast<int>(P.left + (0.9 - x_lo) / (x_hi - x_lo) * P.width());
+  bool coloured = false;
+  for (int y = static_cast<int>(P.top); y < static_cast<int>(P.bottom); ++y) {
+    const Rgb c = fig.image.at(px, y);
+    coloured = coloured || (c.g > c.r + 40 && c.b > c.r + 20);
+  }
+  EXPECT_TRUE(coloured);
+}
+
+TEST(PlateLoadFigures, WritesAllFiguresAndTheSameInputGivesIdenticalBytes) {
+  TempDir tmp("plate");
+  writeScenario(tmp.path() / "in" / "fixed", "fixed", 1.0);
+  writeScenario(tmp.path() / "in" / "viscoelastic", "viscoelastic", 2.0);
+  const auto a = renderPlateLoadFigures(tmp.path() / "in", tmp.path() / "a");
+  const auto b = renderPlateLoadFigures(tmp.path() / "in", tmp.path() / "b");
+  ASSERT_EQ(a.size(), 5u);
+  ASSERT_EQ(b.size(), 5u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].filename(), b[k].filename());
+    const auto ba = readBytes(a[k]);
+    EXPECT_GT(ba.size(), 1000u) << a[k];
+    EXPECT_EQ(ba, readBytes(b[k])) << a[k];
+  }
+  EXPECT_TRUE(fs::exists(tmp.path() / "a" / "fig6a_fixed.png"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "a" / "fig6b_viscoelastic.png"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "a" / "fig7a_fixed.png"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "a" / "fig7b_viscoelastic.png"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "a" / "overview.png"));
+}
+
+TEST(PlateLoadFigures, MissingOrMalformedFoldersThrowInputErrorAndWriteNothing) {
+  TempDir tmp("bad");
+  const fs::path out = tmp.path() / "out";
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "nope", out); }, "nope", "not found");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path(), out); }, tmp.path().string(), "neither fixed/");
+
+  // fixed/ is good, viscoelastic/ is broken: nothing at all may be written.
+  writeScenario(tmp.path() / "in" / "fixed", "fixed", 1.0);
+  const fs::path v = tmp.path() / "in" / "viscoelastic";
+  writeScenario(v, "viscoelastic", 1.0);
+  writeFile(v / "tiles.csv", "i,j,x,y,uz\n0,0,0.1,0.1,0\n");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "tiles.csv", "missing column 'Fz'");
+  writeScenario(v, "viscoelastic", 1.0);
+  writeFile(v / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n0,0.5,0.5,abc,0.01,0,0,0,0,0,0\n");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv",
+                   "'abc' is not a finite number");
+  writeFile(v / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv", "empty");
+  writeScenario(v, "viscoelastic", 1.0);
+  writeFile(v / "scene.json", R"({"scenario": "rubber"})");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "scene.json",
+                   "unknown scenario 'rubber'");
+  fs::remove(v / "scene.json");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "scene.json", "file not found");
+  EXPECT_EQ(fileCount(out), 0u);
+}
+
+TEST(SoftContactFigure, RendersTheFigureAndRejectsBadCsv) {
+  TempDir tmp("soft");
+  // Free fall from x = -0.9 m, then a half sine of contact force: enough for the layout and the zoom.
+  std::string csv = "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n";
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.001 * k;
+    const double x = -0.9 + 5.0 * t * t;
+    const double r = (t > 0.42 && t < 0.52) ? 600.0 * std::sin((t - 0.42) / 0.1 * 3.14159265) : 0.0;
+    csv += std::to_string(t) + "," + std::to_string(x) + ",0," + std::to_string(r) + "," + std::to_string(x) +
+           ",0," + std::to_string(r) + "\n";
+  }
+  writeFile(tmp.path() / "soft_contact.csv", csv);
+  const fs::path png = renderSoftContactFigure(tmp.path() / "soft_contact.csv", tmp.path() / "out");
+  EXPECT_EQ(png, tmp.path() / "out" / "fig5_soft_contact.png");
+  const auto bytes = readBytes(png);
+  ASSERT_GT(bytes.size(), 24u);
+  // IHDR: 1800 x 1150 px.
+  EXPECT_EQ((bytes[18] << 8) | bytes[19], 1800);
+  EXPECT_EQ((bytes[22] << 8) | bytes[23], 1150);
+  const Image img = renderSoftContact(readSoftContactCsv(tmp.path() / "soft_contact.csv"));
+  EXPECT_TRUE(img.hasPixelOtherThan({255, 255, 255}));
+  EXPECT_EQ(encodePng(img), bytes);
+
+  const fs::path out2 = tmp.path() / "out2";
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "missing.csv", out2); }, "missing.csv", "not found");
+  writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref\n0,0,0,0,0,0\n");
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv", "missing column 'R_ref'");
+  writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n");
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv", "empty");
+  writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.1,1,2,x,4,5,6\n");
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
+                   "line 3, column 'R_dem': 'x'");
+  EXPECT_FALSE(fs::exists(out2));
+}
