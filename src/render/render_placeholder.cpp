@@ -1,1 +1,0 @@
-// placeholder (lead recreated it so the tree configures; the render helper's CMakeLists replaces it)
