@@ -27,7 +27,7 @@ Canvas::Canvas(int width, int height, int supersample)
 }
 
 void Canvas::begin2d() {
-  glViewport(0, 0, m_width * m_ss, m_height * m_ss);
+  glViewport(0, m_gl.yOffset(), m_width * m_ss, m_height * m_ss);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glDisable(GL_CULL_FACE);
@@ -44,8 +44,8 @@ void Canvas::begin2d() {
 void Canvas::beginViewport(const PixelRect& r) {
   const int x0 = static_cast<int>(std::lround(r.left * m_ss));
   const int x1 = static_cast<int>(std::lround(r.right * m_ss));
-  const int y0 = static_cast<int>(std::lround((m_height - r.bottom) * m_ss));
-  const int y1 = static_cast<int>(std::lround((m_height - r.top) * m_ss));
+  const int y0 = static_cast<int>(std::lround((m_height - r.bottom) * m_ss)) + m_gl.yOffset();
+  const int y1 = static_cast<int>(std::lround((m_height - r.top) * m_ss)) + m_gl.yOffset();
   glViewport(x0, y0, x1 - x0, y1 - y0);
   glEnable(GL_SCISSOR_TEST);
   glScissor(x0, y0, x1 - x0, y1 - y0);
@@ -57,8 +57,8 @@ void Canvas::beginViewport(const PixelRect& r) {
 void Canvas::clip(const PixelRect& r) {
   const int x0 = static_cast<int>(std::lround(r.left * m_ss));
   const int x1 = static_cast<int>(std::lround(r.right * m_ss));
-  const int y0 = static_cast<int>(std::lround((m_height - r.bottom) * m_ss));
-  const int y1 = static_cast<int>(std::lround((m_height - r.top) * m_ss));
+  const int y0 = static_cast<int>(std::lround((m_height - r.bottom) * m_ss)) + m_gl.yOffset();
+  const int y1 = static_cast<int>(std::lround((m_height - r.top) * m_ss)) + m_gl.yOffset();
   glEnable(GL_SCISSOR_TEST);
   glScissor(x0, y0, x1 - x0, y1 - y0);
 }

@@ -16,7 +16,7 @@ namespace {
 struct CachedContext {
   OSMesaContext ctx = nullptr;
   std::vector<std::uint8_t> buffer;
-  int width = 0;   // size the context was made current with [px]; a figure uses its lower-left part,
+  int width = 0;   // size the context was made current with [px]; a figure uses its upper-left part,
   int height = 0;  // so that Mesa keeps its depth buffer instead of reallocating it per figure size
   bool in_use = false;
 };
@@ -59,8 +59,10 @@ OffscreenContext::OffscreenContext(int width, int height)
   }
   c->in_use = true;
   m_impl->used = c;
-  glViewport(0, 0, width, height);
+  glViewport(0, yOffset(), width, height);
 }
+
+int OffscreenContext::yOffset() const { return m_impl->used->height - m_height; }
 
 OffscreenContext::~OffscreenContext() {
   if (!m_impl || m_impl->used == nullptr) return;
@@ -81,7 +83,7 @@ Image OffscreenContext::readDownsampled(int factor) const {
   const int w = m_width / factor, h = m_height / factor;
   Image img(w, h);
   auto& out = img.bytes();
-  // RGBA, bottom row first (OSMesa's Y-up default); the figure is the lower-left m_width x m_height.
+  // RGBA, bottom row first (OSMesa's Y-up default); the figure is the upper-left m_width x m_height.
   const std::uint8_t* in = m_impl->used->buffer.data();
   const std::size_t stride = static_cast<std::size_t>(m_impl->used->width) * 4;
   const int n = factor * factor;
@@ -89,7 +91,7 @@ Image OffscreenContext::readDownsampled(int factor) const {
   for (int y = 0; y < h; ++y) {
     std::fill(sum.begin(), sum.end(), 0);
     for (int sy = 0; sy < factor; ++sy) {
-      const std::size_t row = static_cast<std::size_t>(m_height - 1 - (y * factor + sy)) * stride;
+      const std::size_t row = static_cast<std::size_t>(m_impl->used->height - 1 - (y * factor + sy)) * stride;
       for (int x = 0; x < m_width; ++x) {
         const std::size_t i = row + static_cast<std::size_t>(x) * 4;
         const std::size_t o = static_cast<std::size_t>(x / factor) * 3;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -14,14 +15,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh temporary folder per test, removed afterwards.
+// A fresh temporary folder per test, removed afterwards (kept if SUBGRADE_KEEP_TEST_FILES is set).
 class TempDir {
  public:
   explicit TempDir(const std::string& name) : m_path(fs::temp_directory_path() / ("subgrade_render_" + name)) {
     fs::remove_all(m_path);
     fs::create_directories(m_path);
   }
-  ~TempDir() { fs::remove_all(m_path); }
+  ~TempDir() { if (std::getenv("SUBGRADE_KEEP_TEST_FILES") == nullptr) fs::remove_all(m_path); }
   const fs::path& path() const { return m_path; }
 
  private:
@@ -97,9 +98,9 @@ TEST(TileForceFigure, TileCentresHaveExactlyTheMapColourOfTheirForce) {
   EXPECT_EQ(fig.image.height(), 1200);
   const auto& P = fig.plot;
   for (const auto& t : all[0].tiles) {
-    // Tile centre in pixels (y up on screen); each tile is 240 px wide, its centre far from every edge.
-    // Skip the four tiles under the plate outline (it crosses the tiles around (0.5, 0.5) only near edges,
-    // but the centre tiles (1..2, 1..2) have their centres 0.177 m from the plate centre, inside the outline).
+    // Tile centre in pixels (y up on screen): each tile is 240 px wide, so its centre is 120 px from the
+    // anti-aliased tile edges, and the plate outline (radius 0.15 m about (0.5, 0.5)) passes 0.027 m =
+    // 26 px from the nearest centres (0.177 m away): every centre sample is a pure tile colour.
     const int px = static_cast<int>(P.left + t.x * P.width());
     const int py = static_cast<int>(P.bottom - t.y * P.height());
     EXPECT_EQ(fig.image.at(px, py), scale(t.fz)) << "tile " << t.i << "," << t.j;
