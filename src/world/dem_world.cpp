@@ -115,7 +115,7 @@ BodyId DemWorld::addSphere(const SphereDef& def) {
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(Mat3::Identity() / I);
   m_vel_half[id] = def.velocity.cwiseProduct(def.dofs.linear);
   m_angvel_half[id] = def.angular_velocity.cwiseProduct(def.dofs.angular);
-  if (m_collision) m_collision->addSphere(id, r);
+  if (m_collision) m_collision->addSphere(id, r, m_pos[id]);
   return id;
 }
 
@@ -138,7 +138,7 @@ BodyId DemWorld::addBox(const BoxDef& def) {
                m / 3.0 * (h.x() * h.x() + h.y() * h.y()));
   m_inertia_body[id] = I.asDiagonal();
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(I.cwiseInverse().asDiagonal());
-  if (m_collision) m_collision->addBox(id, h);
+  if (m_collision) m_collision->addBox(id, h, m_pos[id], m_rot[id]);
   return id;
 }
 
@@ -159,7 +159,7 @@ BodyId DemWorld::addMesh(const MeshDef& def) {
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(def.inertia.inverse());
   m_mesh_index[id] = static_cast<int>(m_meshes.size());
   m_meshes.push_back(std::make_unique<TriangleMesh>(*def.mesh));
-  if (m_collision) m_collision->addMesh(id, *m_meshes.back());
+  if (m_collision) m_collision->addMesh(id, *m_meshes.back(), m_pos[id], m_rot[id]);
   return id;
 }
 
@@ -268,9 +268,9 @@ void DemWorld::ensureBroadphase() {
   m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, std::max(bodyCount() * 2, 1024));
   for (int i = 0; i < bodyCount(); ++i) {
     switch (m_kind[i]) {
-      case ShapeKind::Sphere: m_collision->addSphere(i, m_radius[i]); break;
-      case ShapeKind::Box: m_collision->addBox(i, m_half[i]); break;
-      case ShapeKind::Mesh: m_collision->addMesh(i, *m_meshes[m_mesh_index[i]]); break;
+      case ShapeKind::Sphere: m_collision->addSphere(i, m_radius[i], m_pos[i]); break;
+      case ShapeKind::Box: m_collision->addBox(i, m_half[i], m_pos[i], m_rot[i]); break;
+      case ShapeKind::Mesh: m_collision->addMesh(i, *m_meshes[m_mesh_index[i]], m_pos[i], m_rot[i]); break;
     }
   }
   m_pairs_need_rebuild = true;
@@ -639,6 +639,82 @@ double DemWorld::kineticEnergy() const {
     }
   }
   return e;
+}
+
+WorldState DemWorld::captureState() const {
+  WorldState s;
+  s.time = m_time;
+  s.steps = m_steps;
+  s.started = m_started;
+  s.dt = m_settings.dt;
+  s.bodies.resize(static_cast<size_t>(bodyCount()));
+  for (int i = 0; i < bodyCount(); ++i) {
+    BodyState& b = s.bodies[i];
+    b.kind = static_cast<std::uint8_t>(m_kind[i]);
+    b.radius = m_radius[i];
+    b.position = m_pos[i];
+    b.orientation = m_rot[i];
+    b.velocity_half = m_vel_half[i];
+    b.acceleration = m_acc[i];
+    b.angular_velocity_half = m_angvel_half[i];
+    b.angular_acceleration = m_angacc[i];
+    b.persistent_force = m_persistent_force[i];
+    b.dof_linear = m_dofs[i].linear;
+    b.dof_angular = m_dofs[i].angular;
+  }
+  // Only touching pairs carry history (it is reset on separation); m_pairs is sorted by (a, b).
+  for (size_t k = 0; k < m_pairs.size(); ++k)
+    if (m_touch[k]) s.pairs.push_back({m_pairs[k].a, m_pairs[k].b, m_pairs[k].history});
+  return s;
+}
+
+void DemWorld::restoreState(const WorldState& s) {
+  Problems pr;
+  if (static_cast<int>(s.bodies.size()) != bodyCount())
+    pr.add("checkpoint has " + std::to_string(s.bodies.size()) + " bodies, the scene " +
+           std::to_string(bodyCount()) + ": it was written for another configuration");
+  for (int i = 0; pr.empty() && i < bodyCount(); ++i) {
+    const BodyState& b = s.bodies[i];
+    if (b.kind != static_cast<std::uint8_t>(m_kind[i]) || b.radius != m_radius[i])
+      pr.add("checkpoint body " + std::to_string(i) + " differs in shape from the scene: it was written for "
+             "another configuration");
+  }
+  for (const PairState& p : s.pairs)
+    if (pr.empty() && (p.a < 0 || p.b < 0 || p.a >= bodyCount() || p.b >= bodyCount()))
+      pr.add("checkpoint pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") names a missing body");
+  if (!(std::isfinite(s.dt) && s.dt > 0.0)) pr.add("checkpoint time step is invalid");
+  pr.throwIfAny();
+  m_time = s.time;
+  m_force_time = s.time - s.dt;
+  m_steps = s.steps;
+  m_started = s.started;
+  m_settings.dt = s.dt;
+  for (int i = 0; i < bodyCount(); ++i) {
+    const BodyState& b = s.bodies[i];
+    m_pos[i] = b.position;
+    m_pos_prev[i] = b.position;
+    m_rot[i] = b.orientation;
+    m_vel_half[i] = b.velocity_half;
+    m_acc[i] = b.acceleration;
+    m_angvel_half[i] = b.angular_velocity_half;
+    m_angacc[i] = b.angular_acceleration;
+    m_persistent_force[i] = b.persistent_force;
+    setDofs(i, DofMask{b.dof_linear, b.dof_angular});
+    // setDofs masks the velocities with the new dofs, which the captured state already obeys.
+    m_vel_half[i] = b.velocity_half;
+    m_acc[i] = b.acceleration;
+    m_angvel_half[i] = b.angular_velocity_half;
+  }
+  // Rebuild the candidates now and re-attach the histories (both sorted by key).
+  ensureBroadphase();
+  rebuildCandidates();
+  size_t j = 0;
+  for (auto& p : m_pairs) {
+    const std::uint64_t key = pairKey(p.a, p.b);
+    while (j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) < key) ++j;
+    p.history = (j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) == key) ? s.pairs[j].history
+                                                                                  : ContactHistory{};
+  }
 }
 
 }  // namespace subgrade::world

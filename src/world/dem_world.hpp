@@ -13,6 +13,7 @@
 #include "rheology/contact_types.hpp"
 #include "rheology/hertz_mindlin.hpp"
 #include "rheology/linear_contact.hpp"
+#include "world/world_state.hpp"
 
 namespace subgrade {
 struct TriangleMesh;
@@ -214,6 +215,13 @@ class DemWorld {
   long broadphaseRuns() const;
   /// Kinetic energy at forceTime(): translation and rotation [J].
   double kineticEnergy() const;
+
+  // --- checkpoints ----------------------------------------------------------------------
+  /// The dynamic state: a world built with the same bodies continues bitwise identically from it.
+  WorldState captureState() const;
+  /// Restores a captured state into a world built with the same bodies (same count, kinds and
+  /// radii, else InputError). Forces a broadphase rebuild; contact histories are re-attached.
+  void restoreState(const WorldState& s);
 
  private:
   struct Pair {

@@ -59,10 +59,15 @@ struct CollisionAdapter::Impl {
     for (auto& o : objects) world.removeCollisionObject(o.get());
   }
 
-  void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, bool shape_is_mesh = false) {
+  void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos, const Quat& rot,
+           bool shape_is_mesh = false) {
     SUBGRADE_ASSERT(id == static_cast<BodyId>(objects.size()), "bodies must be added in id order");
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape.get());
+    btTransform tr;
+    tr.setOrigin(toBt(pos));
+    tr.setRotation(toBt(rot));
+    obj->setWorldTransform(tr);
     obj->setUserIndex(id);
     // Contact forces are ours: keep any Bullet response out, and never let a body sleep.
     obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
@@ -72,8 +77,8 @@ struct CollisionAdapter::Impl {
     shapes.push_back(std::move(shape));
     objects.push_back(std::move(obj));
     is_mesh.push_back(shape_is_mesh);
-    positions.push_back(Vec3::Zero());
-    rotations.push_back(Quat::Identity());
+    positions.push_back(pos);
+    rotations.push_back(rot);
   }
 };
 
@@ -82,19 +87,20 @@ CollisionAdapter::CollisionAdapter(const Vec3& world_min, const Vec3& world_max,
 
 CollisionAdapter::~CollisionAdapter() = default;
 
-void CollisionAdapter::addSphere(BodyId id, double radius) {
-  m_impl->add(id, std::make_unique<btSphereShape>(radius), true);
+void CollisionAdapter::addSphere(BodyId id, double radius, const Vec3& position) {
+  m_impl->add(id, std::make_unique<btSphereShape>(radius), true, position, Quat::Identity());
 }
 
-void CollisionAdapter::addBox(BodyId id, const Vec3& half_extents) {
+void CollisionAdapter::addBox(BodyId id, const Vec3& half_extents, const Vec3& position, const Quat& orientation) {
   // The world computes box contacts itself; the shape only bounds the AABB. A zero margin keeps
   // Bullet's AABB equal to the true box.
   auto shape = std::make_unique<btBoxShape>(toBt(half_extents));
   shape->setMargin(0.0);
-  m_impl->add(id, std::move(shape), false);
+  m_impl->add(id, std::move(shape), false, position, orientation);
 }
 
-void CollisionAdapter::addMesh(BodyId id, const TriangleMesh& mesh) {
+void CollisionAdapter::addMesh(BodyId id, const TriangleMesh& mesh, const Vec3& position,
+                               const Quat& orientation) {
   auto& v = m_impl->mesh_vertices.emplace_back();
   auto& ix = m_impl->mesh_indices.emplace_back();
   for (const Vec3& p : mesh.vertices) v.insert(v.end(), {p.x(), p.y(), p.z()});
@@ -107,7 +113,7 @@ void CollisionAdapter::addMesh(BodyId id, const TriangleMesh& mesh) {
   auto shape = std::make_unique<btBvhTriangleMeshShape>(arr.get(), true, true);
   shape->setMargin(0.0);
   m_impl->mesh_arrays.push_back(std::move(arr));
-  m_impl->add(id, std::move(shape), false, true);
+  m_impl->add(id, std::move(shape), false, position, orientation, true);
 }
 
 void CollisionAdapter::setPose(BodyId id, const Vec3& position, const Quat& orientation) {

@@ -29,11 +29,12 @@ class CollisionAdapter {
   CollisionAdapter(const CollisionAdapter&) = delete;
   CollisionAdapter& operator=(const CollisionAdapter&) = delete;
 
-  /// Registers bodies; ids must be added in increasing order, 0, 1, 2, ...
-  void addSphere(BodyId id, double radius);
-  void addBox(BodyId id, const Vec3& half_extents);
+  /// Registers bodies at their current pose (an AABB at a wrong place would flood the pair
+  /// cache); ids must be added in increasing order, 0, 1, 2, ...
+  void addSphere(BodyId id, double radius, const Vec3& position);
+  void addBox(BodyId id, const Vec3& half_extents, const Vec3& position, const Quat& orientation);
   /// The mesh in body coordinates; kept by the adapter.
-  void addMesh(BodyId id, const TriangleMesh& mesh);
+  void addMesh(BodyId id, const TriangleMesh& mesh, const Vec3& position, const Quat& orientation);
 
   /// Updates a body's pose (used for the AABB and for mesh narrowphase).
   void setPose(BodyId id, const Vec3& position, const Quat& orientation);

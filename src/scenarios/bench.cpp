@@ -1,0 +1,101 @@
+#include "scenarios/bench.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "scenarios/materials.hpp"
+#include "scenarios/packing.hpp"
+
+namespace subgrade::scenarios {
+
+std::vector<std::string> validate(const BenchConfig& c) {
+  Problems pr;
+  if (!(std::isfinite(c.box) && c.box > 0.0)) pr.add("--box [m] = " + formatValue(c.box) + " is invalid: allowed > 0");
+  if (c.warmup < 0) pr.add("--warmup = " + std::to_string(c.warmup) + " is invalid: allowed >= 0");
+  if (c.steps < 1) pr.add("--steps = " + std::to_string(c.steps) + " is invalid: allowed >= 1");
+  if (c.threads < 1 || c.threads > 256) pr.add("--threads = " + std::to_string(c.threads) + " is invalid: allowed 1..256");
+  if (!(std::isfinite(c.dt) && c.dt > 0.0)) pr.add("--dt [s] = " + formatValue(c.dt) + " is invalid: allowed > 0");
+  if (!(std::isfinite(c.verlet_distance) && c.verlet_distance >= 0.0))
+    pr.add("--skin [m] = " + formatValue(c.verlet_distance) + " is invalid: allowed >= 0 (0 = auto)");
+  return pr.items();
+}
+
+BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
+  Problems pr;
+  pr.addAll(validate(c));
+  pr.throwIfAny();
+  const std::vector<Sphere> spheres = readPackingFile(c.packing);
+  double r_min = kInf, z_top = 0.0;
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    const Sphere& s = spheres[i];
+    if (s.center.x() - s.radius < 0.0 || s.center.y() - s.radius < 0.0 || s.center.x() + s.radius > c.box ||
+        s.center.y() + s.radius > c.box || s.center.z() - s.radius < 0.0) {
+      pr.add(c.packing.string() + ": sphere " + std::to_string(i + 1) + " at (" + formatValue(s.center.x()) + ", " +
+             formatValue(s.center.y()) + ", " + formatValue(s.center.z()) + ") r = " + formatValue(s.radius) +
+             " does not fit in the box [0, " + formatValue(c.box) + "]^2 above z = 0");
+      if (pr.items().size() >= 10) break;
+    }
+    r_min = std::min(r_min, s.radius);
+    z_top = std::max(z_top, s.center.z() + s.radius);
+  }
+  if (spheres.empty()) pr.add(c.packing.string() + ": no spheres");
+  pr.throwIfAny();
+
+  world::WorldSettings ws;
+  ws.gravity = Vec3(0, 0, -10.0);
+  ws.dt = c.dt;
+  ws.threads = c.threads;
+  ws.verlet_distance = c.verlet_distance > 0.0 ? c.verlet_distance : 0.25 * r_min;
+  ws.domain_min = Vec3(-0.2 * c.box, -0.2 * c.box, -0.2 * c.box);
+  ws.domain_max = Vec3(1.2 * c.box, 1.2 * c.box, z_top + 0.2 * c.box);
+  world::DemWorld w(ws);
+  MaterialConfig particle;  // Table 1: rho 2650, E 1 GPa, nu 0.25, mu 0.577; mu_r 0.1
+  MaterialConfig walls{0.0, 210.0e9, 0.25, 0.0, 0.0};
+  setGranularContactModels(w, particle, particle, particle, walls, 0.5);
+  world::BoxDef floor;
+  floor.position = Vec3(0.5 * c.box, 0.5 * c.box, -0.05);
+  floor.half_extents = Vec3(0.5 * c.box, 0.5 * c.box, 0.05);
+  floor.material = kTiles;  // the particles' material
+  w.addBox(floor);
+  addSquareFunnel(w, c.box, -0.1, z_top + 0.1, 0.1);
+  for (const Sphere& s : spheres) {
+    world::SphereDef d;
+    d.position = s.center;
+    d.radius = s.radius;
+    d.density = particle.density;
+    d.material = kParticles;
+    w.addSphere(d);
+  }
+  BenchResult r;
+  r.particles = static_cast<int>(spheres.size());
+  auto run = [&](long n, const char* phase) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last = t0;
+    for (long k = 0; k < n; ++k) {
+      const world::StepReport rep = w.step();
+      if (!rep.ok()) throw std::runtime_error("bench: " + rep.message);
+      if (progress && (k & 255) == 0) {
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last).count() > 2.0) {
+          last = now;
+          const double el = std::chrono::duration<double>(now - t0).count();
+          std::fprintf(progress, "bench: %s step %ld/%ld, %.3g particle-steps/s, ETA %.0f s\n", phase, k, n,
+                       r.particles * static_cast<double>(k) / el, el * static_cast<double>(n - k) / static_cast<double>(k));
+        }
+      }
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  r.warmup_seconds = run(c.warmup, "warm-up");
+  const long runs0 = w.broadphaseRuns();
+  r.timed_seconds = run(c.steps, "timed");
+  r.broadphase_runs_timed = w.broadphaseRuns() - runs0;
+  r.particle_steps_per_second = r.particles * static_cast<double>(c.steps) / r.timed_seconds;
+  r.contacts_per_particle = 2.0 * w.activeContactCount() / r.particles;
+  return r;
+}
+
+}  // namespace subgrade::scenarios
