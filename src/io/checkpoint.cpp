@@ -1,0 +1,516 @@
+#include "io/checkpoint.hpp"
+
+#include <bit>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <set>
+
+#include "core/error.hpp"
+#include "io/output_file.hpp"
+
+namespace subgrade::io {
+
+namespace {
+
+constexpr char kMagic[] = "SUBGRADE-CKPT";
+constexpr std::size_t kMagicLength = sizeof kMagic - 1;  // 13, the NUL is written as byte 13
+constexpr std::uint32_t kByteOrderMark = 0x01020304u;
+constexpr std::size_t kHeaderSize = 40;
+constexpr std::size_t kHashOffset = 32;
+constexpr std::size_t kDoublesPerBurgers = 3;
+
+constexpr std::size_t kBodyRecord = 1 + 8 + 3 * 8 + 4 * 8 + 7 * 3 * 8;      // 233
+constexpr std::size_t kPairRecord = 2 * 4 + 3 * 8 + 3 * 8 + 8 + 3 * 8;      // 88
+constexpr std::size_t kSupportRecord = 3 * 8 + 3 * kDoublesPerBurgers * 8;  // 96
+constexpr std::size_t kSectionHead = 4 + 8;
+
+static_assert(sizeof(double) == 8 && std::numeric_limits<double>::is_iec559,
+              "checkpoints store IEEE-754 binary64 doubles");
+static_assert(sizeof(BodyId) == 4);
+static_assert(sizeof(rheology::BurgersState) == kDoublesPerBurgers * sizeof(double),
+              "BurgersState changed: update the checkpoint format and its version");
+
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+
+std::uint64_t fnv1a(std::uint64_t h, const unsigned char* p, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= kFnvPrime;
+  }
+  return h;
+}
+
+template <class U>
+U toLittleEndian(U v) {
+  if constexpr (std::endian::native == std::endian::big) {
+    if constexpr (sizeof(U) == 8) return __builtin_bswap64(v);
+    if constexpr (sizeof(U) == 4) return __builtin_bswap32(v);
+    if constexpr (sizeof(U) == 2) return __builtin_bswap16(v);
+  }
+  return v;
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+std::size_t stringSize(const std::string& s) { return 8 + s.size(); }
+
+// ---------------------------------------------------------------------------------------------
+// Writing: the payload streams through a fixed buffer that hashes what it flushes; the hash is
+// patched into the header at the end. No allocation proportional to the state.
+
+class CheckpointSink {
+ public:
+  explicit CheckpointSink(const std::filesystem::path& file) : m_path(file), m_out(file) {}
+
+  void u8(std::uint8_t v) { raw(&v, 1); }
+  void u16(std::uint16_t v) { word(v); }
+  void u32(std::uint32_t v) { word(v); }
+  void u64(std::uint64_t v) { word(v); }
+  void i32(std::int32_t v) { word(std::bit_cast<std::uint32_t>(v)); }
+  void i64(std::int64_t v) { word(std::bit_cast<std::uint64_t>(v)); }
+  // Bit pattern, not value: keeps NaN payloads and the sign of zero.
+  void f64(double v) { word(std::bit_cast<std::uint64_t>(v)); }
+  void vec(const Vec3& v) {
+    f64(v.x());
+    f64(v.y());
+    f64(v.z());
+  }
+  void str(const std::string& s) {
+    u64(s.size());
+    raw(s.data(), s.size());
+  }
+  void section(const char (&tag)[5], std::size_t length) {
+    raw(tag, 4);
+    u64(length);
+  }
+  /// Bytes of payload passed so far (the header counts too: see beginPayload).
+  std::size_t written() const { return m_total + m_used; }
+  /// Everything written after this call is hashed.
+  void beginPayload() {
+    flush();
+    m_hashing = true;
+  }
+  /// Flushes, writes the payload hash into the header, renames into place.
+  void commit() {
+    flush();
+    const std::uint64_t h = toLittleEndian(m_hash);
+    if (std::fseek(m_out.get(), static_cast<long>(kHashOffset), SEEK_SET) != 0 ||
+        std::fwrite(&h, sizeof h, 1, m_out.get()) != 1)
+      fail();
+    m_out.commit();
+  }
+
+ private:
+  template <class U>
+  void word(U v) {
+    const U le = toLittleEndian(v);
+    if (m_used + sizeof le > sizeof m_buf) flush();
+    std::memcpy(m_buf + m_used, &le, sizeof le);
+    m_used += sizeof le;
+  }
+  void raw(const void* p, std::size_t n) {
+    const auto* bytes = static_cast<const unsigned char*>(p);
+    while (n > 0) {
+      if (m_used == sizeof m_buf) flush();
+      const std::size_t k = std::min(n, sizeof m_buf - m_used);
+      std::memcpy(m_buf + m_used, bytes, k);
+      m_used += k;
+      bytes += k;
+      n -= k;
+    }
+  }
+  void flush() {
+    if (m_used == 0) return;
+    if (m_hashing) m_hash = fnv1a(m_hash, m_buf, m_used);
+    if (std::fwrite(m_buf, 1, m_used, m_out.get()) != m_used) fail();
+    m_total += m_used;
+    m_used = 0;
+  }
+  [[noreturn]] void fail() const {
+    throw IoError("cannot write checkpoint " + m_path.string() + ": " + std::strerror(errno));
+  }
+
+  std::filesystem::path m_path;
+  OutputFile m_out;
+  unsigned char m_buf[1 << 18];
+  std::size_t m_used = 0, m_total = 0;
+  bool m_hashing = false;
+  std::uint64_t m_hash = kFnvOffset;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Reading: a bounded cursor over the file's bytes; every length is checked against what is left
+// before anything is allocated or copied.
+
+class Cursor {
+ public:
+  Cursor(const std::filesystem::path& file, const unsigned char* data, std::size_t begin,
+         std::size_t end)
+      : m_file(file), m_data(data), m_pos(begin), m_end(end) {}
+
+  std::size_t pos() const { return m_pos; }
+  std::size_t left() const { return m_end - m_pos; }
+
+  std::uint8_t u8(const char* what) {
+    need(1, what);
+    return m_data[m_pos++];
+  }
+  std::int32_t i32(const char* what) {
+    return std::bit_cast<std::int32_t>(word<std::uint32_t>(what));
+  }
+  std::uint64_t u64(const char* what) { return word<std::uint64_t>(what); }
+  std::int64_t i64(const char* what) {
+    return std::bit_cast<std::int64_t>(word<std::uint64_t>(what));
+  }
+  double f64(const char* what) { return std::bit_cast<double>(word<std::uint64_t>(what)); }
+  void vec(Vec3& v, const char* what) {
+    v.x() = f64(what);
+    v.y() = f64(what);
+    v.z() = f64(what);
+  }
+  std::string str(const char* what) {
+    const std::uint64_t n = u64(what);
+    need(n, what);
+    std::string s(reinterpret_cast<const char*>(m_data + m_pos), static_cast<std::size_t>(n));
+    m_pos += static_cast<std::size_t>(n);
+    return s;
+  }
+  /// A record count, checked against the bytes left so that a damaged count cannot allocate.
+  std::size_t count(std::size_t record_size, const char* what) {
+    const std::size_t at = m_pos;
+    const std::uint64_t n = u64(what);
+    if (n > left() / record_size)
+      bad("truncated at byte " + std::to_string(m_pos) + ": " + what + " count " +
+          std::to_string(n) + " (read at byte " + std::to_string(at) + ") needs " +
+          std::to_string(n) + " x " + std::to_string(record_size) + " bytes, only " +
+          std::to_string(left()) + " are left before byte " + std::to_string(m_end));
+    return static_cast<std::size_t>(n);
+  }
+  /// Checks the section tag and returns a cursor over exactly its content.
+  Cursor section(const char (&tag)[5]) {
+    const std::size_t at = m_pos;
+    need(kSectionHead, tag);
+    if (std::memcmp(m_data + m_pos, tag, 4) != 0)
+      bad("expected section " + std::string(tag) + " at byte " + std::to_string(at) + ", found \"" +
+          printable(m_data + m_pos, 4) + "\"");
+    m_pos += 4;
+    const std::uint64_t length = u64(tag);
+    need(length, tag);
+    Cursor inner(m_file, m_data, m_pos, m_pos + static_cast<std::size_t>(length));
+    m_pos += static_cast<std::size_t>(length);
+    return inner;
+  }
+  /// The section must have been read to its last byte.
+  void expectEnd(const char* what) const {
+    if (m_pos != m_end)
+      bad("section " + std::string(what) + " has " + std::to_string(m_end - m_pos) +
+          " unexpected bytes at byte " + std::to_string(m_pos));
+  }
+  [[noreturn]] void bad(const std::string& problem) const {
+    throw InputError({"checkpoint " + m_file.string() + ": " + problem});
+  }
+
+ private:
+  template <class U>
+  U word(const char* what) {
+    need(sizeof(U), what);
+    U v;
+    std::memcpy(&v, m_data + m_pos, sizeof v);
+    m_pos += sizeof v;
+    return toLittleEndian(v);
+  }
+  void need(std::uint64_t n, const char* what) const {
+    if (n > left())
+      bad("truncated at byte " + std::to_string(m_pos) + ": " + what + " needs " +
+          std::to_string(n) + " bytes, only " + std::to_string(left()) + " are left before byte " +
+          std::to_string(m_end));
+  }
+  static std::string printable(const unsigned char* p, std::size_t n) {
+    std::string s;
+    for (std::size_t i = 0; i < n; ++i) s += (p[i] >= 32 && p[i] < 127) ? char(p[i]) : '?';
+    return s;
+  }
+
+  const std::filesystem::path& m_file;
+  const unsigned char* m_data;
+  std::size_t m_pos, m_end;
+};
+
+std::vector<unsigned char> readWholeFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throw IoError("cannot read checkpoint " + file.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw IoError("cannot read checkpoint " + file.string() + ": not a regular file");
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) throw IoError("cannot read checkpoint " + file.string() + ": " + std::strerror(errno));
+  std::vector<unsigned char> bytes;
+  bool ok = std::fseek(f, 0, SEEK_END) == 0;
+  const long size = ok ? std::ftell(f) : -1;
+  ok = ok && size >= 0 && std::fseek(f, 0, SEEK_SET) == 0;
+  if (ok) {
+    bytes.resize(static_cast<std::size_t>(size));
+    ok = std::fread(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  }
+  const int saved_errno = errno;
+  std::fclose(f);
+  if (!ok)
+    throw IoError("cannot read checkpoint " + file.string() + ": " + std::strerror(saved_errno));
+  return bytes;
+}
+
+}  // namespace
+
+void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
+  Problems problems;
+  if (c.support_reference.size() != c.support_states.size())
+    problems.add("support_reference has " + std::to_string(c.support_reference.size()) +
+                 " entries and support_states " + std::to_string(c.support_states.size()) +
+                 ": both must have one per supported body");
+  std::set<std::string_view> names;
+  for (std::size_t i = 0; i < c.scalars.size(); ++i) {
+    const std::string& name = c.scalars[i].first;
+    if (name.empty())
+      problems.add("scalars[" + std::to_string(i) + "]: the name is empty");
+    else if (!names.insert(name).second)
+      problems.add("scalars[" + std::to_string(i) + "] \"" + name + "\": name used twice");
+  }
+  if (!problems.empty()) {
+    Problems prefixed;
+    prefixed.addAll(problems.items(), "checkpoint " + file.string() + ": ");
+    prefixed.throwIfAny();
+  }
+
+  const world::WorldState& w = c.world;
+  const std::size_t meta = stringSize(c.label) + stringSize(c.config_fingerprint);
+  const std::size_t time = 8 + 8 + 1 + 8;
+  const std::size_t body = 8 + w.bodies.size() * kBodyRecord;
+  const std::size_t pair = 8 + w.pairs.size() * kPairRecord;
+  const std::size_t supp = 8 + c.support_reference.size() * kSupportRecord;
+  std::size_t scal = 8;
+  for (const auto& [name, value] : c.scalars) scal += stringSize(name) + 8;
+  const std::size_t payload = 6 * kSectionHead + meta + time + body + pair + supp + scal;
+
+  CheckpointSink out(file);
+  // Header; the hash is patched in by commit().
+  for (std::size_t i = 0; i < kMagicLength; ++i) out.u8(static_cast<std::uint8_t>(kMagic[i]));
+  out.u8(0);
+  out.u16(static_cast<std::uint16_t>(kCheckpointVersion));
+  out.u32(kByteOrderMark);
+  out.u8(sizeof(double));
+  out.u8(sizeof(BodyId));
+  out.u8(kDoublesPerBurgers);
+  out.u8(0);
+  out.u64(payload);
+  out.u64(0);
+  SUBGRADE_ASSERT(out.written() == kHeaderSize, "checkpoint header size");
+  out.beginPayload();
+
+  out.section("META", meta);
+  out.str(c.label);
+  out.str(c.config_fingerprint);
+
+  out.section("TIME", time);
+  out.f64(w.time);
+  out.i64(static_cast<std::int64_t>(w.steps));
+  out.u8(w.started ? 1 : 0);
+  out.f64(w.dt);
+
+  out.section("BODY", body);
+  out.u64(w.bodies.size());
+  for (const world::BodyState& b : w.bodies) {
+    out.u8(b.kind);
+    out.f64(b.radius);
+    out.vec(b.position);
+    out.f64(b.orientation.w());
+    out.f64(b.orientation.x());
+    out.f64(b.orientation.y());
+    out.f64(b.orientation.z());
+    out.vec(b.velocity_half);
+    out.vec(b.acceleration);
+    out.vec(b.angular_velocity_half);
+    out.vec(b.angular_acceleration);
+    out.vec(b.persistent_force);
+    out.vec(b.dof_linear);
+    out.vec(b.dof_angular);
+  }
+
+  out.section("PAIR", pair);
+  out.u64(w.pairs.size());
+  for (const world::PairState& p : w.pairs) {
+    out.i32(p.a);
+    out.i32(p.b);
+    out.vec(p.history.tangential_force);
+    out.vec(p.history.rolling_moment);
+    out.f64(p.history.twisting_moment);
+    out.vec(p.history.normal);
+  }
+
+  out.section("SUPP", supp);
+  out.u64(c.support_reference.size());
+  for (std::size_t i = 0; i < c.support_reference.size(); ++i) {
+    out.vec(c.support_reference[i]);
+    for (const rheology::BurgersState& s : c.support_states[i]) {
+      out.f64(s.s);
+      out.f64(s.z);
+      out.f64(s.u_prev);
+    }
+  }
+
+  out.section("SCAL", scal);
+  out.u64(c.scalars.size());
+  for (const auto& [name, value] : c.scalars) {
+    out.str(name);
+    out.f64(value);
+  }
+  SUBGRADE_ASSERT(out.written() == kHeaderSize + payload, "checkpoint payload size");
+  out.commit();
+}
+
+Checkpoint readCheckpoint(const std::filesystem::path& file) {
+  const std::vector<unsigned char> bytes = readWholeFile(file);
+  const std::size_t size = bytes.size();
+  Cursor head(file, bytes.data(), 0, size);
+
+  // Magic first: a file that is not a checkpoint should say so, not "truncated".
+  const std::size_t magic_seen = std::min(size, kMagicLength + 1);
+  if (std::memcmp(bytes.data(), kMagic, magic_seen) != 0)  // includes the NUL at byte 13
+    head.bad("not a subgrade checkpoint (wrong magic: the file does not start with \"" +
+             std::string(kMagic) + "\")");
+  if (size < kHeaderSize)
+    head.bad("truncated at byte " + std::to_string(size) + ": the header needs " +
+             std::to_string(kHeaderSize) + " bytes");
+
+  Cursor h(file, bytes.data(), kMagicLength + 1, kHeaderSize);
+  const std::uint8_t v_lo = h.u8("version"), v_hi = h.u8("version");
+  const int version = v_lo | (v_hi << 8);
+  if (version != kCheckpointVersion)
+    head.bad("unsupported format version " + std::to_string(version) + " (this build reads " +
+             std::to_string(kCheckpointVersion) + ")");
+  std::uint32_t bom = 0;
+  for (int i = 0; i < 4; ++i) bom |= static_cast<std::uint32_t>(h.u8("byte-order mark")) << (8 * i);
+  if (bom != kByteOrderMark)
+    head.bad("byte-order mark " + hex(bom) + ", expected " + hex(kByteOrderMark) +
+             " (a file of another byte order or a damaged header)");
+  const unsigned size_double = h.u8("sizes"), size_id = h.u8("sizes"), burgers = h.u8("sizes"),
+                 reserved = h.u8("sizes");
+  if (size_double != sizeof(double) || size_id != sizeof(BodyId) || burgers != kDoublesPerBurgers ||
+      reserved != 0)
+    head.bad("recorded sizes (double " + std::to_string(size_double) + ", body id " +
+             std::to_string(size_id) + ", Burgers state " + std::to_string(burgers) +
+             ", reserved " + std::to_string(reserved) + ") differ from this build's (8, 4, 3, 0)");
+  const std::uint64_t payload = h.u64("payload length");
+  const std::uint64_t stored_hash = h.u64("checksum");
+  if (payload > size - kHeaderSize)
+    head.bad("truncated at byte " + std::to_string(size) + ": the header declares " +
+             std::to_string(payload) + " payload bytes, i.e. a file of " +
+             (payload > std::numeric_limits<std::uint64_t>::max() - kHeaderSize
+                  ? std::string("more than 2^64")
+                  : std::to_string(payload + kHeaderSize)) +
+             " bytes");
+  if (payload < size - kHeaderSize)
+    head.bad(std::to_string(size - kHeaderSize - payload) +
+             " unexpected bytes after the end of the checkpoint at byte " +
+             std::to_string(kHeaderSize + payload));
+  const std::uint64_t hash = fnv1a(kFnvOffset, bytes.data() + kHeaderSize, size - kHeaderSize);
+  if (hash != stored_hash)
+    head.bad("checksum mismatch: the file is damaged (stored " + hex(stored_hash) + ", computed " +
+             hex(hash) + ")");
+
+  Checkpoint c;
+  Cursor in(file, bytes.data(), kHeaderSize, size);
+
+  Cursor meta = in.section("META");
+  c.label = meta.str("label");
+  c.config_fingerprint = meta.str("config_fingerprint");
+  meta.expectEnd("META");
+
+  world::WorldState& w = c.world;
+  Cursor time = in.section("TIME");
+  w.time = time.f64("time");
+  const std::int64_t steps = time.i64("steps");
+  if (steps < std::numeric_limits<long>::min() || steps > std::numeric_limits<long>::max())
+    time.bad("steps " + std::to_string(steps) + " does not fit this build's long");
+  w.steps = static_cast<long>(steps);
+  const std::size_t started_at = time.pos();
+  const std::uint8_t started = time.u8("started");
+  if (started > 1)
+    time.bad("started flag at byte " + std::to_string(started_at) + " is " +
+             std::to_string(started) + ", must be 0 or 1");
+  w.started = started == 1;
+  w.dt = time.f64("dt");
+  time.expectEnd("TIME");
+
+  Cursor body = in.section("BODY");
+  w.bodies.resize(body.count(kBodyRecord, "body"));
+  for (world::BodyState& b : w.bodies) {
+    b.kind = body.u8("body");
+    b.radius = body.f64("body");
+    body.vec(b.position, "body");
+    b.orientation.w() = body.f64("body");
+    b.orientation.x() = body.f64("body");
+    b.orientation.y() = body.f64("body");
+    b.orientation.z() = body.f64("body");
+    body.vec(b.velocity_half, "body");
+    body.vec(b.acceleration, "body");
+    body.vec(b.angular_velocity_half, "body");
+    body.vec(b.angular_acceleration, "body");
+    body.vec(b.persistent_force, "body");
+    body.vec(b.dof_linear, "body");
+    body.vec(b.dof_angular, "body");
+  }
+  body.expectEnd("BODY");
+
+  Cursor pair = in.section("PAIR");
+  w.pairs.resize(pair.count(kPairRecord, "pair"));
+  for (world::PairState& p : w.pairs) {
+    p.a = pair.i32("pair");
+    p.b = pair.i32("pair");
+    pair.vec(p.history.tangential_force, "pair");
+    pair.vec(p.history.rolling_moment, "pair");
+    p.history.twisting_moment = pair.f64("pair");
+    pair.vec(p.history.normal, "pair");
+  }
+  pair.expectEnd("PAIR");
+
+  Cursor supp = in.section("SUPP");
+  const std::size_t n_support = supp.count(kSupportRecord, "support");
+  c.support_reference.resize(n_support);
+  c.support_states.resize(n_support);
+  for (std::size_t i = 0; i < n_support; ++i) {
+    supp.vec(c.support_reference[i], "support");
+    for (rheology::BurgersState& s : c.support_states[i]) {
+      s.s = supp.f64("support");
+      s.z = supp.f64("support");
+      s.u_prev = supp.f64("support");
+    }
+  }
+  supp.expectEnd("SUPP");
+
+  Cursor scal = in.section("SCAL");
+  // Smallest record: an empty name (8 bytes) and the value (8 bytes).
+  c.scalars.resize(scal.count(16, "scalar"));
+  for (auto& [name, value] : c.scalars) {
+    name = scal.str("scalar name");
+    value = scal.f64("scalar value");
+  }
+  scal.expectEnd("SCAL");
+  in.expectEnd("payload");
+  return c;
+}
+
+std::optional<double> findScalar(const Checkpoint& c, std::string_view name) {
+  for (const auto& [n, v] : c.scalars)
+    if (n == name) return v;
+  return std::nullopt;
+}
+
+}  // namespace subgrade::io
