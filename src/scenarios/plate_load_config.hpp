@@ -1,0 +1,172 @@
+#pragma once
+/// Every parameter of the plate load test (paper §2.3, Table 1), SI units, with the paper's
+/// values as defaults (= the `paper` preset). Config files (TOML, assets/presets/) use the same
+/// names as sections and keys: [section] key = value.
+///
+/// Keys ("section.name"; configKeys() lists them all with unit, description and default):
+///   [geometry]   box_size tiles_nx tiles_ny tile_height wall_thickness
+///   [particles]  r_min r_max layer_thickness porosity_estimate seed
+///   [materials]  restitution
+///   [materials.particles] [materials.tiles] [materials.plate]
+///                density young poisson friction rolling_friction
+///   [materials.walls]  young poisson friction rolling_friction (no density: the walls are fixed)
+///   [plate]      mesh mass diameter               (fields plate_mesh, plate_mass, plate_diameter)
+///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2
+///   [loading]    F_max ramp_time t_end
+///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
+///   [output]     sample_interval checkpoint_interval progress_interval threads
+/// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
+/// integers accept TOML integers only. Relative paths (plate.mesh) are kept as written: the
+/// caller resolves them.
+///
+/// Bedding moduli (paper §2.3): the paper's text gives k_b1 = 20 N/m^3, k_b2 = 10 N/m^3,
+/// c_b2 = 10 N s/m^3, "multiplied by the top wall area (0.025 x 0.025 m^2)", but the per-tile
+/// values it then uses, k1 = 12500 N/m, k2 = 6250 N/m, c2 = 12500 N s/m, imply kb1 = 20 MN/m^3, kb2
+/// = 10 MN/m^3 and cb2 = 20 MN s/m^3 (12500 / 0.025^2 = 2.0e7). The defaults are the per-tile
+/// values; setting kb1 = 2.0e7, kb2 = 1.0e7, cb2 = 2.0e7 reproduces them exactly.
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "rheology/burgers.hpp"
+
+namespace subgrade::scenarios {
+
+/// One material of Table 1.
+struct MaterialConfig {
+  double density = 2650.0;        ///< [kg/m^3]
+  double young = 1.0e9;           ///< Young's modulus E [Pa]
+  double poisson = 0.25;          ///< Poisson's ratio nu [-]
+  double friction = 0.577;        ///< Coulomb coefficient mu = tan(phi) [-]
+  double rolling_friction = 0.1;  ///< rolling/twisting resistance coefficient mu_r [-]
+};
+
+struct PlateLoadConfig {
+  // [geometry]
+  double box_size = 1.0;         ///< inner side of the square funnel L [m]
+  int tiles_nx = 40;             ///< bottom tiles along x [-]
+  int tiles_ny = 40;             ///< bottom tiles along y [-]
+  double tile_height = 0.05;     ///< tile height [m] (tile footprint: box_size / tiles_n)
+  double wall_thickness = 0.05;  ///< thickness of the rigid walls [m]
+
+  // [particles]
+  double r_min = 0.008;          ///< smallest particle radius [m]
+  double r_max = 0.012;          ///< largest particle radius [m]
+  double layer_thickness = 0.4;  ///< target settled layer thickness [m] (sets the particle count)
+  double porosity_estimate = 0.40;  ///< porosity assumed to size the particle count [-]
+  std::uint64_t seed = 1;           ///< random seed of the packing [-]
+
+  // [materials.particles], [materials.tiles], [materials.plate], [materials.walls]
+  MaterialConfig particles{};
+  MaterialConfig tiles{};
+  MaterialConfig plate_material{7800.0, 210.0e9, 0.25, 0.577, 0.1};  ///< friction: the particles'
+  MaterialConfig walls{0.0, 210.0e9, 0.25, 0.0, 0.0};  ///< frictionless; density unused
+  /// [materials] restitution: normal coefficient of restitution of every contact [-] (paper:
+  /// none given)
+  double restitution = 0.5;
+
+  // [plate]
+  std::string plate_mesh = "assets/plate.obj";  ///< closed triangle mesh, centred, axis z [path]
+  double plate_mass = 10.0;                     ///< prescribed mass [kg]
+  double plate_diameter = 0.3;                  ///< checked against the mesh [m]
+
+  // [foundation]: per-tile Burgers parameters, or bedding moduli times the tile's top area.
+  double k1 = 12500.0;  ///< Maxwell spring [N/m]
+  double c1 = -1.0;     ///< Maxwell dashpot [N s/m]; negative: off
+  double k2 = 6250.0;   ///< Kelvin-Voigt spring [N/m]
+  double c2 = 12500.0;  ///< Kelvin-Voigt dashpot [N s/m]; negative: branch off
+  /// Bedding moduli; when any is set (not NaN) it replaces the per-tile value: k1 = kb1 * A etc.
+  double kb1 = std::numeric_limits<double>::quiet_NaN();  ///< [N/m^3]; NaN = unset
+  double kb2 = std::numeric_limits<double>::quiet_NaN();  ///< [N/m^3]; NaN = unset
+  double cb1 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
+  double cb2 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
+
+  // [loading]
+  double F_max = 17715.0;   ///< final plate load (250 kPa on 0.3 m) [N]
+  double ramp_time = 1.78;  ///< time from the start of loading to F_max [s]
+  double t_end = 5.0;       ///< end of the hold [s]
+
+  // [time]
+  double gravity = 10.0;  ///< [m/s^2]
+  double t_plate = 1.5;   ///< the plate is placed on the layer [s]
+  double t_ref = 2.0;     ///< reference positions stored, foundation switched, loading starts [s]
+  double dt = 0.0;        ///< time step [s]; 0 = dt_fraction * Rayleigh step of r_min
+  double dt_fraction = 0.25;     ///< fraction of the Rayleigh time step [-]
+  double verlet_distance = 0.0;  ///< neighbour skin [m]; 0 = 0.25 * r_min
+
+  // [output]
+  double sample_interval = 0.01;  ///< time series interval [s]
+  /// checkpoint every this much simulated time [s]; 0 = only at t_ref
+  double checkpoint_interval = 0.5;
+  double progress_interval = 2.0;  ///< progress line on stderr every this many wall seconds [s]
+  int threads = 2;                 ///< OpenMP threads [-]
+};
+
+/// Every problem (non-finite, out of range, inconsistent), naming the key with its section and
+/// unit, the value and the allowed range; empty: valid. Checks: every dimensional field finite
+/// and positive (dt, verlet_distance, checkpoint_interval, F_max >= 0), r_min <= r_max,
+/// 1 <= tiles_n and tiles_nx * tiles_ny <= 1e6, box_size > 2 r_max and > plate.diameter,
+/// layer_thickness > 2 r_max, porosity_estimate in (0, 1), poisson in (-1, 0.5), friction and
+/// rolling_friction >= 0, restitution in [0.01, 1] (Hertz-Mindlin damping needs e >= 0.01),
+/// bedding moduli NaN (unset) or finite (kb1, kb2 > 0; cb1, cb2 > 0 or negative = off), the
+/// per-tile Burgers parameters of tileBurgersParams() by rheology::validate (prefix
+/// "foundation."), 0 < t_plate < t_ref < t_end, t_end >= t_ref + ramp_time (F_max is reached),
+/// 0 < dt_fraction <= 1, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
+/// plate.mesh non-empty. Does not open the mesh file (the scene builder does).
+std::vector<std::string> validate(const PlateLoadConfig& c);
+
+/// One configuration key, for --help listings and the README.
+struct ConfigKeyInfo {
+  std::string key;            ///< "section.name", e.g. "particles.r_min"
+  std::string unit;           ///< "[m]", "[N s/m^3]", "[-]" dimensionless, "[path]"
+  std::string description;    ///< one line
+  std::string default_value;  ///< the paper's value, as written in TOML
+};
+
+/// Every key in file order (sections as listed above), with the defaults of PlateLoadConfig{}.
+std::vector<ConfigKeyInfo> configKeys();
+
+/// Reads a TOML file over `base` (keys absent from the file keep base's values). Throws IoError
+/// naming the path when the file cannot be read; InputError for a TOML syntax error
+/// ("FILE:line:column: ..." with toml++'s description) or, listing every problem of the file at
+/// once, for unknown keys or sections (with the nearest known key as a suggestion) and values of
+/// the wrong type or out of an integer's range. Does not call validate().
+PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoadConfig base = {});
+
+/// Applies one command-line override "key=value" (e.g. "loading.F_max=10000",
+/// "plate.mesh=assets/plate.obj"; spaces around key and value are ignored). Numbers are parsed
+/// strictly (the whole text, std::from_chars; "inf" and "nan" are accepted so that validate()
+/// rejects them with the key's range). Throws InputError for a missing '=', an unknown key (with
+/// a suggestion) or a value that does not parse as the key's type; `c` is then unchanged.
+void applyOverride(PlateLoadConfig& c, const std::string& assignment);
+
+/// Applies every override in order; throws one InputError listing the problems of all of them
+/// (then `c` is unchanged).
+void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments);
+
+/// Top area of one tile (box_size / tiles_nx) * (box_size / tiles_ny) [m^2].
+double tileTopArea(const PlateLoadConfig& c);
+
+/// The Burgers parameters of each tile's support [N/m, N s/m]: foundation.k1, c1, k2, c2, each
+/// replaced by its bedding modulus times tileTopArea() where that modulus is set (not NaN). A
+/// negative cb1 or cb2 stays negative (part off).
+rheology::BurgersParams tileBurgersParams(const PlateLoadConfig& c);
+
+/// Particle count that fills the layer: layer_thickness * box_size^2 * (1 - porosity_estimate)
+/// divided by the mean sphere volume (4/3) pi E[r^3], E[r^3] = (r_max^4 - r_min^4) /
+/// (4 (r_max - r_min)) for radii uniform in [r_min, r_max] (r_min^3 when they are equal) [-].
+double estimatedParticleCount(const PlateLoadConfig& c);
+
+/// The whole configuration as TOML: every key with its value (doubles in shortest round-trip
+/// form), unit and description as a comment, grouped by section. Loading it back gives the same
+/// configuration bit for bit.
+std::string toToml(const PlateLoadConfig& c);
+
+/// A stable 16-hex-digit hash (FNV-1a 64) of every "key = value" line of toToml() (comments
+/// excluded, so rewording a description does not change it): checks that a checkpoint belongs
+/// to the configuration of a resumed run.
+std::string configFingerprint(const PlateLoadConfig& c);
+
+}  // namespace subgrade::scenarios
