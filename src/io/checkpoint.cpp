@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstdint>
@@ -147,21 +148,42 @@ class CheckpointSink {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Reading: a bounded cursor over the file's bytes; every length is checked against what is left
-// before anything is allocated or copied.
+// Reading: the file streams through one fixed buffer, twice: first to verify the checksum, then
+// to parse. A cursor with an absolute position and a limit (the end of the current section)
+// checks every length against what is left before anything is allocated or copied. (Reading the
+// whole file into one buffer instead costs more in page faults than the two passes in copies.)
 
-class Cursor {
+class CheckpointSource {
  public:
-  Cursor(const std::filesystem::path& file, const unsigned char* data, std::size_t begin,
-         std::size_t end)
-      : m_file(file), m_data(data), m_pos(begin), m_end(end) {}
+  CheckpointSource(const std::filesystem::path& file, std::FILE* f, std::size_t size)
+      : m_file(file),
+        m_f(f),
+        m_size(size),
+        m_limit(size),
+        m_buf(std::clamp<std::size_t>(size, 64, std::size_t{1} << 20)) {}
 
-  std::size_t pos() const { return m_pos; }
-  std::size_t left() const { return m_end - m_pos; }
+  std::size_t pos() const { return m_base + m_off; }
+
+  /// Positions the cursor at an absolute byte offset.
+  void seek(std::size_t at) {
+    if (std::fseek(m_f, static_cast<long>(at), SEEK_SET) != 0) readFailed();
+    m_base = at;
+    m_off = m_len = 0;
+  }
+  /// FNV-1a of the bytes from the cursor to the end of the file; leaves the cursor at the end.
+  std::uint64_t hashToEnd() {
+    std::uint64_t h = kFnvOffset;
+    while (pos() < m_size) {
+      refill(1);
+      h = fnv1a(h, m_buf.data() + m_off, m_len - m_off);
+      m_off = m_len;
+    }
+    return h;
+  }
 
   std::uint8_t u8(const char* what) {
-    need(1, what);
-    return m_data[m_pos++];
+    take(1, what);
+    return m_buf[m_off++];
   }
   std::int32_t i32(const char* what) {
     return std::bit_cast<std::int32_t>(word<std::uint32_t>(what));
@@ -170,6 +192,7 @@ class Cursor {
   std::int64_t i64(const char* what) {
     return std::bit_cast<std::int64_t>(word<std::uint64_t>(what));
   }
+  // Bit pattern, not value: keeps NaN payloads and the sign of zero.
   double f64(const char* what) { return std::bit_cast<double>(word<std::uint64_t>(what)); }
   void vec(Vec3& v, const char* what) {
     v.x() = f64(what);
@@ -179,93 +202,110 @@ class Cursor {
   std::string str(const char* what) {
     const std::uint64_t n = u64(what);
     need(n, what);
-    std::string s(reinterpret_cast<const char*>(m_data + m_pos), static_cast<std::size_t>(n));
-    m_pos += static_cast<std::size_t>(n);
+    std::string s(static_cast<std::size_t>(n), '\0');
+    std::size_t done = 0;
+    while (done < s.size()) {
+      refill(1);
+      const std::size_t k = std::min(s.size() - done, m_len - m_off);
+      std::memcpy(s.data() + done, m_buf.data() + m_off, k);
+      m_off += k;
+      done += k;
+    }
     return s;
   }
   /// A record count, checked against the bytes left so that a damaged count cannot allocate.
   std::size_t count(std::size_t record_size, const char* what) {
-    const std::size_t at = m_pos;
+    const std::size_t at = pos();
     const std::uint64_t n = u64(what);
     if (n > left() / record_size)
-      bad("truncated at byte " + std::to_string(m_pos) + ": " + what + " count " +
+      bad("truncated at byte " + std::to_string(pos()) + ": " + what + " count " +
           std::to_string(n) + " (read at byte " + std::to_string(at) + ") needs " +
           std::to_string(n) + " x " + std::to_string(record_size) + " bytes, only " +
-          std::to_string(left()) + " are left before byte " + std::to_string(m_end));
+          std::to_string(left()) + " are left before byte " + std::to_string(m_limit));
     return static_cast<std::size_t>(n);
   }
-  /// Checks the section tag and returns a cursor over exactly its content.
-  Cursor section(const char (&tag)[5]) {
-    const std::size_t at = m_pos;
-    need(kSectionHead, tag);
-    if (std::memcmp(m_data + m_pos, tag, 4) != 0)
+  /// Checks the section tag and limits the cursor to the section's content.
+  void beginSection(const char (&tag)[5]) {
+    const std::size_t at = pos();
+    char found[4];
+    for (char& ch : found) ch = static_cast<char>(u8(tag));
+    if (std::memcmp(found, tag, 4) != 0)
       bad("expected section " + std::string(tag) + " at byte " + std::to_string(at) + ", found \"" +
-          printable(m_data + m_pos, 4) + "\"");
-    m_pos += 4;
+          printable(found) + "\"");
     const std::uint64_t length = u64(tag);
     need(length, tag);
-    Cursor inner(m_file, m_data, m_pos, m_pos + static_cast<std::size_t>(length));
-    m_pos += static_cast<std::size_t>(length);
-    return inner;
+    m_limit = pos() + static_cast<std::size_t>(length);
   }
   /// The section must have been read to its last byte.
-  void expectEnd(const char* what) const {
-    if (m_pos != m_end)
-      bad("section " + std::string(what) + " has " + std::to_string(m_end - m_pos) +
-          " unexpected bytes at byte " + std::to_string(m_pos));
+  void endSection(const char* tag) {
+    if (pos() != m_limit)
+      bad("section " + std::string(tag) + " has " + std::to_string(m_limit - pos()) +
+          " unexpected bytes at byte " + std::to_string(pos()));
+    m_limit = m_size;
+  }
+  void expectEnd() const {
+    if (pos() != m_size)
+      bad(std::to_string(m_size - pos()) + " unexpected bytes after the last section at byte " +
+          std::to_string(pos()));
   }
   [[noreturn]] void bad(const std::string& problem) const {
     throw InputError({"checkpoint " + m_file.string() + ": " + problem});
   }
 
  private:
-  template <class U>
-  U word(const char* what) {
-    need(sizeof(U), what);
-    U v;
-    std::memcpy(&v, m_data + m_pos, sizeof v);
-    m_pos += sizeof v;
-    return toLittleEndian(v);
-  }
+  std::size_t left() const { return m_limit - pos(); }
   void need(std::uint64_t n, const char* what) const {
     if (n > left())
-      bad("truncated at byte " + std::to_string(m_pos) + ": " + what + " needs " +
+      bad("truncated at byte " + std::to_string(pos()) + ": " + what + " needs " +
           std::to_string(n) + " bytes, only " + std::to_string(left()) + " are left before byte " +
-          std::to_string(m_end));
+          std::to_string(m_limit));
   }
-  static std::string printable(const unsigned char* p, std::size_t n) {
+  void take(std::size_t n, const char* what) {
+    need(n, what);
+    if (m_len - m_off < n) refill(n);
+  }
+  // Ensures at least min(n, bytes left in the file) buffered bytes after the cursor.
+  void refill(std::size_t n) {
+    if (m_len - m_off >= n) return;
+    const std::size_t kept = m_len - m_off;
+    std::memmove(m_buf.data(), m_buf.data() + m_off, kept);
+    m_base += m_off;
+    m_off = 0;
+    m_len = kept;
+    const std::size_t want = std::min(m_buf.size() - kept, m_size - (m_base + kept));
+    if (std::fread(m_buf.data() + kept, 1, want, m_f) != want) readFailed();
+    m_len += want;
+  }
+  template <class U>
+  U word(const char* what) {
+    take(sizeof(U), what);
+    U v;
+    std::memcpy(&v, m_buf.data() + m_off, sizeof v);
+    m_off += sizeof v;
+    return toLittleEndian(v);
+  }
+  [[noreturn]] void readFailed() const {
+    throw IoError("cannot read checkpoint " + m_file.string() + ": " +
+                  (std::ferror(m_f) ? std::strerror(errno) : "the file changed while being read"));
+  }
+  static std::string printable(const char (&p)[4]) {
     std::string s;
-    for (std::size_t i = 0; i < n; ++i) s += (p[i] >= 32 && p[i] < 127) ? char(p[i]) : '?';
+    for (char ch : p) s += (ch >= 32 && ch < 127) ? ch : '?';
     return s;
   }
 
   const std::filesystem::path& m_file;
-  const unsigned char* m_data;
-  std::size_t m_pos, m_end;
+  std::FILE* m_f;
+  std::size_t m_size, m_limit;
+  std::vector<unsigned char> m_buf;
+  std::size_t m_base = 0, m_off = 0, m_len = 0;  // buffer [0, m_len) holds file bytes from m_base
 };
 
-std::vector<unsigned char> readWholeFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw IoError("cannot read checkpoint " + file.string() + ": no such file");
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw IoError("cannot read checkpoint " + file.string() + ": not a regular file");
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (!f) throw IoError("cannot read checkpoint " + file.string() + ": " + std::strerror(errno));
-  std::vector<unsigned char> bytes;
-  bool ok = std::fseek(f, 0, SEEK_END) == 0;
-  const long size = ok ? std::ftell(f) : -1;
-  ok = ok && size >= 0 && std::fseek(f, 0, SEEK_SET) == 0;
-  if (ok) {
-    bytes.resize(static_cast<std::size_t>(size));
-    ok = std::fread(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  }
-  const int saved_errno = errno;
-  std::fclose(f);
-  if (!ok)
-    throw IoError("cannot read checkpoint " + file.string() + ": " + std::strerror(saved_errno));
-  return bytes;
-}
+// Closes the file on every path out of readCheckpoint.
+struct FileCloser {
+  std::FILE* f;
+  ~FileCloser() { std::fclose(f); }
+};
 
 }  // namespace
 
@@ -376,134 +416,147 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
 }
 
 Checkpoint readCheckpoint(const std::filesystem::path& file) {
-  const std::vector<unsigned char> bytes = readWholeFile(file);
-  const std::size_t size = bytes.size();
-  Cursor head(file, bytes.data(), 0, size);
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throw IoError("cannot read checkpoint " + file.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw IoError("cannot read checkpoint " + file.string() + ": not a regular file");
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) throw IoError("cannot read checkpoint " + file.string() + ": " + std::strerror(errno));
+  const FileCloser closer{f};
+  const long end = std::fseek(f, 0, SEEK_END) == 0 ? std::ftell(f) : -1;
+  if (end < 0)
+    throw IoError("cannot read checkpoint " + file.string() + ": " + std::strerror(errno));
+  const std::size_t size = static_cast<std::size_t>(end);
+  CheckpointSource in(file, f, size);
 
-  // Magic first: a file that is not a checkpoint should say so, not "truncated".
-  const std::size_t magic_seen = std::min(size, kMagicLength + 1);
-  if (std::memcmp(bytes.data(), kMagic, magic_seen) != 0)  // includes the NUL at byte 13
-    head.bad("not a subgrade checkpoint (wrong magic: the file does not start with \"" +
-             std::string(kMagic) + "\")");
+  // Header. Magic first: a file that is not a checkpoint should say so, not "truncated".
+  unsigned char magic[kMagicLength + 1];
+  const std::size_t magic_seen = std::min(size, sizeof magic);
+  in.seek(0);
+  for (std::size_t i = 0; i < magic_seen; ++i) magic[i] = in.u8("magic");
+  if (std::memcmp(magic, kMagic, magic_seen) != 0)  // includes the NUL at byte 13
+    in.bad("not a subgrade checkpoint (wrong magic: the file does not start with \"" +
+           std::string(kMagic) + "\")");
   if (size < kHeaderSize)
-    head.bad("truncated at byte " + std::to_string(size) + ": the header needs " +
-             std::to_string(kHeaderSize) + " bytes");
-
-  Cursor h(file, bytes.data(), kMagicLength + 1, kHeaderSize);
-  const std::uint8_t v_lo = h.u8("version"), v_hi = h.u8("version");
+    in.bad("truncated at byte " + std::to_string(size) + ": the header needs " +
+           std::to_string(kHeaderSize) + " bytes");
+  const std::uint8_t v_lo = in.u8("version"), v_hi = in.u8("version");
   const int version = v_lo | (v_hi << 8);
   if (version != kCheckpointVersion)
-    head.bad("unsupported format version " + std::to_string(version) + " (this build reads " +
-             std::to_string(kCheckpointVersion) + ")");
+    in.bad("unsupported format version " + std::to_string(version) + " (this build reads " +
+           std::to_string(kCheckpointVersion) + ")");
   std::uint32_t bom = 0;
-  for (int i = 0; i < 4; ++i) bom |= static_cast<std::uint32_t>(h.u8("byte-order mark")) << (8 * i);
+  for (int i = 0; i < 4; ++i)
+    bom |= static_cast<std::uint32_t>(in.u8("byte-order mark")) << (8 * i);
   if (bom != kByteOrderMark)
-    head.bad("byte-order mark " + hex(bom) + ", expected " + hex(kByteOrderMark) +
-             " (a file of another byte order or a damaged header)");
-  const unsigned size_double = h.u8("sizes"), size_id = h.u8("sizes"), burgers = h.u8("sizes"),
-                 reserved = h.u8("sizes");
+    in.bad("byte-order mark " + hex(bom) + ", expected " + hex(kByteOrderMark) +
+           " (a file of another byte order or a damaged header)");
+  const unsigned size_double = in.u8("sizes"), size_id = in.u8("sizes"), burgers = in.u8("sizes"),
+                 reserved = in.u8("sizes");
   if (size_double != sizeof(double) || size_id != sizeof(BodyId) || burgers != kDoublesPerBurgers ||
       reserved != 0)
-    head.bad("recorded sizes (double " + std::to_string(size_double) + ", body id " +
-             std::to_string(size_id) + ", Burgers state " + std::to_string(burgers) +
-             ", reserved " + std::to_string(reserved) + ") differ from this build's (8, 4, 3, 0)");
-  const std::uint64_t payload = h.u64("payload length");
-  const std::uint64_t stored_hash = h.u64("checksum");
+    in.bad("recorded sizes (double " + std::to_string(size_double) + ", body id " +
+           std::to_string(size_id) + ", Burgers state " + std::to_string(burgers) + ", reserved " +
+           std::to_string(reserved) + ") differ from this build's (8, 4, 3, 0)");
+  const std::uint64_t payload = in.u64("payload length");
+  const std::uint64_t stored_hash = in.u64("checksum");
   if (payload > size - kHeaderSize)
-    head.bad("truncated at byte " + std::to_string(size) + ": the header declares " +
-             std::to_string(payload) + " payload bytes, i.e. a file of " +
-             (payload > std::numeric_limits<std::uint64_t>::max() - kHeaderSize
-                  ? std::string("more than 2^64")
-                  : std::to_string(payload + kHeaderSize)) +
-             " bytes");
+    in.bad("truncated at byte " + std::to_string(size) + ": the header declares " +
+           std::to_string(payload) + " payload bytes, i.e. a file of " +
+           (payload > std::numeric_limits<std::uint64_t>::max() - kHeaderSize
+                ? std::string("more than 2^64")
+                : std::to_string(payload + kHeaderSize)) +
+           " bytes");
   if (payload < size - kHeaderSize)
-    head.bad(std::to_string(size - kHeaderSize - payload) +
-             " unexpected bytes after the end of the checkpoint at byte " +
-             std::to_string(kHeaderSize + payload));
-  const std::uint64_t hash = fnv1a(kFnvOffset, bytes.data() + kHeaderSize, size - kHeaderSize);
+    in.bad(std::to_string(size - kHeaderSize - payload) +
+           " unexpected bytes after the end of the checkpoint at byte " +
+           std::to_string(kHeaderSize + payload));
+  SUBGRADE_ASSERT(in.pos() == kHeaderSize, "checkpoint header size");
+  const std::uint64_t hash = in.hashToEnd();
   if (hash != stored_hash)
-    head.bad("checksum mismatch: the file is damaged (stored " + hex(stored_hash) + ", computed " +
-             hex(hash) + ")");
+    in.bad("checksum mismatch: the file is damaged (stored " + hex(stored_hash) + ", computed " +
+           hex(hash) + ")");
 
+  // Payload, second pass.
+  in.seek(kHeaderSize);
   Checkpoint c;
-  Cursor in(file, bytes.data(), kHeaderSize, size);
-
-  Cursor meta = in.section("META");
-  c.label = meta.str("label");
-  c.config_fingerprint = meta.str("config_fingerprint");
-  meta.expectEnd("META");
+  in.beginSection("META");
+  c.label = in.str("label");
+  c.config_fingerprint = in.str("config_fingerprint");
+  in.endSection("META");
 
   world::WorldState& w = c.world;
-  Cursor time = in.section("TIME");
-  w.time = time.f64("time");
-  const std::int64_t steps = time.i64("steps");
+  in.beginSection("TIME");
+  w.time = in.f64("time");
+  const std::int64_t steps = in.i64("steps");
   if (steps < std::numeric_limits<long>::min() || steps > std::numeric_limits<long>::max())
-    time.bad("steps " + std::to_string(steps) + " does not fit this build's long");
+    in.bad("steps " + std::to_string(steps) + " does not fit this build's long");
   w.steps = static_cast<long>(steps);
-  const std::size_t started_at = time.pos();
-  const std::uint8_t started = time.u8("started");
+  const std::size_t started_at = in.pos();
+  const std::uint8_t started = in.u8("started");
   if (started > 1)
-    time.bad("started flag at byte " + std::to_string(started_at) + " is " +
-             std::to_string(started) + ", must be 0 or 1");
+    in.bad("started flag at byte " + std::to_string(started_at) + " is " + std::to_string(started) +
+           ", must be 0 or 1");
   w.started = started == 1;
-  w.dt = time.f64("dt");
-  time.expectEnd("TIME");
+  w.dt = in.f64("dt");
+  in.endSection("TIME");
 
-  Cursor body = in.section("BODY");
-  w.bodies.resize(body.count(kBodyRecord, "body"));
+  in.beginSection("BODY");
+  w.bodies.resize(in.count(kBodyRecord, "body"));
   for (world::BodyState& b : w.bodies) {
-    b.kind = body.u8("body");
-    b.radius = body.f64("body");
-    body.vec(b.position, "body");
-    b.orientation.w() = body.f64("body");
-    b.orientation.x() = body.f64("body");
-    b.orientation.y() = body.f64("body");
-    b.orientation.z() = body.f64("body");
-    body.vec(b.velocity_half, "body");
-    body.vec(b.acceleration, "body");
-    body.vec(b.angular_velocity_half, "body");
-    body.vec(b.angular_acceleration, "body");
-    body.vec(b.persistent_force, "body");
-    body.vec(b.dof_linear, "body");
-    body.vec(b.dof_angular, "body");
+    b.kind = in.u8("body");
+    b.radius = in.f64("body");
+    in.vec(b.position, "body");
+    b.orientation.w() = in.f64("body");
+    b.orientation.x() = in.f64("body");
+    b.orientation.y() = in.f64("body");
+    b.orientation.z() = in.f64("body");
+    in.vec(b.velocity_half, "body");
+    in.vec(b.acceleration, "body");
+    in.vec(b.angular_velocity_half, "body");
+    in.vec(b.angular_acceleration, "body");
+    in.vec(b.persistent_force, "body");
+    in.vec(b.dof_linear, "body");
+    in.vec(b.dof_angular, "body");
   }
-  body.expectEnd("BODY");
+  in.endSection("BODY");
 
-  Cursor pair = in.section("PAIR");
-  w.pairs.resize(pair.count(kPairRecord, "pair"));
+  in.beginSection("PAIR");
+  w.pairs.resize(in.count(kPairRecord, "pair"));
   for (world::PairState& p : w.pairs) {
-    p.a = pair.i32("pair");
-    p.b = pair.i32("pair");
-    pair.vec(p.history.tangential_force, "pair");
-    pair.vec(p.history.rolling_moment, "pair");
-    p.history.twisting_moment = pair.f64("pair");
-    pair.vec(p.history.normal, "pair");
+    p.a = in.i32("pair");
+    p.b = in.i32("pair");
+    in.vec(p.history.tangential_force, "pair");
+    in.vec(p.history.rolling_moment, "pair");
+    p.history.twisting_moment = in.f64("pair");
+    in.vec(p.history.normal, "pair");
   }
-  pair.expectEnd("PAIR");
+  in.endSection("PAIR");
 
-  Cursor supp = in.section("SUPP");
-  const std::size_t n_support = supp.count(kSupportRecord, "support");
+  in.beginSection("SUPP");
+  const std::size_t n_support = in.count(kSupportRecord, "support");
   c.support_reference.resize(n_support);
   c.support_states.resize(n_support);
   for (std::size_t i = 0; i < n_support; ++i) {
-    supp.vec(c.support_reference[i], "support");
-    for (rheology::BurgersState& s : c.support_states[i]) {
-      s.s = supp.f64("support");
-      s.z = supp.f64("support");
-      s.u_prev = supp.f64("support");
+    in.vec(c.support_reference[i], "support");
+    for (rheology::BurgersState& st : c.support_states[i]) {
+      st.s = in.f64("support");
+      st.z = in.f64("support");
+      st.u_prev = in.f64("support");
     }
   }
-  supp.expectEnd("SUPP");
+  in.endSection("SUPP");
 
-  Cursor scal = in.section("SCAL");
+  in.beginSection("SCAL");
   // Smallest record: an empty name (8 bytes) and the value (8 bytes).
-  c.scalars.resize(scal.count(16, "scalar"));
+  c.scalars.resize(in.count(16, "scalar"));
   for (auto& [name, value] : c.scalars) {
-    name = scal.str("scalar name");
-    value = scal.f64("scalar value");
+    name = in.str("scalar name");
+    value = in.f64("scalar value");
   }
-  scal.expectEnd("SCAL");
-  in.expectEnd("payload");
+  in.endSection("SCAL");
+  in.expectEnd();
   return c;
 }
 

@@ -102,6 +102,9 @@ void checkName(Problems& problems, const std::string& what, const std::string& n
                  " characters, at most " + std::to_string(kMaxNameLength) + " allowed");
   if (name.find_first_of(" \t\r\n\v\f") != std::string::npos)
     problems.add(what + " name \"" + name + "\": must not contain whitespace");
+  // Legacy readers decode "%xx" in names (their escape for spaces), so '%' would be altered.
+  if (name.find('%') != std::string::npos)
+    problems.add(what + " name \"" + name + "\": must not contain '%'");
   if (!seen.insert(name).second) problems.add(what + " name \"" + name + "\": used twice");
 }
 

@@ -22,7 +22,8 @@
 namespace subgrade::io {
 
 /// A named scalar array, one value per point (or per cell). Name: 1-255 characters, no
-/// whitespace, unique within the file. Unit: whatever the values hold (SI).
+/// whitespace and no '%' (legacy readers decode "%xx" escapes), unique within the file. Unit:
+/// whatever the values hold (SI).
 struct VtkScalarField {
   std::string name;            ///< array name shown in ParaView, e.g. "radius"
   std::vector<double> values;  ///< one per point or cell [SI unit of the quantity]
@@ -36,9 +37,9 @@ struct VtkVectorField {
 
 /// Particles as POLYDATA: POINTS [m], one VERTICES cell per point (so ParaView renders them
 /// without a filter), POINT_DATA with the scalar then the vector arrays. Throws InputError if an
-/// array's size differs from points.size(), a name is empty, has whitespace, is longer than 255
-/// characters or is repeated, or the title has a line break or more than 255 characters; IoError
-/// if the file cannot be written (no file is left behind).
+/// array's size differs from points.size(), a name is empty, has whitespace or '%', is longer than
+/// 255 characters or is repeated, or the title has a line break or more than 255 characters;
+/// IoError if the file cannot be written (no file is left behind).
 void writeVtkPoints(const std::filesystem::path& file, const std::vector<Vec3>& points,
                     const std::vector<VtkScalarField>& scalars,
                     const std::vector<VtkVectorField>& vectors, const std::string& title);

@@ -172,6 +172,20 @@ TEST(VtkPoints, ArraySizeMismatchAndBadNamesAreAllReportedAndNothingIsWritten) {
   expectNoFile(p);
 }
 
+TEST(VtkPoints, PercentInANameIsAnInputError) {
+  const fs::path p = tempPath("percent.vtk");
+  fs::remove(p);
+  try {
+    subgrade::io::writeVtkPoints(p, {{0, 0, 0}}, {}, {{"u%20z", {{0, 0, 0}}}}, "t");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"u%20z\": must not contain '%'"), std::string::npos)
+        << e.what();
+  }
+  expectNoFile(p);
+}
+
 TEST(VtkPoints, UnwritablePathThrowsIoErrorAndLeavesNoFile) {
   const fs::path p = tempPath("no_such_dir") / "points.vtk";
   EXPECT_THROW(subgrade::io::writeVtkPoints(p, {{0, 0, 0}}, {{"radius", {1.0}}}, {}, "t"), IoError);
