@@ -1,16 +1,79 @@
-// plate-load: the plate load test of paper §2.3 (and its peer benchmark).
+// plate-load: the plate load test of paper §2.3 (the main job), its peer benchmark, and the
+// figures (renders from saved results, never inside the physics step).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "core/error.hpp"
+#include "render/figures.hpp"
 #include "scenarios/bench.hpp"
+#include "scenarios/plate_load.hpp"
 
+namespace fs = std::filesystem;
 using namespace subgrade;
 
+namespace {
+
+/// A relative asset path is looked up in the working directory, then in the source tree.
+fs::path resolveAsset(const fs::path& p) {
+  if (p.is_absolute() || fs::exists(p)) return p;
+  const fs::path in_tree = fs::path(SUBGRADE_SOURCE_DIR) / p;
+  return fs::exists(in_tree) ? in_tree : p;
+}
+
+std::string keysHelp() {
+  std::string s = "\nParameters (override with --set section.key=value; the defaults are the paper's):\n";
+  for (const auto& k : scenarios::configKeys()) {
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-32s %-12s %-14s %s\n", k.key.c_str(), k.unit.c_str(),
+                  k.default_value.c_str(), k.description.c_str());
+    s += line;
+  }
+  return s;
+}
+
+std::vector<fs::path> renderAll(const fs::path& plate_results, const fs::path& soft_contact_csv,
+                                const fs::path& out) {
+  std::vector<fs::path> written;
+  if (!soft_contact_csv.empty() && fs::exists(soft_contact_csv))
+    written.push_back(render::renderSoftContactFigure(soft_contact_csv, out));
+  if (!plate_results.empty()) {
+    for (const auto& p : render::renderPlateLoadFigures(plate_results, out)) written.push_back(p);
+  }
+  return written;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"plate-load: DEM plate load test on a granular layer over fixed or Burgers-supported tiles"};
+  CLI::App app{
+      "plate-load: DEM plate load test (paper §2.3): a ~0.4 m granular layer in a 1 m x 1 m funnel of "
+      "frictionless walls on 40 x 40 bottom tiles, fixed or held by Burgers supports, loaded through a faceted "
+      "steel plate to 250 kPa. Writes DIR/<scenario>/{timeseries.csv, tiles.csv, particles.csv, particles.vtk, "
+      "tiles.vtk, plate.vtk, scene.json, summary.json} and renders the figures."};
   app.require_subcommand(0, 1);
+  std::string preset = "quick", config_file, scenario = "both", out_dir = "out/plate-load", renders = "renders";
+  std::string soft_contact_csv = "out/soft-contact/soft_contact.csv";
+  std::vector<std::string> overrides;
+  bool resume = false, no_render = false;
+  double stop_at = 0.0;
+  int threads = 0;
+  auto* preset_opt = app.add_option("--preset", preset, "paper | quick | tiny (assets/presets/NAME.toml)")
+                         ->capture_default_str();
+  app.add_option("--config", config_file, "a TOML config file instead of a preset")->excludes(preset_opt);
+  app.add_option("--scenario", scenario, "fixed | viscoelastic | both")->capture_default_str();
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  app.add_option("--set", overrides, "override a parameter: section.key=value (repeatable)");
+  app.add_option("--threads", threads, "OpenMP threads (overrides output.threads; results do not depend on it)");
+  app.add_flag("--resume", resume, "continue from the checkpoints in the output directory");
+  app.add_option("--stop-at", stop_at, "stop with a checkpoint at this simulated time [s] (resume later)");
+  app.add_option("--renders", renders, "where the figures go")->capture_default_str();
+  app.add_option("--soft-contact-csv", soft_contact_csv, "soft-contact results to render as Fig. 5 if present")
+      ->capture_default_str();
+  app.add_flag("--no-render", no_render, "do not render figures");
+  app.footer(keysHelp());
+
   scenarios::BenchConfig bench;
   auto* bench_cmd = app.add_subcommand(
       "bench",
@@ -24,6 +87,13 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads")->capture_default_str();
   bench_cmd->add_option("--dt", bench.dt, "time step [s]")->capture_default_str();
   bench_cmd->add_option("--skin", bench.verlet_distance, "neighbour skin [m]; 0 = 0.25 r_min")->capture_default_str();
+
+  std::string render_from, render_out = "renders", render_sc;
+  auto* render_cmd = app.add_subcommand("render", "Re-render the figures from a results folder, without simulating");
+  render_cmd->add_option("--from", render_from, "plate-load results folder (holding fixed/ and/or viscoelastic/)");
+  render_cmd->add_option("--soft-contact-csv", render_sc, "soft_contact.csv for Fig. 5");
+  render_cmd->add_option("--out", render_out, "where the figures go")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,8 +112,54 @@ int main(int argc, char** argv) {
                   r.warmup_seconds);
       return 0;
     }
-    std::fprintf(stderr, "plate-load: the simulation is not wired yet (issue 4)\n");
-    return 2;
+    if (*render_cmd) {
+      if (render_from.empty() && render_sc.empty())
+        throw InputError({"render: give --from DIR and/or --soft-contact-csv FILE"});
+      if (!render_sc.empty() && !fs::exists(render_sc))
+        throw InputError({"render: --soft-contact-csv " + render_sc + " does not exist"});
+      for (const auto& p : renderAll(render_from, render_sc, render_out)) std::printf("wrote %s\n", p.c_str());
+      return 0;
+    }
+    // The simulation.
+    scenarios::PlateLoadConfig cfg;
+    const fs::path file = config_file.empty() ? resolveAsset("assets/presets/" + preset + ".toml") : fs::path(config_file);
+    if (config_file.empty() && !fs::exists(file))
+      throw InputError({"--preset " + preset + " is unknown: allowed paper, quick, tiny (no " + file.string() + ")"});
+    cfg = scenarios::loadPlateLoadConfig(file);
+    scenarios::applyOverrides(cfg, overrides);
+    if (threads != 0) cfg.threads = threads;
+    cfg.plate_mesh = resolveAsset(cfg.plate_mesh).string();
+    scenarios::PlateLoadRunOptions opt;
+    opt.out_dir = out_dir;
+    opt.resume = resume;
+    opt.stop_at = stop_at;
+    if (scenario == "fixed") opt.scenarios = {scenarios::PlateScenario::Fixed};
+    else if (scenario == "viscoelastic") opt.scenarios = {scenarios::PlateScenario::Viscoelastic};
+    else if (scenario != "both")
+      throw InputError({"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both"});
+    const auto info = scenarios::runPlateLoad(cfg, opt);
+    std::printf("plate-load (%s): %d particles, layer %.4f m thick, porosity %.3f, dt = %.4g s\n",
+                config_file.empty() ? preset.c_str() : config_file.c_str(), info.layer.particles, info.layer.thickness,
+                info.layer.porosity, info.dt);
+    bool complete = true;
+    for (const auto& s : info.scenarios) {
+      if (s.stopped_early) {
+        complete = false;
+        std::printf("  %-13s stopped early (checkpoint written; --resume continues)\n", s.name.c_str());
+        continue;
+      }
+      const double expected = s.final_row.tiles_force_z;  // printed beside its reference in summary.json
+      std::printf("  %-13s plate settlement %.3f mm, tiles carry %.1f N, mean tile uz %.3f mm, max %.3f mm, "
+                  "tile-force CV under the plate %.3f, %.3g particle-steps/s, %.1f s\n",
+                  s.name.c_str(), s.final_row.plate_settlement * 1e3, expected, s.final_row.tiles_mean_uz * 1e3,
+                  s.final_row.tiles_max_uz * 1e3, s.tiles_force_cv_footprint, s.particle_steps_per_second,
+                  s.wall_seconds);
+    }
+    std::printf("  outputs in %s\n", out_dir.c_str());
+    if (complete && !no_render) {
+      for (const auto& p : renderAll(out_dir, soft_contact_csv, renders)) std::printf("  wrote %s\n", p.c_str());
+    }
+    return 0;
   } catch (const InputError& e) {
     for (const auto& p : e.problems()) std::fprintf(stderr, "plate-load: %s\n", p.c_str());
     return 2;

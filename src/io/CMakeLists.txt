@@ -2,6 +2,8 @@
 add_library(subgrade_io STATIC
   mesh_loader.cpp
   output_file.cpp
+  vtk_writer.cpp
+  checkpoint.cpp
 )
-target_link_libraries(subgrade_io PUBLIC subgrade_core PRIVATE assimp::assimp)
+target_link_libraries(subgrade_io PUBLIC subgrade_core subgrade_rheology PRIVATE assimp::assimp)
 subgrade_warnings(subgrade_io)

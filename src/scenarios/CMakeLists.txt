@@ -2,6 +2,13 @@
 add_library(subgrade_scenarios STATIC
   packing.cpp
   soft_contact.cpp
+  plate_load_config.cpp
+  materials.cpp
+  bench.cpp
+  plate_load.cpp
+  plate_load_run.cpp
 )
-target_link_libraries(subgrade_scenarios PUBLIC subgrade_core subgrade_world subgrade_reference)
+target_link_libraries(subgrade_scenarios
+  PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io
+  PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 subgrade_warnings(subgrade_scenarios)

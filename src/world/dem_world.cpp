@@ -47,6 +47,8 @@ std::vector<std::string> validate(const WorldSettings& s) {
   checkFinite(pr, "gravity [m/s^2]", s.gravity);
   if (s.threads < 1 || s.threads > 256)
     pr.add("threads = " + std::to_string(s.threads) + " is invalid: allowed 1 to 256");
+  if (s.parallel_threshold < 1)
+    pr.add("parallel_threshold = " + std::to_string(s.parallel_threshold) + " is invalid: allowed >= 1");
   if (s.critical_dt_interval < 0)
     pr.add("critical_dt_interval = " + std::to_string(s.critical_dt_interval) +
            " is invalid: allowed >= 0 (0 = never)");
@@ -244,7 +246,7 @@ StepReport DemWorld::step() {
 void DemWorld::resetForces() {
   const int n = bodyCount();
   const Vec3 g = m_settings.gravity;
-  parallelFor(n, m_settings.threads, [&](int i) {
+  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     m_force[i] = m_mass[i] * g + m_persistent_force[i];
     m_torque[i].setZero();
   });
@@ -282,7 +284,7 @@ bool DemWorld::needsRebuild() const {
   const double half_skin = 0.5 * m_settings.verlet_distance;
   const double lim2 = half_skin * half_skin;
   const int exceeded = parallelReduce(
-      n, m_settings.threads, 0,
+      n, m_settings.threads, m_settings.parallel_threshold, 0,
       [&](int i) {
         double d = (m_pos[i] - m_pos_at_rebuild[i]).squaredNorm();
         if (m_kind[i] != ShapeKind::Sphere) {
@@ -384,7 +386,7 @@ void DemWorld::detectContacts() {
     int active;
   };
   const Acc acc = parallelReduce(
-      np, m_settings.threads, Acc{0.0, 0},
+      np, m_settings.threads, m_settings.parallel_threshold, Acc{0.0, 0},
       [&](int k) {
         const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
         ContactGeometry g;
@@ -431,7 +433,7 @@ void DemWorld::detectContacts() {
 void DemWorld::computeContactForces() {
   const int np = static_cast<int>(m_pairs.size());
   const int nm = m_n_materials;
-  parallelFor(np, m_settings.threads, [&](int k) {
+  parallelFor(np, m_settings.threads, m_settings.parallel_threshold, [&](int k) {
     if (!m_touch[k]) {
       m_pair_force[k].setZero();
       m_pair_torque_a[k].setZero();
@@ -460,7 +462,7 @@ void DemWorld::computeContactForces() {
     m_pair_torque_a[k] = (m_point[k] - m_pos[a]).cross(-load.force) - load.moment;
   });
   const int n = bodyCount();
-  parallelFor(n, m_settings.threads, [&](int i) {
+  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
       const int k = m_inc[e];
@@ -490,7 +492,7 @@ void DemWorld::integrate() {
   // Velocity Verlet as kick-drift: v(n+1/2) = v(n-1/2) + a(n) dt (first step: v(0) + a(0) dt/2),
   // x(n+1) = x(n) + v(n+1/2) dt. Second order in positions; velocities at t(n) and predicted at
   // t(n+1) are v(n+1/2) -/+ a(n) dt/2.
-  parallelFor(n, m_settings.threads, [&](int i) {
+  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     m_pos_prev[i] = m_pos[i];
     const DofMask& d = m_dofs[i];
     if (m_inv_mass[i] > 0.0) {
@@ -534,7 +536,10 @@ double DemWorld::estimateCriticalTimeStep(BodyId& worst) const {
   // Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2 (translation, with the
   // rotation coupling of a tangential spring on a sphere: 1/m + r^2/I = 3.5/m).
   const int n = bodyCount();
-  std::vector<double> k_body(static_cast<size_t>(n), 0.0), lambda(static_cast<size_t>(n), 0.0);
+  std::vector<double>& k_body = m_scratch_k;
+  std::vector<double>& lambda = m_scratch_lambda;
+  k_body.assign(static_cast<size_t>(n), 0.0);  // reuses capacity: no allocation once sized
+  lambda.assign(static_cast<size_t>(n), 0.0);
   for (size_t k = 0; k < m_pairs.size(); ++k) {
     if (!m_touch[k]) continue;
     const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
@@ -575,7 +580,7 @@ StepReport DemWorld::checkHealth() {
   StepReport r;
   const int n = bodyCount();
   const int bad = parallelReduce(
-      n, m_settings.threads, 0,
+      n, m_settings.threads, m_settings.parallel_threshold, 0,
       [&](int i) { return (finiteVec(m_pos[i]) && finiteVec(m_vel_half[i]) && finiteVec(m_angvel_half[i])) ? 0 : 1; },
       [](int x, int y) { return x | y; });
   if (bad) {

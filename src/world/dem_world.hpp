@@ -95,6 +95,9 @@ struct WorldSettings {
   /// Neighbour skin: candidate pairs are kept until some body has moved by half of it [m].
   double verlet_distance = 1.0e-3;
   int threads = 1;  ///< OpenMP threads for the per-pair and per-body loops
+  /// Loops shorter than this run serially: below ~4000 items an OpenMP region's fork, join and
+  /// barrier cost more than the work (measured with perf on the tiny plate-load preset) [-].
+  int parallel_threshold = 4096;
   /// Health: an overlap above this fraction of the smaller radius stops the run [-].
   double max_overlap_fraction = 0.2;
   /// Health: how often (steps) the critical time step is estimated; 0 = never.
@@ -273,6 +276,7 @@ class DemWorld {
   std::vector<int> m_inc_start, m_inc;
   std::vector<std::uint8_t> m_inc_is_b;
   std::vector<int> m_inc_fill;  // scratch for building the incidence lists
+  mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
   int m_active_contacts = 0;
   double m_max_overlap_fraction = 0.0;
   int m_max_overlap_pair = -1;

@@ -9,12 +9,12 @@
 
 namespace subgrade::world {
 
-inline constexpr int kParallelThreshold = 256;  ///< shortest loop worth a parallel region
 inline constexpr int kMaxThreads = 256;
 
+/// f(i) for i in [0, n); in parallel only when n >= min_n.
 template <class F>
-void parallelFor(int n, int threads, F&& f) {
-  if (threads <= 1 || n < kParallelThreshold) {
+void parallelFor(int n, int threads, int min_n, F&& f) {
+  if (threads <= 1 || n < min_n) {
     for (int i = 0; i < n; ++i) f(i);
     return;
   }
@@ -24,8 +24,8 @@ void parallelFor(int n, int threads, F&& f) {
 
 /// acc = op(acc, f(i)) over i, starting from init in every thread.
 template <class T, class F, class Op>
-T parallelReduce(int n, int threads, T init, F&& f, Op&& op) {
-  if (threads <= 1 || n < kParallelThreshold) {
+T parallelReduce(int n, int threads, int min_n, T init, F&& f, Op&& op) {
+  if (threads <= 1 || n < min_n) {
     T acc = init;
     for (int i = 0; i < n; ++i) acc = op(acc, f(i));
     return acc;

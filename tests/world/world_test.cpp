@@ -184,11 +184,11 @@ TEST(DemWorld, SameInputSameStateForAnyThreadCount) {
   auto run = [](int threads) {
     WorldSettings s = settings(1e-5);
     s.threads = threads;
+    s.parallel_threshold = 64;  // so that two threads really split every loop of this small scene
     DemWorld w(s);
     w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = 1e4, .cn = 1.0, .kt = 5e3, .mu = 0.4}));
     w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e4, .cn = 1.0, .kt = 5e3, .mu = 0.4}));
     addFloor(w);
-    // 600 spheres: above the parallel threshold, so two threads really split the loops.
     for (int i = 0; i < 600; ++i)
       addBall(w, Vec3(-0.2 + 0.021 * (i % 20), -0.2 + 0.021 * ((i / 20) % 10), 0.011 + 0.0205 * (i / 200)), 0.01);
     for (int k = 0; k < 2000; ++k) EXPECT_TRUE(w.step().ok());

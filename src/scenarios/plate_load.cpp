@@ -1,0 +1,350 @@
+#include "scenarios/plate_load.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "io/output_file.hpp"
+#include "io/vtk_writer.hpp"
+#include "rheology/hertz_mindlin.hpp"
+#include "scenarios/materials.hpp"
+#include "scenarios/packing.hpp"
+
+namespace subgrade::scenarios {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+double sphereVolume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+}  // namespace
+
+const char* scenarioName(PlateScenario s) { return s == PlateScenario::Fixed ? "fixed" : "viscoelastic"; }
+
+PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const TriangleMesh& plate_mesh) : m_cfg(cfg) {
+  Problems pr;
+  pr.addAll(validate(cfg));
+  pr.addAll(checkClosed(plate_mesh), "plate.mesh " + cfg.plate_mesh + ": ");
+  pr.throwIfAny();
+
+  // The plate: centroid at the origin, mass prescribed (paper: 10 kg), geometry from the mesh.
+  const MeshMassProperties unit = computeMassProperties(plate_mesh, 1.0);
+  m_mesh = translated(plate_mesh, -unit.centroid);
+  m_plate_inertia = scaledToMass(unit, cfg.plate_mass).inertia;
+  const Aabb bb = boundingBox(m_mesh);
+  m_plate_thickness = bb.max.z() - bb.min.z();
+  for (const Vec3& v : m_mesh.vertices) m_plate_radius = std::max(m_plate_radius, v.head<2>().norm());
+  if (std::abs(2.0 * m_plate_radius - cfg.plate_diameter) > 0.01 * cfg.plate_diameter)
+    pr.add("plate.mesh " + cfg.plate_mesh + " has a diameter of " + formatValue(2.0 * m_plate_radius) +
+           " m but plate.diameter = " + formatValue(cfg.plate_diameter) + " m: allowed within 1 %");
+  if (2.0 * m_plate_radius >= cfg.box_size)
+    pr.add("plate.mesh " + cfg.plate_mesh + " does not fit in the box (geometry.box_size = " + formatValue(cfg.box_size) + " m)");
+  pr.throwIfAny();
+
+  // Time step: a fraction of the Rayleigh time step of the smallest particle.
+  m_dt_rayleigh = rheology::rayleighTimeStep(cfg.r_min, cfg.particles.density, cfg.particles.young, cfg.particles.poisson);
+  const double dt = cfg.dt > 0.0 ? cfg.dt : cfg.dt_fraction * m_dt_rayleigh;
+
+  // The loose packing above the tiles (top faces at z = 0), sized to the target layer.
+  const double L = cfg.box_size;
+  LoosePackingParams pp;
+  pp.r_min = cfg.r_min;
+  pp.r_max = cfg.r_max;
+  pp.box_min = Vec3(0, 0, 0);
+  pp.count = static_cast<int>(std::lround(estimatedParticleCount(cfg)));
+  pp.seed = cfg.seed;
+  pp.box_max = Vec3(L, L, 1.0);
+  pp.box_max.z() = requiredHeight(pp);
+  pr.addAll(validate(pp), "packing: ");
+  pr.throwIfAny();
+  const std::vector<Sphere> spheres = generateLoosePacking(pp);
+  double z_top = 0.0;
+  for (const Sphere& s : spheres) z_top = std::max(z_top, s.center.z() + s.radius);
+
+  world::WorldSettings ws;
+  ws.gravity = Vec3(0, 0, -cfg.gravity);
+  ws.dt = dt;
+  ws.threads = cfg.threads;
+  ws.verlet_distance = cfg.verlet_distance > 0.0 ? cfg.verlet_distance : 0.25 * cfg.r_min;
+  ws.domain_min = Vec3(-0.2 * L, -0.2 * L, -cfg.tile_height - 0.5 * L);
+  ws.domain_max = Vec3(1.2 * L, 1.2 * L, z_top + 0.5 * L);
+  m_world = std::make_unique<world::DemWorld>(ws);
+  world::DemWorld& w = *m_world;
+  setGranularContactModels(w, cfg.particles, cfg.tiles, cfg.plate_material, cfg.walls, cfg.restitution);
+
+  m_walls = addSquareFunnel(w, L, -cfg.tile_height, z_top + 0.1 * L, cfg.wall_thickness);
+  // Tiles: dynamic boxes held fixed until t_ref, each carrying a permanent upward force equal to
+  // its own weight (the geostatic balance of the paper).
+  const double sx = L / cfg.tiles_nx, sy = L / cfg.tiles_ny;
+  for (int j = 0; j < cfg.tiles_ny; ++j) {
+    for (int i = 0; i < cfg.tiles_nx; ++i) {
+      world::BoxDef b;
+      b.position = Vec3((i + 0.5) * sx, (j + 0.5) * sy, -0.5 * cfg.tile_height);
+      b.half_extents = Vec3(0.5 * sx, 0.5 * sy, 0.5 * cfg.tile_height);
+      b.mass = cfg.tiles.density * sx * sy * cfg.tile_height;
+      b.material = kTiles;
+      b.dofs = world::DofMask::fixed();
+      const BodyId id = w.addBox(b);
+      w.setPersistentForce(id, Vec3(0, 0, b.mass * cfg.gravity));
+      m_tiles.push_back(id);
+    }
+  }
+  m_first_particle = w.bodyCount();
+  for (const Sphere& s : spheres) {
+    world::SphereDef d;
+    d.position = s.center;
+    d.radius = s.radius;
+    d.density = cfg.particles.density;
+    d.material = kParticles;
+    w.addSphere(d);
+  }
+  m_n_particles = static_cast<int>(spheres.size());
+  w.addCallback([this](world::DemWorld& wd) { applyLoad(wd); });
+}
+
+void PlateLoadSimulation::placePlate() {
+  SUBGRADE_ASSERT(!hasPlate(), "the plate is placed once");
+  world::DemWorld& w = *m_world;
+  const Vec3 c(0.5 * m_cfg.box_size, 0.5 * m_cfg.box_size, 0.0);
+  double z_top = 0.0;
+  for (int k = 0; k < m_n_particles; ++k) {
+    const BodyId i = m_first_particle + k;
+    const Vec3& x = w.position(i);
+    if ((x - c).head<2>().norm() < m_plate_radius + w.radius(i)) z_top = std::max(z_top, x.z() + w.radius(i));
+  }
+  world::MeshDef md;
+  md.mesh = &m_mesh;
+  md.position = Vec3(c.x(), c.y(), z_top + 0.05 * m_cfg.r_min + 0.5 * m_plate_thickness);
+  md.mass = m_cfg.plate_mass;
+  md.inertia = m_plate_inertia;
+  for (const Vec3& v : m_mesh.vertices) md.bounding_radius = std::max(md.bounding_radius, v.norm());
+  md.material = kPlate;
+  md.dofs = world::DofMask::free();
+  m_plate = w.addMesh(md);
+}
+
+void PlateLoadSimulation::beginScenario(PlateScenario s) {
+  SUBGRADE_ASSERT(!m_started_scenario, "one scenario per simulation");
+  world::DemWorld& w = *m_world;
+  m_scenario = s;
+  m_started_scenario = true;
+  m_reference.resize(static_cast<size_t>(w.bodyCount()));
+  for (int i = 0; i < w.bodyCount(); ++i) m_reference[i] = w.position(i);
+  if (s == PlateScenario::Viscoelastic) {
+    for (BodyId t : m_tiles) w.setDofs(t, world::DofMask::verticalOnly());
+    m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg), world::kVerticalAxis);
+  }
+}
+
+double PlateLoadSimulation::plateLoad(double t) const {
+  if (!m_started_scenario || t < m_cfg.t_ref) return 0.0;
+  return m_cfg.F_max * std::min(1.0, (t - m_cfg.t_ref) / m_cfg.ramp_time);
+}
+
+void PlateLoadSimulation::applyLoad(world::DemWorld& w) {
+  if (m_plate == kNoBody) return;
+  // Called in the pre-integration phase: time() is the force-evaluation time.
+  const double F = plateLoad(w.time());
+  if (F > 0.0) w.addForce(m_plate, Vec3(0, 0, -F));
+}
+
+Vec3 PlateLoadSimulation::referencePosition(BodyId i) const {
+  return m_reference.empty() ? m_world->positionAtForces(i) : m_reference[i];
+}
+
+TimeSeriesRow PlateLoadSimulation::sample() const {
+  const world::DemWorld& w = *m_world;
+  TimeSeriesRow r;
+  r.t = w.forceTime();
+  r.F = plateLoad(r.t);
+  if (hasPlate()) r.plate_settlement = referencePosition(m_plate).z() - w.positionAtForces(m_plate).z();
+  double sum_uz = 0.0;
+  for (BodyId t : m_tiles) {
+    r.tiles_force_z += -w.contactForce(t).z();
+    const double uz = w.positionAtForces(t).z() - referencePosition(t).z();
+    sum_uz += uz;
+    if (std::abs(uz) > std::abs(r.tiles_max_uz)) r.tiles_max_uz = uz;
+  }
+  r.tiles_mean_uz = m_tiles.empty() ? 0.0 : sum_uz / static_cast<double>(m_tiles.size());
+  r.kinetic_energy = w.kineticEnergy();
+  double net = 0.0;
+  for (int k = 0; k < m_n_particles; ++k) net += w.force(m_first_particle + k).norm();
+  double contact = 0.0;
+  const auto cs = w.contacts();
+  for (const auto& c : cs) contact += c.force.norm();
+  r.unbalanced_force = (cs.empty() || contact == 0.0) ? 0.0
+                       : (net / m_n_particles) / (contact / static_cast<double>(cs.size()));
+  return r;
+}
+
+LayerInfo PlateLoadSimulation::measureLayer() const {
+  const world::DemWorld& w = *m_world;
+  LayerInfo info;
+  info.particles = m_n_particles;
+  const double L = m_cfg.box_size, cell = 2.0 * m_cfg.r_max;
+  const int n = std::max(1, static_cast<int>(L / cell));
+  std::vector<double> top(static_cast<size_t>(n * n), -kInf);
+  double volume = 0.0;
+  for (int k = 0; k < m_n_particles; ++k) {
+    const BodyId i = m_first_particle + k;
+    const Vec3& x = w.position(i);
+    const int cx = std::clamp(static_cast<int>(x.x() / L * n), 0, n - 1);
+    const int cy = std::clamp(static_cast<int>(x.y() / L * n), 0, n - 1);
+    top[cx + n * cy] = std::max(top[cx + n * cy], x.z() + w.radius(i));
+    volume += sphereVolume(w.radius(i));
+  }
+  double sum = 0.0;
+  int used = 0;
+  for (double t : top)
+    if (std::isfinite(t)) {
+      sum += t;
+      ++used;
+    }
+  // Tile tops are at z = 0 until the foundation moves.
+  info.thickness = used ? sum / used : 0.0;
+  info.porosity = info.thickness > 0.0 ? 1.0 - volume / (L * L * info.thickness) : 0.0;
+  return info;
+}
+
+io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std::string& fingerprint) const {
+  io::Checkpoint c;
+  c.label = label;
+  c.config_fingerprint = fingerprint;
+  c.world = m_world->captureState();
+  if (m_support) {
+    for (int k = 0; k < m_support->size(); ++k) c.support_reference.push_back(m_support->reference(k));
+    c.support_states = m_support->states();
+  }
+  c.scalars.emplace_back("has_plate", hasPlate() ? 1.0 : 0.0);
+  return c;
+}
+
+void PlateLoadSimulation::restore(const io::Checkpoint& c) {
+  const auto has_plate = io::findScalar(c, "has_plate");
+  if (has_plate && *has_plate > 0.5 && !hasPlate()) placePlate();
+  m_world->restoreState(c.world);
+  if (m_support) {
+    if (c.support_states.size() != static_cast<size_t>(m_support->size()))
+      throw InputError({"checkpoint '" + c.label + "' has no foundation state for " +
+                        std::to_string(m_support->size()) + " tiles"});
+    m_support->restore(c.support_reference, c.support_states);
+  }
+}
+
+namespace {
+void writeCsvRows(const std::filesystem::path& file, const std::string& header,
+                  const std::function<void(io::OutputFile&)>& rows) {
+  io::OutputFile f(file);
+  f.printf("%s\n", header.c_str());
+  rows(f);
+  f.commit();
+}
+}  // namespace
+
+void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
+  const world::DemWorld& w = *m_world;
+  io::makeDirectories(dir);
+  const std::vector<double> fz = tileForces();
+  const std::vector<Vec3> tile_c = tileCentres();
+  std::vector<double> uz(m_tiles.size());
+  std::vector<Vec3> tile_h(m_tiles.size());
+  for (size_t k = 0; k < m_tiles.size(); ++k) {
+    uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
+    tile_h[k] = w.halfExtents(m_tiles[k]);
+  }
+  writeCsvRows(dir / "tiles.csv", "i,j,x,y,Fz,uz", [&](io::OutputFile& f) {
+    for (size_t k = 0; k < m_tiles.size(); ++k)
+      f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
+               static_cast<int>(k) / m_cfg.tiles_nx, tile_c[k].x(), tile_c[k].y(), fz[k], uz[k]);
+  });
+  std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
+  std::vector<double> rad(pos.size()), dmag(pos.size());
+  for (int k = 0; k < m_n_particles; ++k) {
+    const BodyId i = m_first_particle + k;
+    pos[k] = w.positionAtForces(i);
+    disp[k] = pos[k] - referencePosition(i);
+    vel[k] = w.velocityAtForces(i);
+    rad[k] = w.radius(i);
+    dmag[k] = disp[k].norm();
+  }
+  writeCsvRows(dir / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz", [&](io::OutputFile& f) {
+    for (int k = 0; k < m_n_particles; ++k)
+      f.printf("%d,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", m_first_particle + k, pos[k].x(), pos[k].y(),
+               pos[k].z(), rad[k], disp[k].x(), disp[k].y(), disp[k].z(), vel[k].x(), vel[k].y(), vel[k].z());
+  });
+  io::writeVtkPoints(dir / "particles.vtk", pos,
+                     {{"radius", rad}, {"displacement_magnitude", dmag}},
+                     {{"displacement", disp}, {"velocity", vel}},
+                     std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario));
+  io::writeVtkBoxes(dir / "tiles.vtk", tile_c, tile_h, {{"Fz", fz}, {"uz", uz}},
+                    std::string("subgrade plate-load tiles, scenario ") + scenarioName(m_scenario));
+  nlohmann::json plate = nullptr;
+  if (hasPlate()) {
+    const Vec3 pc = w.positionAtForces(m_plate);
+    const Quat q = w.orientation(m_plate);
+    std::vector<Vec3> verts;
+    for (const Vec3& v : m_mesh.vertices) verts.push_back(pc + q * v);
+    io::writeVtkMesh(dir / "plate.vtk", verts, m_mesh.triangles, "subgrade plate-load plate");
+    int side_vertices = 0;  // a right prism: the vertices not on the axis, two per edge
+    for (const Vec3& v : m_mesh.vertices) side_vertices += v.head<2>().norm() > 1e-9 ? 1 : 0;
+    plate = {{"center", {pc.x(), pc.y(), pc.z()}},
+             {"radius", m_plate_radius},
+             {"thickness", m_plate_thickness},
+             {"edges", side_vertices / 2}};
+  }
+  double mean_d = 0.0;
+  for (double r : rad) mean_d += 2.0 * r;
+  mean_d /= std::max(1, m_n_particles);
+  const nlohmann::json scene = {{"scenario", scenarioName(m_scenario)},
+                                {"box_size", m_cfg.box_size},
+                                {"tiles_nx", m_cfg.tiles_nx},
+                                {"tiles_ny", m_cfg.tiles_ny},
+                                {"tile_size", m_cfg.box_size / m_cfg.tiles_nx},
+                                {"tile_height", m_cfg.tile_height},
+                                {"tile_top_z", 0.0},
+                                {"plate", plate},
+                                {"t", w.forceTime()},
+                                {"mean_diameter", mean_d}};
+  io::OutputFile f(dir / "scene.json");
+  f.printf("%s\n", scene.dump(2).c_str());
+  f.commit();
+}
+
+std::vector<double> PlateLoadSimulation::tileForces() const {
+  std::vector<double> fz;
+  for (BodyId t : m_tiles) fz.push_back(-m_world->contactForce(t).z());
+  return fz;
+}
+
+std::vector<Vec3> PlateLoadSimulation::tileCentres() const {
+  std::vector<Vec3> c;
+  for (BodyId t : m_tiles) c.push_back(m_world->positionAtForces(t));
+  return c;
+}
+
+double PlateLoadSimulation::particleWeight() const {
+  double m = 0.0;
+  for (int k = 0; k < m_n_particles; ++k) m += m_world->mass(m_first_particle + k);
+  return m * m_cfg.gravity;
+}
+
+double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres, const Vec3& plate_centre,
+                        double plate_radius) {
+  double s = 0.0, s2 = 0.0;
+  int n = 0;
+  for (size_t k = 0; k < fz.size(); ++k) {
+    if ((centres[k] - plate_centre).head<2>().norm() > plate_radius) continue;
+    s += fz[k];
+    s2 += fz[k] * fz[k];
+    ++n;
+  }
+  if (n < 2 || s == 0.0) return 0.0;
+  const double mean = s / n;
+  return std::sqrt(std::max(0.0, s2 / n - mean * mean)) / mean;
+}
+
+}  // namespace subgrade::scenarios

@@ -1,0 +1,137 @@
+#pragma once
+/// The plate load test of paper §2.3: a granular layer in a 1 m x 1 m funnel of frictionless
+/// walls on 40 x 40 bottom tiles (fixed, or held by Burgers supports from t_ref on), a faceted
+/// steel plate loaded to F_max. Used by the plate-load executable and the tests.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/mesh.hpp"
+#include "io/checkpoint.hpp"
+#include "scenarios/plate_load_config.hpp"
+#include "world/burgers_support.hpp"
+#include "world/dem_world.hpp"
+
+namespace subgrade::scenarios {
+
+enum class PlateScenario { Fixed, Viscoelastic };
+const char* scenarioName(PlateScenario s);
+
+/// One row of timeseries.csv.
+struct TimeSeriesRow {
+  double t = 0.0;                 ///< [s]
+  double F = 0.0;                 ///< load applied to the plate (downward) [N]
+  double plate_settlement = 0.0;  ///< plate displacement since t_ref, positive down [m]
+  double tiles_force_z = 0.0;     ///< sum of the vertical forces the tiles receive from the layer, positive down [N]
+  double tiles_mean_uz = 0.0;     ///< mean tile displacement since t_ref, negative down [m]
+  double tiles_max_uz = 0.0;      ///< displacement of the tile that moved most (signed, negative down) [m]
+  double kinetic_energy = 0.0;    ///< of all bodies [J]
+  double unbalanced_force = 0.0;  ///< mean |net force| on particles / mean |contact force| [-]
+};
+
+/// Measured properties of the settled layer.
+struct LayerInfo {
+  int particles = 0;
+  double thickness = 0.0;  ///< mean height of the top surface above the tiles [m]
+  double porosity = 0.0;   ///< 1 - particle volume / (L^2 thickness) [-]
+};
+
+/// The scene and its state; one instance per run (settling, or one scenario).
+class PlateLoadSimulation {
+ public:
+  /// Builds walls, tiles and the loose packing (no plate yet). Throws InputError on a bad config
+  /// or a plate mesh that does not match plate.diameter.
+  PlateLoadSimulation(const PlateLoadConfig& cfg, const TriangleMesh& plate_mesh);
+
+  /// Places the plate on the layer: centred on the box, its lowest face a hair above the highest
+  /// particle under its footprint.
+  void placePlate();
+  bool hasPlate() const { return m_plate != kNoBody; }
+
+  /// Switches to a scenario at t_ref: stores every position as the reference; for viscoelastic
+  /// the tiles are released vertically onto Burgers supports; the plate load ramps from here.
+  void beginScenario(PlateScenario s);
+
+  [[nodiscard]] world::StepReport step() { return m_world->step(); }
+  double time() const { return m_world->time(); }
+  double dt() const { return m_world->timeStep(); }
+  const world::DemWorld& world() const { return *m_world; }
+  int particleCount() const { return m_n_particles; }
+
+  /// The load on the plate at time t [N].
+  double plateLoad(double t) const;
+  TimeSeriesRow sample() const;
+  LayerInfo measureLayer() const;
+
+  /// Snapshot for a checkpoint, and the reverse into a freshly built simulation.
+  io::Checkpoint capture(const std::string& label, const std::string& fingerprint) const;
+  void restore(const io::Checkpoint& c);
+
+  /// Writes tiles.csv, particles.csv, particles.vtk, tiles.vtk, plate.vtk and scene.json into dir.
+  void writeState(const std::filesystem::path& dir) const;
+
+  double rayleighTimeStep() const { return m_dt_rayleigh; }
+  /// Vertical force each tile receives from the layer at the last step, positive down [N].
+  std::vector<double> tileForces() const;
+  /// Tile centres at the last force evaluation [m].
+  std::vector<Vec3> tileCentres() const;
+  /// Total weight of the particles [N].
+  double particleWeight() const;
+  PlateScenario scenario() const { return m_scenario; }
+
+ private:
+  void applyLoad(world::DemWorld& w);
+  Vec3 referencePosition(BodyId i) const;
+
+  PlateLoadConfig m_cfg;
+  TriangleMesh m_mesh;  // centroid at the origin
+  Mat3 m_plate_inertia = Mat3::Identity();
+  double m_plate_thickness = 0.0, m_plate_radius = 0.0;
+  std::unique_ptr<world::DemWorld> m_world;
+  std::vector<BodyId> m_tiles, m_walls;
+  BodyId m_first_particle = 0;
+  int m_n_particles = 0;
+  BodyId m_plate = kNoBody;
+  double m_dt_rayleigh = 0.0;
+  world::BurgersSupport* m_support = nullptr;
+  PlateScenario m_scenario = PlateScenario::Fixed;
+  bool m_started_scenario = false;
+  std::vector<Vec3> m_reference;  // every body at t_ref (empty before)
+};
+
+/// What a whole run did, for summary.json.
+struct PlateLoadRunInfo {
+  LayerInfo layer;
+  double dt = 0.0, dt_rayleigh = 0.0;  ///< [s]
+  double settle_wall_seconds = 0.0;
+  struct Scenario {
+    std::string name;
+    double wall_seconds = 0.0;
+    long steps = 0;
+    double particle_steps_per_second = 0.0;
+    TimeSeriesRow final_row;
+    double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
+    bool stopped_early = false;             ///< --stop-at reached: resumable
+  };
+  std::vector<Scenario> scenarios;
+};
+
+struct PlateLoadRunOptions {
+  std::filesystem::path out_dir = "out/plate-load";
+  std::vector<PlateScenario> scenarios{PlateScenario::Fixed, PlateScenario::Viscoelastic};
+  bool resume = false;       ///< continue from the checkpoints in out_dir when they match
+  double stop_at = 0.0;      ///< stop (with a checkpoint) at this simulated time [s]; 0 = run to t_end
+  std::FILE* progress = stderr;
+};
+
+/// Settles (or reuses out_dir/settled.ckpt), runs each scenario from the same settled state,
+/// writes every output. Throws InputError / IoError / std::runtime_error (unhealthy step).
+PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt);
+
+/// Coefficient of variation (std / mean) of the tile forces whose centres lie under the plate.
+double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres, const Vec3& plate_centre,
+                        double plate_radius);
+
+}  // namespace subgrade::scenarios
