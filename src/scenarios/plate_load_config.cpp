@@ -39,16 +39,10 @@ struct Binding {
 enum class FieldKind { Double, Int, UInt64, String };
 
 FieldKind kindOf(const Binding& b) {
-  switch (b.field.index()) {
-    case 1:
-      return FieldKind::Int;
-    case 2:
-      return FieldKind::UInt64;
-    case 3:
-      return FieldKind::String;
-    default:
-      return FieldKind::Double;  // plain double or a material's double
-  }
+  if (std::holds_alternative<int PlateLoadConfig::*>(b.field)) return FieldKind::Int;
+  if (std::holds_alternative<std::uint64_t PlateLoadConfig::*>(b.field)) return FieldKind::UInt64;
+  if (std::holds_alternative<std::string PlateLoadConfig::*>(b.field)) return FieldKind::String;
+  return FieldKind::Double;  // a plain double or a material's double
 }
 
 double* doubleRef(const Binding& b, PlateLoadConfig& c) {
@@ -67,7 +61,7 @@ struct MaterialBinding {
   const char* who;  // subject of the description
   MaterialConfig PlateLoadConfig::*member;
   bool has_density;
-  const char* paper[5];  // the paper's value of density, young, poisson, friction, rolling
+  const char* paper[4];  // Table 1's density, young, poisson, friction
 };
 
 std::vector<Binding> makeBindings() {
@@ -100,22 +94,14 @@ std::vector<Binding> makeBindings() {
   add("materials.restitution", "[-]",
       "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);
   const MaterialBinding materials[] = {
-      {"materials.particles",
-       "particles",
-       &C::particles,
-       true,
-       {"2650", "1.0e9", "0.25", "0.577", "none"}},
-      {"materials.tiles",
-       "bottom tiles",
-       &C::tiles,
-       true,
-       {"2650", "1.0e9", "0.25", "0.577", "none"}},
+      {"materials.particles", "particles", &C::particles, true, {"2650", "1.0e9", "0.25", "0.577"}},
+      {"materials.tiles", "bottom tiles", &C::tiles, true, {"2650", "1.0e9", "0.25", "0.577"}},
       {"materials.plate",
        "steel plate",
        &C::plate_material,
        true,
-       {"7800", "210e9", "0.25", "none, the particles' 0.577", "none"}},
-      {"materials.walls", "walls", &C::walls, false, {"-", "210e9", "0.25", "0.000", "none"}},
+       {"7800", "210e9", "0.25", "none, the particles' 0.577"}},
+      {"materials.walls", "walls", &C::walls, false, {"-", "210e9", "0.25", "0.000"}},
   };
   for (const auto& m : materials) {
     const std::string s = m.section;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,7 @@ TEST(PlateLoadConfig, DefaultsAreThePapersParameters) {
   EXPECT_EQ(c.gravity, 10.0);
   EXPECT_EQ(c.t_ref, 2.0);
   // 250 kPa on the 0.3 m plate: F_max / (pi 0.15^2) = 250.6 kPa; the paper rounds.
-  EXPECT_NEAR(c.F_max / (M_PI * 0.15 * 0.15), 250.0e3, 1.0e3);
+  EXPECT_NEAR(c.F_max / (std::numbers::pi * 0.15 * 0.15), 250.0e3, 1.0e3);
   EXPECT_TRUE(sc::validate(c).empty()) << joined(sc::validate(c));
 }
 
@@ -130,10 +131,10 @@ TEST(PlateLoadConfig, EstimatedParticleCountUsesTheMeanCubedRadius) {
     const double r = c.r_min + (i + 0.5) / n * (c.r_max - c.r_min);
     mean_r3 += r * r * r / n;
   }
-  const double expected = 0.4 * 1.0 * 0.6 / (4.0 / 3.0 * M_PI * mean_r3);
+  const double expected = 0.4 * 1.0 * 0.6 / (4.0 / 3.0 * std::numbers::pi * mean_r3);
   EXPECT_NEAR(sc::estimatedParticleCount(c) / expected, 1.0, 1e-6);
   c.r_min = c.r_max = 0.01;  // equal radii
-  EXPECT_NEAR(sc::estimatedParticleCount(c), 0.24 / (4.0 / 3.0 * M_PI * 1e-6), 1e-6);
+  EXPECT_NEAR(sc::estimatedParticleCount(c), 0.24 / (4.0 / 3.0 * std::numbers::pi * 1e-6), 1e-6);
 }
 
 TEST(PlateLoadConfig, FileValuesOverrideTheBaseAndIntegersAreAcceptedForDoubles) {
