@@ -20,4 +20,24 @@ ContactGeometry sphereSphere(const Vec3& ca, double ra, const Vec3& cb, double r
 ContactGeometry boxSphere(const Vec3& box_centre, const Quat& box_rot, const Vec3& half,
                           const Vec3& cb, double rb);
 
+/// The point of triangle (a, b, c) closest to p (regions: vertices, edges, face) [m].
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+/// Running search for the contact of a sphere with a closed, outward-oriented triangle mesh:
+/// feed it the candidate triangles (body frame); the nearest surface point decides. A centre
+/// behind the nearest face (inside the solid) is pushed out along that face's outward normal.
+class SphereMeshQuery {
+ public:
+  SphereMeshQuery(const Vec3& centre, double radius) : m_c(centre), m_r(radius) {}
+  void addTriangle(const Vec3& a, const Vec3& b, const Vec3& c);
+  /// The contact in the frame the triangles were given in.
+  ContactGeometry result() const;
+
+ private:
+  Vec3 m_c;
+  double m_r;
+  double m_best_d2 = kInf;
+  Vec3 m_best_q = Vec3::Zero(), m_best_face_n = Vec3::Zero();
+};
+
 }  // namespace subgrade::world

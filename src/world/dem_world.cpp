@@ -356,9 +356,6 @@ void DemWorld::rebuildCandidates() {
     m_inc[ib] = static_cast<int>(k);
     m_inc_is_b[ib] = 1;
   }
-  m_mesh_pairs.clear();
-  for (size_t k = 0; k < np; ++k)
-    if (m_kind[m_pairs[k].a] == ShapeKind::Mesh) m_mesh_pairs.push_back(static_cast<int>(k));
   m_pos_at_rebuild = m_pos;
   m_rot_at_rebuild = m_rot;
   m_pairs_need_rebuild = false;
@@ -393,7 +390,7 @@ void DemWorld::detectContacts() {
         switch (m_kind[a]) {
           case ShapeKind::Sphere: g = sphereSphere(m_pos[a], m_radius[a], m_pos[b], m_radius[b]); break;
           case ShapeKind::Box: g = boxSphere(m_pos[a], m_rot[a], m_half[a], m_pos[b], m_radius[b]); break;
-          case ShapeKind::Mesh: return Acc{0.0, 0};  // Bullet's narrowphase, serially below
+          case ShapeKind::Mesh: g = m_collision->meshContact(a, m_pos[a], m_rot[a], m_pos[b], m_radius[b]); break;
         }
         m_touch[k] = g.touching ? 1 : 0;
         if (!g.touching) {
@@ -407,25 +404,6 @@ void DemWorld::detectContacts() {
       [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; });
   double max_frac = acc.max_frac;
   int active = acc.active;
-  // Sphere-mesh pairs: Bullet's narrowphase is not thread-safe (pool allocator), and they are few.
-  if (!m_mesh_pairs.empty()) {
-    for (int i = 0; i < bodyCount(); ++i)
-      if (m_kind[i] == ShapeKind::Mesh) m_collision->setPose(i, m_pos[i], m_rot[i]);
-  }
-  for (int k : m_mesh_pairs) {
-    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
-    m_collision->setPose(b, m_pos[b], m_rot[b]);
-    bullet::MeshContactPoint cp;
-    const bool touching = m_collision->meshContact(a, b, cp);
-    m_touch[k] = touching ? 1 : 0;
-    if (!touching) {
-      m_pairs[k].history = ContactHistory{};
-      continue;
-    }
-    ++active;
-    max_frac = std::max(max_frac, cp.overlap / m_radius[b]);
-    kinematics(k, cp.point, cp.normal, cp.overlap);
-  }
   m_active_contacts = active;
   m_max_overlap_fraction = max_frac;
 }

@@ -270,7 +270,6 @@ class DemWorld {
   std::vector<std::uint8_t> m_touch;
   std::vector<Vec3> m_pair_force;                  // on b [N]
   std::vector<Vec3> m_pair_torque_a, m_pair_torque_b;  // about each body's centre [N m]
-  std::vector<int> m_mesh_pairs;                   // pairs handled by Bullet's narrowphase
   bool m_pairs_need_rebuild = true;
   // Incidence (CSR): for body i, pairs m_inc[m_inc_start[i] .. m_inc_start[i+1]), sign in m_inc_sign.
   std::vector<int> m_inc_start, m_inc;

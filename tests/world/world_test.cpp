@@ -5,6 +5,8 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/mesh.hpp"
+#include "world/contact_geometry.hpp"
 #include "world/burgers_support.hpp"
 #include "world/dem_world.hpp"
 
@@ -316,4 +318,65 @@ TEST(DemWorld, RejectsInvalidSettingsAndBodies) {
     EXPECT_EQ(e.problems().size(), 2u);
     EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos);
   }
+}
+
+TEST(ContactGeometry, ClosestPointOnTriangleCoversEveryRegion) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(0.2, 0.3, 5), a, b, c).isApprox(Vec3(0.2, 0.3, 0)));   // face
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(-1, -1, 1), a, b, c).isApprox(a));                    // vertex a
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(2, -0.5, 0), a, b, c).isApprox(b));                   // vertex b
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(0.5, -2, 0), a, b, c).isApprox(Vec3(0.5, 0, 0)));     // edge ab
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(1, 1, 0), a, b, c).isApprox(Vec3(0.5, 0.5, 0)));      // edge bc
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(-3, 0.25, 0), a, b, c).isApprox(Vec3(0, 0.25, 0)));   // edge ca
+}
+
+TEST(DemWorld, SphereRestsOnAFacetedMeshAtTheStaticOverlap) {
+  // A fixed 20-gon prism (the plate's shape) as the floor: a ball settles to m g / kn on its top
+  // face, whether above a face interior or right above a cap triangle's edge.
+  for (const Vec3& xy : {Vec3(0.03, 0.02, 0), Vec3(0.0, 0.0, 0), Vec3(0.1, 0.0, 0)}) {
+    DemWorld w(settings(1e-5));
+    const double kn = 1e5;
+    w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = kn, .cn = 30.0}));
+    const TriangleMesh prism = makePrism(20, 0.15, 0.02);
+    MeshDef md;
+    md.mesh = &prism;
+    md.position = Vec3(0, 0, -0.01);  // top face at z = 0
+    md.mass = 10.0;
+    md.inertia = Mat3::Identity();
+    md.bounding_radius = 0.16;
+    md.material = kWall;
+    md.dofs = DofMask::fixed();
+    w.addMesh(md);
+    const double r = 0.02;
+    const BodyId b = addBall(w, xy + Vec3(0, 0, r + 0.001), r);
+    stepOk(w, 100000);
+    const double expected = w.mass(b) * 10.0 / kn;
+    EXPECT_NEAR(r - w.position(b).z(), expected, 1e-3 * expected) << xy.transpose();
+    EXPECT_NEAR(w.position(b).x(), xy.x(), 1e-9);  // a flat face pushes straight up
+    EXPECT_EQ(w.activeContactCount(), 1);           // one contact, not one per triangle
+  }
+}
+
+TEST(DemWorld, SphereOnAMeshEdgeIsPushedAlongTheEdgeNormal) {
+  DemWorld w(settings(1e-5, 0.0));
+  w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e5}));
+  const TriangleMesh prism = makePrism(4, std::sqrt(2.0) * 0.1, 0.2);  // a 0.2 m cube, rotated 45 deg
+  MeshDef md;
+  md.mesh = &prism;
+  md.mass = 1.0;
+  md.inertia = Mat3::Identity();
+  md.bounding_radius = 0.2;
+  md.material = kWall;
+  md.dofs = DofMask::fixed();
+  md.orientation = Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()));  // faces now axis-aligned
+  w.addMesh(md);
+  // Sphere centre diagonally out from the top edge at x = 0.1, z = 0.1, overlapping by 1 mm.
+  const double r = 0.02;
+  const Vec3 dir = Vec3(1, 0, 1).normalized();
+  addBall(w, Vec3(0.1, 0.0, 0.1) + dir * (r - 1e-3), r);
+  stepOk(w, 1);
+  const auto cs = w.contacts();
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_NEAR(cs[0].overlap, 1e-3, 1e-12);
+  EXPECT_TRUE(cs[0].normal.isApprox(dir, 1e-12));
 }

@@ -1,16 +1,17 @@
 // The Bullet adapter. Bullet does the broadphase (32-bit sweep and prune, over AABBs we set
 // ourselves with the neighbour skin, so no game-tuned margin or gContactBreakingThreshold
-// inflates them) and the sphere-triangle narrowphase for meshes. Sphere-sphere and sphere-box
-// geometry is computed by the world in double precision from its own state.
+// inflates them) and, for meshes, the BVH query for the triangles near a sphere. Distances are
+// computed in double from our own state (Bullet's sphere-triangle algorithm is allocated per
+// triangle per call from a pool that is not thread-safe: measured as the bottleneck of the plate).
 #include "world/bullet/collision_adapter.hpp"
 
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
-#include <unordered_map>
 
 #include "core/error.hpp"
 #include "core/mesh.hpp"
+#include "world/contact_geometry.hpp"
 
 namespace subgrade::world::bullet {
 
@@ -37,30 +38,15 @@ struct CollisionAdapter::Impl {
   std::vector<Vec3> positions;
   std::vector<Quat> rotations;
   long runs = 0;
-  // Per sphere-mesh pair: a cached collision algorithm (created on the pair's first query,
-  // freed when the pair leaves the candidate list).
-  std::unordered_map<std::uint64_t, btCollisionAlgorithm*> mesh_algos;
-  std::vector<bool> is_mesh;
-
-  static std::uint64_t key(BodyId mesh, BodyId sphere) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(mesh)) << 32) | static_cast<std::uint32_t>(sphere);
-  }
-  void freeAlgo(btCollisionAlgorithm* a) {
-    a->~btCollisionAlgorithm();
-    dispatcher.freeCollisionAlgorithm(a);
-  }
-
   Impl(const Vec3& lo, const Vec3& hi, int max_bodies)
       : broadphase(toBt(lo), toBt(hi), static_cast<unsigned>(std::max(max_bodies, 16)), nullptr,
                    /*disableRaycastAccelerator=*/true) {}
 
   ~Impl() {
-    for (auto& [k, a] : mesh_algos) freeAlgo(a);
     for (auto& o : objects) world.removeCollisionObject(o.get());
   }
 
-  void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos, const Quat& rot,
-           bool shape_is_mesh = false) {
+  void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos, const Quat& rot) {
     SUBGRADE_ASSERT(id == static_cast<BodyId>(objects.size()), "bodies must be added in id order");
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape.get());
@@ -76,7 +62,6 @@ struct CollisionAdapter::Impl {
                              sphere ? (kGroupSphere | kGroupOther) : kGroupSphere);
     shapes.push_back(std::move(shape));
     objects.push_back(std::move(obj));
-    is_mesh.push_back(shape_is_mesh);
     positions.push_back(pos);
     rotations.push_back(rot);
   }
@@ -113,7 +98,7 @@ void CollisionAdapter::addMesh(BodyId id, const TriangleMesh& mesh, const Vec3& 
   auto shape = std::make_unique<btBvhTriangleMeshShape>(arr.get(), true, true);
   shape->setMargin(0.0);
   m_impl->mesh_arrays.push_back(std::move(arr));
-  m_impl->add(id, std::move(shape), false, position, orientation, true);
+  m_impl->add(id, std::move(shape), false, position, orientation);
 }
 
 void CollisionAdapter::setPose(BodyId id, const Vec3& position, const Quat& orientation) {
@@ -145,63 +130,36 @@ void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyI
     if (a > b) std::swap(a, b);
     out.emplace_back(a, b);
   }
-  // Drop cached mesh algorithms of pairs that left the candidate list.
-  if (!m.mesh_algos.empty()) {
-    std::vector<std::uint64_t> live;
-    for (const auto& [a, b] : out) {
-      if (m.is_mesh[a]) live.push_back(Impl::key(a, b));
-      if (m.is_mesh[b]) live.push_back(Impl::key(b, a));
-    }
-    std::sort(live.begin(), live.end());
-    for (auto it = m.mesh_algos.begin(); it != m.mesh_algos.end();) {
-      if (std::binary_search(live.begin(), live.end(), it->first)) {
-        ++it;
-      } else {
-        m.freeAlgo(it->second);
-        it = m.mesh_algos.erase(it);
-      }
-    }
-  }
 }
 
-bool CollisionAdapter::meshContact(BodyId mesh, BodyId sphere, MeshContactPoint& out) {
-  Impl& m = *m_impl;
-  btCollisionObject* om = m.objects[mesh].get();
-  btCollisionObject* os = m.objects[sphere].get();
-  btCollisionObjectWrapper wm(nullptr, om->getCollisionShape(), om, om->getWorldTransform(), -1, -1);
-  btCollisionObjectWrapper ws(nullptr, os->getCollisionShape(), os, os->getWorldTransform(), -1, -1);
-  btCollisionAlgorithm*& algo = m.mesh_algos[Impl::key(mesh, sphere)];
-  if (!algo) algo = m.dispatcher.findAlgorithm(&ws, &wm, nullptr, BT_CONTACT_POINT_ALGORITHMS);
-  // Fresh contact points at the current poses: clear what the manifolds kept from last step.
-  btManifoldArray manifolds;
-  algo->getAllContactManifolds(manifolds);
-  for (int k = 0; k < manifolds.size(); ++k) manifolds[k]->clearManifold();
-  btManifoldResult result(&ws, &wm);
-  btDispatcherInfo info;
-  algo->processCollision(&ws, &wm, info, &result);
-  manifolds.resize(0);
-  algo->getAllContactManifolds(manifolds);
-  double deepest = 0.0;
-  bool found = false;
-  for (int k = 0; k < manifolds.size(); ++k) {
-    const btPersistentManifold* pm = manifolds[k];
-    const bool sphere_is_0 = pm->getBody0() == os;
-    for (int c = 0; c < pm->getNumContacts(); ++c) {
-      const btManifoldPoint& pt = pm->getContactPoint(c);
-      const double depth = -pt.getDistance();
-      if (depth <= deepest) continue;
-      deepest = depth;
-      found = true;
-      // Bullet's normal points from body 1 towards body 0 (normalOnB, on B).
-      Vec3 n = fromBt(pt.m_normalWorldOnB);
-      if (!sphere_is_0) n = -n;  // we want mesh -> sphere
-      out.normal = n;
-      out.overlap = depth;
-      // Middle of the overlap: the sphere's deepest point moved back by half the depth.
-      out.point = m.positions[sphere] - n * (static_cast<const btSphereShape*>(os->getCollisionShape())->getRadius() - 0.5 * depth);
-    }
+namespace {
+/// Feeds the triangles Bullet's BVH reports into our exact sphere-mesh query.
+class TriangleCollector final : public btTriangleCallback {
+ public:
+  explicit TriangleCollector(SphereMeshQuery& q) : m_q(q) {}
+  void processTriangle(btVector3* t, int /*part*/, int /*index*/) override {
+    m_q.addTriangle(fromBt(t[0]), fromBt(t[1]), fromBt(t[2]));
   }
-  return found;
+
+ private:
+  SphereMeshQuery& m_q;
+};
+}  // namespace
+
+ContactGeometry CollisionAdapter::meshContact(BodyId mesh, const Vec3& mesh_pos, const Quat& mesh_rot,
+                                              const Vec3& centre, double radius) const {
+  const auto* shape = static_cast<const btBvhTriangleMeshShape*>(m_impl->objects[mesh]->getCollisionShape());
+  const Vec3 c_local = mesh_rot.conjugate() * (centre - mesh_pos);
+  SphereMeshQuery query(c_local, radius);
+  TriangleCollector collect(query);
+  const btVector3 r(radius, radius, radius);
+  shape->processAllTriangles(&collect, toBt(c_local) - r, toBt(c_local) + r);
+  ContactGeometry g = query.result();
+  if (g.touching) {
+    g.normal = mesh_rot * g.normal;
+    g.point = mesh_pos + mesh_rot * g.point;
+  }
+  return g;
 }
 
 long CollisionAdapter::broadphaseRuns() const { return m_impl->runs; }

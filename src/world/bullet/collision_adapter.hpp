@@ -1,25 +1,20 @@
 #pragma once
-/// The only part of subgrade that talks to Bullet: collision objects, the broadphase (sweep and
-/// prune over AABBs we inflate ourselves) and, for triangle meshes, Bullet's narrowphase.
+/// The only part of subgrade that talks to Bullet: collision objects and shapes, the broadphase
+/// (sweep and prune over AABBs we inflate ourselves) and, for triangle meshes, Bullet's BVH
+/// midphase.
 /// Bullet-free header (pimpl) so that world headers stay engine-neutral.
 #include <memory>
 #include <utility>
 #include <vector>
 
 #include "core/types.hpp"
+#include "world/contact_geometry.hpp"
 
 namespace subgrade {
 struct TriangleMesh;
 }
 
 namespace subgrade::world::bullet {
-
-/// One contact point from Bullet's narrowphase, world frame.
-struct MeshContactPoint {
-  Vec3 point = Vec3::Zero();   ///< contact point on the sphere's surface side [m]
-  Vec3 normal = Vec3::Zero();  ///< unit normal from the mesh towards the sphere [-]
-  double overlap = 0.0;        ///< penetration depth, > 0 in contact [m]
-};
 
 class CollisionAdapter {
  public:
@@ -44,9 +39,11 @@ class CollisionAdapter {
   /// non-spheres (boxes and meshes meet only spheres) [m].
   void candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out);
 
-  /// Narrowphase between a sphere and a mesh at the current poses: the deepest contact point,
-  /// or nullopt-like false when they do not touch.
-  bool meshContact(BodyId mesh, BodyId sphere, MeshContactPoint& out);
+  /// Contact of a sphere with a mesh body at the given poses: Bullet's BVH (midphase) picks the
+  /// triangles near the sphere, the distance is computed exactly in double. Read-only on Bullet's
+  /// structures, so safe to call from several threads at once. World frame, normal mesh -> sphere.
+  ContactGeometry meshContact(BodyId mesh, const Vec3& mesh_pos, const Quat& mesh_rot, const Vec3& centre,
+                              double radius) const;
 
   /// Number of broadphase runs so far.
   long broadphaseRuns() const;

@@ -1,0 +1,166 @@
+// The plate-load test on the tiny preset (a 0.5 m box, ~330 coarse particles, shortened timeline):
+// the qualitative acceptance of issue 4, checkpoint/resume identity, bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "scenarios/plate_load.hpp"
+
+namespace fs = std::filesystem;
+using namespace subgrade;
+using namespace subgrade::scenarios;
+
+namespace {
+
+PlateLoadConfig tinyConfig() {
+  PlateLoadConfig c = loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
+  c.plate_mesh = (fs::path(SUBGRADE_SOURCE_DIR) / "assets/plate.obj").string();
+  c.threads = 2;
+  return c;
+}
+
+fs::path freshDir(const std::string& name) {
+  // ctest runs each test in its own process, two at a time: one folder per process.
+  const fs::path d = fs::temp_directory_path() / ("subgrade_plate_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct TileRow {
+  double x, y, Fz, uz;
+};
+std::vector<TileRow> readTiles(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::vector<TileRow> rows;
+  while (std::getline(in, line)) {
+    TileRow r{};
+    int i, j;
+    EXPECT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf", &i, &j, &r.x, &r.y, &r.Fz, &r.uz), 6);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+/// One shared run of both scenarios (the suite's most expensive part, a few seconds).
+const PlateLoadRunInfo& sharedRun(fs::path* dir_out = nullptr) {
+  static const fs::path dir = freshDir("both");
+  static const PlateLoadRunInfo info = [] {
+    PlateLoadRunOptions opt;
+    opt.out_dir = dir;
+    opt.progress = nullptr;
+    return runPlateLoad(tinyConfig(), opt);
+  }();
+  if (dir_out) *dir_out = dir;
+  return info;
+}
+
+}  // namespace
+
+TEST(PlateLoad, FixedTilesStayAndViscoelasticTilesSettleUnderThePlate) {
+  fs::path dir;
+  const auto& info = sharedRun(&dir);
+  ASSERT_EQ(info.scenarios.size(), 2u);
+  const auto fixed = readTiles(dir / "fixed/tiles.csv");
+  const auto visco = readTiles(dir / "viscoelastic/tiles.csv");
+  ASSERT_EQ(fixed.size(), 400u);
+  for (const auto& t : fixed) EXPECT_EQ(t.uz, 0.0);  // fixed scenario: tiles do not move at all
+  // Viscoelastic: tiles under the plate (r < 0.15 m from the centre) settle more than tiles near
+  // the walls (within one tile of them).
+  double under = 0.0, edge = 0.0;
+  int n_under = 0, n_edge = 0;
+  for (const auto& t : visco) {
+    const double r = std::hypot(t.x - 0.25, t.y - 0.25);
+    if (r < 0.15) {
+      under += t.uz;
+      ++n_under;
+    }
+    if (std::min({t.x, t.y, 0.5 - t.x, 0.5 - t.y}) < 0.025) {
+      edge += t.uz;
+      ++n_edge;
+    }
+  }
+  ASSERT_GT(n_under, 0);
+  ASSERT_GT(n_edge, 0);
+  EXPECT_LT(under / n_under, 2.0 * edge / n_edge);  // uz < 0 is down: at least twice as deep
+  EXPECT_LT(under / n_under, -1e-3);
+  // The plate settles more on the soft foundation.
+  EXPECT_GT(info.scenarios[1].final_row.plate_settlement, info.scenarios[0].final_row.plate_settlement);
+}
+
+TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
+  fs::path dir;
+  const auto& info = sharedRun(&dir);
+  for (const auto& s : info.scenarios) {
+    // The tiny preset ends 0.1 s after F_max is reached, not quasi-static: 5 % here (the quick
+    // preset's 2 % acceptance is a command, see the README).
+    const double F = s.final_row.tiles_force_z;
+    EXPECT_GT(F, 0.95 * 17715.0) << s.name;
+    EXPECT_LT(F, 1.10 * (17715.0 + 100.0 + 600.0)) << s.name;
+    EXPECT_DOUBLE_EQ(s.final_row.F, 17715.0) << s.name;
+  }
+  for (const char* f : {"timeseries.csv", "tiles.csv", "particles.csv", "particles.vtk", "tiles.vtk", "plate.vtk",
+                        "scene.json", "summary.json"})
+    EXPECT_TRUE(fs::exists(dir / "viscoelastic" / f)) << f;
+  EXPECT_TRUE(fs::exists(dir / "settled.ckpt"));
+  EXPECT_FALSE(fs::exists(dir / "viscoelastic/checkpoint.ckpt"));  // removed once a scenario completes
+}
+
+TEST(PlateLoad, ResumedRunIsIdenticalToAnUninterruptedOne) {
+  fs::path dir_full;
+  sharedRun(&dir_full);
+  const fs::path dir = freshDir("resume");
+  PlateLoadConfig cfg = tinyConfig();
+  cfg.checkpoint_interval = 0.05;
+  PlateLoadRunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = nullptr;
+  opt.scenarios = {PlateScenario::Viscoelastic};
+  opt.stop_at = 0.83;  // mid-loading
+  const auto first = runPlateLoad(cfg, opt);
+  ASSERT_TRUE(first.scenarios.at(0).stopped_early);
+  EXPECT_FALSE(fs::exists(dir / "viscoelastic/timeseries.csv"));
+  cfg.threads = 1;  // the thread count is not part of the trajectory
+  opt.stop_at = 0.0;
+  opt.resume = true;
+  const auto second = runPlateLoad(cfg, opt);
+  ASSERT_FALSE(second.scenarios.at(0).stopped_early);
+  EXPECT_EQ(slurp(dir / "viscoelastic/timeseries.csv"), slurp(dir_full / "viscoelastic/timeseries.csv"));
+  EXPECT_EQ(slurp(dir / "viscoelastic/particles.csv"), slurp(dir_full / "viscoelastic/particles.csv"));
+  EXPECT_EQ(slurp(dir / "viscoelastic/tiles.csv"), slurp(dir_full / "viscoelastic/tiles.csv"));
+}
+
+TEST(PlateLoad, BadInputWritesNothing) {
+  const fs::path dir = freshDir("bad");
+  PlateLoadRunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = nullptr;
+  PlateLoadConfig cfg = tinyConfig();
+  cfg.plate_mesh = "/nonexistent/plate.obj";
+  EXPECT_THROW(runPlateLoad(cfg, opt), IoError);
+  cfg = tinyConfig();
+  cfg.r_min = 0.04;  // above r_max: radius range inverted
+  try {
+    runPlateLoad(cfg, opt);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r_min"), std::string::npos) << e.what();
+  }
+  cfg = tinyConfig();
+  cfg.plate_diameter = 0.2;  // the mesh is 0.3 m
+  EXPECT_THROW(runPlateLoad(cfg, opt), InputError);
+  EXPECT_FALSE(fs::exists(dir));
+}
