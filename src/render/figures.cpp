@@ -360,7 +360,7 @@ RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scal
   cv.text(title, frame.left, 52, st.title_font, kInk);
   cv.text("section y = " + fmt("%.3f", yc) + " m; particles with centres within " +
               fmt("%.0f", s.mean_diameter * 1000.0) + " mm of it (" + std::to_string(parts.size()) +
-              "); t = " + fmt("%.2f", s.t) + " s; displacement since t = 2 s",
+              "); t = " + fmt("%.2f", s.t) + " s; displacement since t = " + fmt("%.2f", s.t_ref) + " s",
           frame.left, 92, st.tick_font - 2, {80, 80, 80});
   RenderedFigure out{cv.finish(), frame, {}};
   out.colorbar = {std::round(bar.left), std::round(bar.top), std::round(bar.right), std::round(bar.bottom)};

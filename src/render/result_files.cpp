@@ -204,6 +204,7 @@ SceneInfo readScene(const fs::path& path, Problems& problems) {
   number(j, "tile_height", "tile_height", s.tile_height, true);
   number(j, "tile_top_z", "tile_top_z", s.tile_top_z, false);
   number(j, "t", "t", s.t, false);
+  if (j.contains("t_ref")) number(j, "t_ref", "t_ref", s.t_ref, false);
   number(j, "mean_diameter", "mean_diameter", s.mean_diameter, true);
   if (!j.contains("plate") || !j["plate"].is_object()) {
     problems.add(name + ": missing object 'plate'");

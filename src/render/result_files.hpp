@@ -54,6 +54,7 @@ struct SceneInfo {
   double plate_thickness = 0.0;          ///< [m]
   int plate_edges = 0;                   ///< sides of the plate polygon
   double t = 0.0;                        ///< time of the snapshot [s]
+  double t_ref = 2.0;                    ///< reference time of the displacements (optional key, paper: 2 s) [s]
   double mean_diameter = 0.0;            ///< mean particle diameter [m]
 };
 

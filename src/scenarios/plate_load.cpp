@@ -308,6 +308,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
                                 {"tile_top_z", 0.0},
                                 {"plate", plate},
                                 {"t", w.forceTime()},
+                                {"t_ref", m_cfg.t_ref},
                                 {"mean_diameter", mean_d}};
   io::OutputFile f(dir / "scene.json");
   f.printf("%s\n", scene.dump(2).c_str());
