@@ -77,6 +77,13 @@ class Stepper {
         }
       }
     }
+    if (m_progress && target > start) {
+      const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+      std::fprintf(m_progress, "plate-load: [%s] %s done: %ld steps in %.1f s, %.3g particle-steps/s, %d contacts\n",
+                   m_label.c_str(), phase, target - start, el,
+                   static_cast<double>(target - start) * m_sim.particleCount() / el,
+                   m_sim.world().activeContactCount());
+    }
   }
   long steps() const { return m_steps; }
 
