@@ -68,7 +68,7 @@ static void BM_WorldStep(benchmark::State& state) {
   for (int k = 0; k < 2000; ++k) (void)w.step();  // let contacts form
   for (auto _ : state) benchmark::DoNotOptimize(w.step());
   state.counters["particle_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["contacts"] = w.activeContactCount();
 }
 BENCHMARK(BM_WorldStep)->Args({5000, 1})->Args({5000, 2})->Unit(benchmark::kMillisecond);

@@ -112,6 +112,8 @@ struct PlateLoadRunInfo {
     long steps = 0;
     double particle_steps_per_second = 0.0;
     TimeSeriesRow final_row;
+    double expected_tiles_force = 0.0;      ///< weight of particles and plate plus F_max [N]
+    double hold_mean_tiles_force = 0.0;     ///< tiles_force_z averaged over the second half of the hold [N]
     double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
     bool stopped_early = false;             ///< --stop-at reached: resumable
   };

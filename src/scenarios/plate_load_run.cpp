@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -256,6 +257,20 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     si.tiles_force_cv_footprint = footprintForceCv(sim.tileForces(), sim.tileCentres(),
                                                    Vec3(0.5 * cfg.box_size, 0.5 * cfg.box_size, 0), 0.5 * cfg.plate_diameter);
     const double expected = sim.particleWeight() + cfg.plate_mass * cfg.gravity + cfg.F_max;
+    si.expected_tiles_force = expected;
+    {
+      // Quasi-static balance, averaged over the second half of the hold (the ringing of a stiff
+      // granular column averages out; a single sample does not).
+      const double t_from = 0.5 * (cfg.t_ref + cfg.ramp_time + cfg.t_end);
+      double sum = 0.0;
+      int n = 0;
+      for (const auto& r : rows)
+        if (r.t >= t_from) {
+          sum += r.tiles_force_z;
+          ++n;
+        }
+      si.hold_mean_tiles_force = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+    }
     const TimeSeriesRow& fr = si.final_row;
     const nlohmann::json summary = {
         {"scenario", name},
@@ -270,7 +285,9 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
                    {"tiles_max_uz_m", fr.tiles_max_uz}, {"kinetic_energy_J", fr.kinetic_energy},
                    {"unbalanced_force", fr.unbalanced_force}}},
         {"balance", {{"tiles_force_z_N", fr.tiles_force_z}, {"weight_particles_plate_plus_F_max_N", expected},
-                     {"relative_error", fr.tiles_force_z / expected - 1.0}}},
+                     {"relative_error", fr.tiles_force_z / expected - 1.0},
+                     {"hold_mean_tiles_force_z_N", si.hold_mean_tiles_force},
+                     {"hold_mean_relative_error", si.hold_mean_tiles_force / expected - 1.0}}},
         {"tiles_force_cv_under_plate", si.tiles_force_cv_footprint},
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
                          {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},

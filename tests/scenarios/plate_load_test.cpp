@@ -105,11 +105,11 @@ TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
   fs::path dir;
   const auto& info = sharedRun(&dir);
   for (const auto& s : info.scenarios) {
-    // The tiny preset ends 0.1 s after F_max is reached, not quasi-static: 5 % here (the quick
-    // preset's 2 % acceptance is a command, see the README).
-    const double F = s.final_row.tiles_force_z;
-    EXPECT_GT(F, 0.95 * 17715.0) << s.name;
-    EXPECT_LT(F, 1.10 * (17715.0 + 100.0 + 600.0)) << s.name;
+    // Weight of ~330 particles (~0.18 kg each), of the 10 kg plate, and F_max.
+    EXPECT_NEAR(s.expected_tiles_force, 17715.0 + 100.0 + 600.0, 60.0) << s.name;
+    // The tiny layer still rings during its short hold: the force averaged over the last 0.15 s
+    // balances the weight and the load within the 2 % (measured: -0.15 % and +0.48 %).
+    EXPECT_NEAR(s.hold_mean_tiles_force / s.expected_tiles_force, 1.0, 0.02) << s.name;
     EXPECT_DOUBLE_EQ(s.final_row.F, 17715.0) << s.name;
   }
   for (const char* f : {"timeseries.csv", "tiles.csv", "particles.csv", "particles.vtk", "tiles.vtk", "plate.vtk",
