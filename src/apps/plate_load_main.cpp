@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/guarded_main.hpp"
 #include "core/error.hpp"
 #include "render/figures.hpp"
 #include "scenarios/bench.hpp"
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "plate-load: %s (see --help)\n", e.what());
     return 2;
   }
-  try {
+  return apps::guardedMain("plate-load", [&] {
     if (*bench_cmd) {
       const auto r = scenarios::runBench(bench, stderr);
       std::printf("bench: %d particles, L = %g m, %d thread(s), dt = %g s, W = %ld, T = %ld\n", r.particles, bench.box,
@@ -160,14 +161,5 @@ int main(int argc, char** argv) {
       for (const auto& p : renderAll(out_dir, soft_contact_csv, renders)) std::printf("  wrote %s\n", p.c_str());
     }
     return 0;
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems()) std::fprintf(stderr, "plate-load: %s\n", p.c_str());
-    return 2;
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "plate-load: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "plate-load: %s\n", e.what());
-    return 3;
-  }
+  });
 }

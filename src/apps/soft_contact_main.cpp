@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "apps/guarded_main.hpp"
 #include "io/output_file.hpp"
 #include "scenarios/soft_contact.hpp"
 
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "soft-contact: %s (see --help)\n", e.what());
     return 2;
   }
-  try {
+  return apps::guardedMain("soft-contact", [&] {
     {
       const auto problems = scenarios::validate(cfg);
       if (!problems.empty()) throw InputError(problems);
@@ -68,14 +69,5 @@ int main(int argc, char** argv) {
                 static_cast<double>(dem.steps) / dem.wall_seconds, dem.steps, dem.wall_seconds);
     std::printf("  wrote %s\n", csv.c_str());
     return 0;
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems()) std::fprintf(stderr, "soft-contact: %s\n", p.c_str());
-    return 2;
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "soft-contact: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "soft-contact: %s\n", e.what());
-    return 3;
-  }
+  });
 }

@@ -1,6 +1,7 @@
 #include "core/error.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace subgrade {
 
@@ -30,6 +31,10 @@ std::string formatValue(double v) {
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
+}
+
+void requirePositive(Problems& pr, const std::string& name, double v) {
+  if (!(std::isfinite(v) && v > 0.0)) pr.add(name + " = " + formatValue(v) + " is invalid: allowed finite > 0");
 }
 
 void assertFail(const char* expr, const char* file, int line, const char* msg) {

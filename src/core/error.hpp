@@ -42,6 +42,10 @@ class Problems {
 /// Formats a double the way error messages quote values (shortest round-trip form).
 std::string formatValue(double v);
 
+/// Adds "NAME = v is invalid: allowed finite > 0" unless v is finite and positive. NAME carries
+/// the unit, e.g. "dt [s]".
+void requirePositive(Problems& pr, const std::string& name, double v);
+
 [[noreturn]] void assertFail(const char* expr, const char* file, int line, const char* msg);
 
 }  // namespace subgrade

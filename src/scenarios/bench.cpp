@@ -13,11 +13,11 @@ namespace subgrade::scenarios {
 
 std::vector<std::string> validate(const BenchConfig& c) {
   Problems pr;
-  if (!(std::isfinite(c.box) && c.box > 0.0)) pr.add("--box [m] = " + formatValue(c.box) + " is invalid: allowed > 0");
+  requirePositive(pr, "--box [m]", c.box);
   if (c.warmup < 0) pr.add("--warmup = " + std::to_string(c.warmup) + " is invalid: allowed >= 0");
   if (c.steps < 1) pr.add("--steps = " + std::to_string(c.steps) + " is invalid: allowed >= 1");
   if (c.threads < 1 || c.threads > 256) pr.add("--threads = " + std::to_string(c.threads) + " is invalid: allowed 1..256");
-  if (!(std::isfinite(c.dt) && c.dt > 0.0)) pr.add("--dt [s] = " + formatValue(c.dt) + " is invalid: allowed > 0");
+  requirePositive(pr, "--dt [s]", c.dt);
   if (!(std::isfinite(c.verlet_distance) && c.verlet_distance >= 0.0))
     pr.add("--skin [m] = " + formatValue(c.verlet_distance) + " is invalid: allowed >= 0 (0 = auto)");
   return pr.items();

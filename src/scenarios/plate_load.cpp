@@ -123,7 +123,10 @@ void PlateLoadSimulation::placePlate() {
   md.inertia = m_plate_inertia;
   for (const Vec3& v : m_mesh.vertices) md.bounding_radius = std::max(md.bounding_radius, v.norm());
   md.material = kPlate;
-  md.dofs = world::DofMask::free();
+  // A plate load test's jack holds the plate centred and its ball seat lets it tilt ("guided").
+  if (m_cfg.plate_dofs == "free") md.dofs = world::DofMask::free();
+  else if (m_cfg.plate_dofs == "vertical") md.dofs = world::DofMask::verticalOnly();
+  else md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()};
   m_plate = w.addMesh(md);
 }
 

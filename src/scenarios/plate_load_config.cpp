@@ -126,6 +126,8 @@ std::vector<Binding> makeBindings() {
   add("plate.mass", "[kg]", "prescribed plate mass (paper: 10)", &C::plate_mass);
   add("plate.diameter", "[m]", "plate diameter, checked against the mesh (paper: 0.3)",
       &C::plate_diameter);
+  add("plate.dofs", "[-]", "guided (vertical + tilt, as under a jack; default) | free | vertical",
+      &C::plate_dofs);
 
   add("foundation.k1", "[N/m]", "per-tile Maxwell spring; inf = rigid (paper: 12500)", &C::k1);
   add("foundation.c1", "[N s/m]", "per-tile Maxwell dashpot; negative = off (paper: off)", &C::c1);
@@ -696,6 +698,8 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   // [plate]
   if (c.plate_mesh.empty()) ck.fail("plate.mesh", "\"\"", "a non-empty path");
   ck.positive("plate.mass", c.plate_mass);
+  if (c.plate_dofs != "guided" && c.plate_dofs != "free" && c.plate_dofs != "vertical")
+    ck.fail("plate.dofs", "\"" + c.plate_dofs + "\"", "guided, free or vertical");
   if (ck.positive("plate.diameter", c.plate_diameter) && box_ok &&
       !(c.plate_diameter < c.box_size)) {
     ck.fail(

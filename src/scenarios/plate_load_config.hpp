@@ -71,6 +71,9 @@ struct PlateLoadConfig {
   std::string plate_mesh = "assets/plate.obj";  ///< closed triangle mesh, centred, axis z [path]
   double plate_mass = 10.0;                     ///< prescribed mass [kg]
   double plate_diameter = 0.3;                  ///< checked against the mesh [m]
+  /// Degrees of freedom of the plate: "guided" (vertical translation and free tilt, as under a
+  /// jack with a ball seat; not in the paper), "free" (all six), "vertical" (vertical only).
+  std::string plate_dofs = "guided";
 
   // [foundation]: per-tile Burgers parameters, or bedding moduli times the tile's top area.
   double k1 = 12500.0;  ///< Maxwell spring [N/m]

@@ -12,11 +12,6 @@
 namespace subgrade::scenarios {
 
 namespace {
-void positive(Problems& pr, const char* name, double v) {
-  if (!(std::isfinite(v) && v > 0.0))
-    pr.add(std::string(name) + " = " + formatValue(v) + " is invalid: allowed finite > 0");
-}
-
 long roundRatio(double a, double b) { return std::lround(a / b); }
 
 double sphereMass(const SoftContactConfig& c) {
@@ -26,18 +21,18 @@ double sphereMass(const SoftContactConfig& c) {
 
 std::vector<std::string> validate(const SoftContactConfig& c) {
   Problems pr;
-  positive(pr, "dt [s]", c.dt);
-  positive(pr, "t-end [s]", c.t_end);
-  positive(pr, "sample_dt [s]", c.sample_dt);
-  positive(pr, "radius [m]", c.radius);
-  positive(pr, "density [kg/m^3]", c.density);
-  positive(pr, "drop [m]", c.drop);
-  positive(pr, "box_x [m]", c.box_x);
-  positive(pr, "box_y [m]", c.box_y);
-  positive(pr, "box_z [m]", c.box_z);
-  positive(pr, "m_II [kg]", c.m_II);
-  positive(pr, "k3 [N/m]", c.k3);
-  positive(pr, "g [m/s^2]", c.g);
+  requirePositive(pr, "dt [s]", c.dt);
+  requirePositive(pr, "t-end [s]", c.t_end);
+  requirePositive(pr, "sample_dt [s]", c.sample_dt);
+  requirePositive(pr, "radius [m]", c.radius);
+  requirePositive(pr, "density [kg/m^3]", c.density);
+  requirePositive(pr, "drop [m]", c.drop);
+  requirePositive(pr, "box_x [m]", c.box_x);
+  requirePositive(pr, "box_y [m]", c.box_y);
+  requirePositive(pr, "box_z [m]", c.box_z);
+  requirePositive(pr, "m_II [kg]", c.m_II);
+  requirePositive(pr, "k3 [N/m]", c.k3);
+  requirePositive(pr, "g [m/s^2]", c.g);
   rheology::BurgersParams bp{c.k1, c.c1, c.k2, c.c2};
   pr.addAll(rheology::validate(bp), "support: ");
   if (pr.empty()) {

@@ -20,11 +20,6 @@ namespace {
 
 bool finiteVec(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
-void checkPositive(Problems& pr, const char* name, double v) {
-  if (!(std::isfinite(v) && v > 0.0))
-    pr.add(std::string(name) + " = " + formatValue(v) + " is invalid: allowed finite > 0");
-}
-
 void checkFinite(Problems& pr, const char* name, const Vec3& v) {
   if (!finiteVec(v)) pr.add(std::string(name) + " has a non-finite component: allowed finite");
 }
@@ -41,9 +36,9 @@ double angleBetween(const Quat& a, const Quat& b) { return a.angularDistance(b);
 
 std::vector<std::string> validate(const WorldSettings& s) {
   Problems pr;
-  checkPositive(pr, "dt [s]", s.dt);
-  checkPositive(pr, "verlet_distance [m]", s.verlet_distance);
-  checkPositive(pr, "max_overlap_fraction [-]", s.max_overlap_fraction);
+  requirePositive(pr, "dt [s]", s.dt);
+  requirePositive(pr, "verlet_distance [m]", s.verlet_distance);
+  requirePositive(pr, "max_overlap_fraction [-]", s.max_overlap_fraction);
   checkFinite(pr, "gravity [m/s^2]", s.gravity);
   if (s.threads < 1 || s.threads > 256)
     pr.add("threads = " + std::to_string(s.threads) + " is invalid: allowed 1 to 256");
@@ -100,8 +95,8 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
 
 BodyId DemWorld::addSphere(const SphereDef& def) {
   Problems pr;
-  checkPositive(pr, "sphere radius [m]", def.radius);
-  checkPositive(pr, "sphere density [kg/m^3]", def.density);
+  requirePositive(pr, "sphere radius [m]", def.radius);
+  requirePositive(pr, "sphere density [kg/m^3]", def.density);
   checkFinite(pr, "sphere position [m]", def.position);
   checkFinite(pr, "sphere velocity [m/s]", def.velocity);
   pr.throwIfAny();
@@ -123,10 +118,10 @@ BodyId DemWorld::addSphere(const SphereDef& def) {
 
 BodyId DemWorld::addBox(const BoxDef& def) {
   Problems pr;
-  checkPositive(pr, "box half_extents.x [m]", def.half_extents.x());
-  checkPositive(pr, "box half_extents.y [m]", def.half_extents.y());
-  checkPositive(pr, "box half_extents.z [m]", def.half_extents.z());
-  checkPositive(pr, "box mass [kg]", def.mass);
+  requirePositive(pr, "box half_extents.x [m]", def.half_extents.x());
+  requirePositive(pr, "box half_extents.y [m]", def.half_extents.y());
+  requirePositive(pr, "box half_extents.z [m]", def.half_extents.z());
+  requirePositive(pr, "box mass [kg]", def.mass);
   checkFinite(pr, "box position [m]", def.position);
   pr.throwIfAny();
   const BodyId id = pushBody(ShapeKind::Box, def.position, def.orientation, def.material, def.dofs);
@@ -147,8 +142,8 @@ BodyId DemWorld::addBox(const BoxDef& def) {
 BodyId DemWorld::addMesh(const MeshDef& def) {
   Problems pr;
   if (!def.mesh || def.mesh->triangles.empty()) pr.add("mesh: no triangles");
-  checkPositive(pr, "mesh mass [kg]", def.mass);
-  checkPositive(pr, "mesh bounding_radius [m]", def.bounding_radius);
+  requirePositive(pr, "mesh mass [kg]", def.mass);
+  requirePositive(pr, "mesh bounding_radius [m]", def.bounding_radius);
   checkFinite(pr, "mesh position [m]", def.position);
   if (!def.inertia.allFinite() || def.inertia.determinant() <= 0.0)
     pr.add("mesh inertia [kg m^2]: not a positive definite tensor");

@@ -424,9 +424,8 @@ TEST(PlateLoadConfig, ConfigKeysListEveryKeyWithUnitAndDefault) {
     EXPECT_FALSE(k.description.empty()) << k.key;
     // Each key's override with its own default text is accepted and changes nothing.
     PlateLoadConfig c;
-    const std::string value = k.unit == "[path]"
-                                  ? k.default_value.substr(1, k.default_value.size() - 2)
-                                  : k.default_value;
+    const bool quoted = !k.default_value.empty() && k.default_value.front() == '"';  // string keys
+    const std::string value = quoted ? k.default_value.substr(1, k.default_value.size() - 2) : k.default_value;
     sc::applyOverride(c, k.key + "=" + value);
     EXPECT_EQ(sc::configFingerprint(c), sc::configFingerprint(PlateLoadConfig{})) << k.key;
   }
