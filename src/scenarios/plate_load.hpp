@@ -44,6 +44,9 @@ class PlateLoadSimulation {
   /// Builds walls, tiles and the loose packing (no plate yet). Throws InputError on a bad config
   /// or a plate mesh that does not match plate.diameter.
   PlateLoadSimulation(const PlateLoadConfig& cfg, const TriangleMesh& plate_mesh);
+  // The world's load callback refers to this object: it must stay where it was built.
+  PlateLoadSimulation(const PlateLoadSimulation&) = delete;
+  PlateLoadSimulation& operator=(const PlateLoadSimulation&) = delete;
 
   /// Places the plate on the layer: centred on the box, its lowest face a hair above the highest
   /// particle under its footprint.

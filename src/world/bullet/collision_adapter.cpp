@@ -43,7 +43,10 @@ struct CollisionAdapter::Impl {
                    /*disableRaycastAccelerator=*/true) {}
 
   ~Impl() {
-    for (auto& o : objects) world.removeCollisionObject(o.get());
+    // Removing objects one by one is O(N) each in sweep and prune (O(N^2) for 57k bodies: minutes
+    // at exit). Nothing else refers to the proxies (no manifolds, no algorithms), so the world
+    // forgets its objects and the broadphase and pair cache free their arrays whole.
+    world.getCollisionObjectArray().clear();
   }
 
   void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos, const Quat& rot) {
