@@ -127,11 +127,26 @@ void checkCount(Problems& problems, const std::string& what, std::size_t count,
                  std::to_string(kIntMax / ints_per_item) + ")");
 }
 
+/// Every problem, each prefixed with the file it concerns; nothing is written.
+void throwNamingFile(const Problems& problems, const std::filesystem::path& file) {
+  if (problems.empty()) return;
+  Problems prefixed;
+  prefixed.addAll(problems.items(), "VTK file " + file.string() + ": ");
+  prefixed.throwIfAny();
+}
+
 void writeHeader(VtkSink& sink, const std::string& title, const char* dataset) {
   sink.line("# vtk DataFile Version 3.0");
   sink.line(title);
   sink.line("BINARY");
   sink.line(std::string("DATASET ") + dataset);
+}
+
+/// The POINTS block: coordinates as big-endian doubles.
+void writePoints(VtkSink& sink, const std::vector<Vec3>& points) {
+  sink.line("POINTS " + std::to_string(points.size()) + " double");
+  for (const Vec3& p : points) sink.putVec(p);
+  sink.text("\n");
 }
 
 void writeScalarArrays(VtkSink& sink, const std::vector<VtkScalarField>& fields) {
@@ -160,17 +175,11 @@ void writeVtkPoints(const std::filesystem::path& file, const std::vector<Vec3>& 
       problems.add("point vector array \"" + f.name + "\": " + std::to_string(f.values.size()) +
                    " values, must be " + std::to_string(n) + " (one per point)");
   }
-  if (!problems.empty()) {
-    Problems prefixed;
-    prefixed.addAll(problems.items(), "VTK file " + file.string() + ": ");
-    prefixed.throwIfAny();
-  }
+  throwNamingFile(problems, file);
 
   VtkSink sink(file);
   writeHeader(sink, title, "POLYDATA");
-  sink.line("POINTS " + std::to_string(n) + " double");
-  for (const Vec3& p : points) sink.putVec(p);
-  sink.text("\n");
+  writePoints(sink, points);
   // One single-point cell per particle: "1 i".
   sink.line("VERTICES " + std::to_string(n) + " " + std::to_string(2 * n));
   for (std::size_t i = 0; i < n; ++i) {
@@ -213,11 +222,7 @@ void writeVtkBoxes(const std::filesystem::path& file, const std::vector<Vec3>& c
                  " more entries not finite or negative");
   std::set<std::string> seen;
   checkScalars(problems, "cell scalar array", cell_scalars, n, "box", seen);
-  if (!problems.empty()) {
-    Problems prefixed;
-    prefixed.addAll(problems.items(), "VTK file " + file.string() + ": ");
-    prefixed.throwIfAny();
-  }
+  throwNamingFile(problems, file);
 
   VtkSink sink(file);
   writeHeader(sink, title, "UNSTRUCTURED_GRID");
@@ -269,17 +274,11 @@ void writeVtkMesh(const std::filesystem::path& file, const std::vector<Vec3>& ve
   if (bad > kMaxListed)
     problems.add("triangles: " + std::to_string(bad - kMaxListed) +
                  " more with a vertex index out of range");
-  if (!problems.empty()) {
-    Problems prefixed;
-    prefixed.addAll(problems.items(), "VTK file " + file.string() + ": ");
-    prefixed.throwIfAny();
-  }
+  throwNamingFile(problems, file);
 
   VtkSink sink(file);
   writeHeader(sink, title, "POLYDATA");
-  sink.line("POINTS " + std::to_string(nv) + " double");
-  for (const Vec3& p : vertices) sink.putVec(p);
-  sink.text("\n");
+  writePoints(sink, vertices);
   sink.line("POLYGONS " + std::to_string(nt) + " " + std::to_string(4 * nt));
   for (const auto& tri : triangles) {
     sink.putInt(3);
