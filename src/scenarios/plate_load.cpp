@@ -176,11 +176,11 @@ TimeSeriesRow PlateLoadSimulation::sample() const {
   r.kinetic_energy = w.kineticEnergy();
   double net = 0.0;
   for (int k = 0; k < m_n_particles; ++k) net += w.force(m_first_particle + k).norm();
-  double contact = 0.0;
-  const auto cs = w.contacts();
-  for (const auto& c : cs) contact += c.force.norm();
-  r.unbalanced_force = (cs.empty() || contact == 0.0) ? 0.0
-                       : (net / m_n_particles) / (contact / static_cast<double>(cs.size()));
+  // Sampled inside the time loop: the world sums the contact forces in place (no allocation).
+  const double contact = w.contactForceMagnitudeSum();
+  const int n_contacts = w.activeContactCount();
+  r.unbalanced_force = (n_contacts == 0 || contact == 0.0) ? 0.0
+                       : (net / m_n_particles) / (contact / n_contacts);
   return r;
 }
 

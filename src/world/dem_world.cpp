@@ -604,6 +604,13 @@ std::vector<ContactInfo> DemWorld::contacts() const {
   return out;
 }
 
+double DemWorld::contactForceMagnitudeSum() const {
+  double sum = 0.0;
+  for (size_t k = 0; k < m_pairs.size(); ++k)
+    if (m_touch[k]) sum += m_pair_force[k].norm();
+  return sum;
+}
+
 long DemWorld::broadphaseRuns() const { return m_collision ? m_collision->broadphaseRuns() : 0; }
 
 double DemWorld::kineticEnergy() const {

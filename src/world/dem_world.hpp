@@ -215,6 +215,8 @@ class DemWorld {
   /// Contacts (overlap > 0) of the last force evaluation.
   std::vector<ContactInfo> contacts() const;
   int activeContactCount() const { return m_active_contacts; }
+  /// Sum of the contact force magnitudes of the last force evaluation (no allocation) [N].
+  double contactForceMagnitudeSum() const;
   long broadphaseRuns() const;
   /// Kinetic energy at forceTime(): translation and rotation [J].
   double kineticEnergy() const;
