@@ -21,7 +21,7 @@ static void BM_HertzMindlinContact(benchmark::State& state) {
   k.dt = 1e-5;
   rheology::ContactHistory h;
   for (auto _ : state) {
-    auto load = rheology::hertzMindlin(pair, 0.005, 0.01, k, h);
+    auto load = rheology::hertzMindlin(pair, 0.005, 0.01, 0.01, k, h);
     benchmark::DoNotOptimize(load);
   }
 }

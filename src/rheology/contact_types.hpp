@@ -1,5 +1,7 @@
 #pragma once
 /// The engine-neutral contact record shared by the world and the contact laws (pure functions).
+#include <cmath>
+
 #include "core/types.hpp"
 
 namespace subgrade::rheology {
@@ -27,5 +29,16 @@ struct ContactLoad {
   Vec3 moment = Vec3::Zero();  ///< pure moment on b (rolling + twisting), lever arms excluded [N m]
   double normal_force = 0.0;   ///< magnitude of the normal force, >= 0 [N]
 };
+
+/// A stored history vector (tangential force, rolling moment) carried into the tangent plane of
+/// the current normal n: projected onto the plane, its magnitude restored. Shared by the contact
+/// laws so that every law treats its history alike.
+inline Vec3 rotateIntoTangentPlane(const Vec3& stored, const Vec3& n) {
+  const double old2 = stored.squaredNorm();
+  Vec3 p = stored - stored.dot(n) * n;
+  const double new2 = p.squaredNorm();
+  if (new2 > 0.0) p *= std::sqrt(old2 / new2);
+  return p;
+}
 
 }  // namespace subgrade::rheology

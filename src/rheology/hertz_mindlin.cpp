@@ -61,15 +61,6 @@ std::string rangeProblem(const char* name, double v, const char* allowed) {
   return std::string(name) + " = " + formatValue(v) + " is invalid: allowed " + allowed;
 }
 
-// Projects a stored vector onto the plane normal to n and restores its magnitude.
-inline Vec3 rotateIntoPlane(const Vec3& stored, const Vec3& n) {
-  const double old2 = stored.squaredNorm();
-  Vec3 p = stored - stored.dot(n) * n;
-  const double new2 = p.squaredNorm();
-  if (new2 > 0.0) p *= std::sqrt(old2 / new2);
-  return p;
-}
-
 // Scales v down to magnitude cap if it is longer (cap >= 0).
 inline void capMagnitude(Vec3& v, double cap) {
   const double m2 = v.squaredNorm();
@@ -83,12 +74,58 @@ std::vector<std::string> validate(const HertzMaterial& m) {
   if (!std::isfinite(m.young) || m.young <= 0.0)
     out.push_back(rangeProblem("young [Pa]", m.young, "finite > 0"));
   // E* needs 1 - nu^2 > 0 and G = E/(2(1+nu)) > 0; nu <= 0.5 for a stable isotropic solid.
-  if (!std::isfinite(m.poisson) || m.poisson <= -1.0 || m.poisson > 0.5)
-    out.push_back(rangeProblem("poisson [-]", m.poisson, "(-1, 0.5]"));
+  if (!std::isfinite(m.poisson) || !validPoisson(m.poisson))
+    out.push_back(rangeProblem("poisson [-]", m.poisson, kPoissonRange));
   if (!std::isfinite(m.friction) || m.friction < 0.0)
     out.push_back(rangeProblem("friction [-]", m.friction, "finite >= 0"));
   if (!std::isfinite(m.rolling_friction) || m.rolling_friction < 0.0)
     out.push_back(rangeProblem("rolling_friction [-]", m.rolling_friction, "finite >= 0"));
+  return out;
+}
+
+const char* rollingModelName(RollingModel m) {
+  switch (m) {
+    case RollingModel::None: return "none";
+    case RollingModel::Epsd2: return "epsd2";
+    case RollingModel::YadeMindlin: return "yade";
+  }
+  return "?";
+}
+
+std::vector<std::string> validate(const RollingParams& r) {
+  std::vector<std::string> out;
+  if (!std::isfinite(r.kr) || r.kr < 0.0)
+    out.push_back(rangeProblem("kr [N m/rad]", r.kr, "finite >= 0 (0 = kt Rbar^2 per contact)"));
+  if (!std::isfinite(r.ktw) || r.ktw < 0.0)
+    out.push_back(rangeProblem("ktw [N m/rad]", r.ktw, "finite >= 0 (0 = kt Rbar^2 per contact)"));
+  if (!std::isfinite(r.eta) || r.eta < 0.0)
+    out.push_back(rangeProblem("eta [-]", r.eta, "finite >= 0 (0 = no cap)"));
+  return out;
+}
+
+std::vector<std::string> validate(const HertzMindlinPair& p) {
+  std::vector<std::string> out;
+  auto positive = [&](const char* name, double v) {
+    if (!std::isfinite(v) || v <= 0.0) out.push_back(rangeProblem(name, v, "finite > 0 (use makeHertzMindlinPair)"));
+  };
+  auto nonNegative = [&](const char* name, double v) {
+    if (!std::isfinite(v) || v < 0.0) out.push_back(rangeProblem(name, v, "finite >= 0 (use makeHertzMindlinPair)"));
+  };
+  positive("E_star [Pa]", p.E_star);
+  positive("G_star [Pa]", p.G_star);
+  positive("kn_coef [Pa]", p.kn_coef);
+  positive("kt_coef [Pa]", p.kt_coef);
+  nonNegative("mu [-]", p.mu);
+  nonNegative("mu_r [-]", p.mu_r);
+  nonNegative("alpha [-]", p.alpha);
+  nonNegative("cn_coef [Pa^0.5]", p.cn_coef);
+  nonNegative("ct_coef [Pa^0.5]", p.ct_coef);
+  for (auto& s : validate(RollingParams{p.rolling, p.kr, p.ktw, p.eta})) out.push_back(std::move(s));
+  // The hot-path coefficients must be the ones the moduli imply (a pair edited after
+  // makeHertzMindlinPair would otherwise use stale values).
+  if (out.empty() && (std::abs(p.kn_coef - 4.0 / 3.0 * p.E_star) > 1e-12 * p.kn_coef ||
+                      std::abs(p.kt_coef - 8.0 * p.G_star) > 1e-12 * p.kt_coef))
+    out.push_back("kn_coef / kt_coef do not match E_star / G_star: build the pair with makeHertzMindlinPair");
   return out;
 }
 
@@ -124,10 +161,11 @@ double dampingFactorForRestitution(double e) {
 }
 
 HertzMindlinPair makeHertzMindlinPair(const HertzMaterial& a, const HertzMaterial& b,
-                                      double restitution) {
+                                      double restitution, const RollingParams& rolling) {
   Problems problems;
   problems.addAll(validate(a), "material a: ");
   problems.addAll(validate(b), "material b: ");
+  problems.addAll(validate(rolling), "rolling: ");
   if (!std::isfinite(restitution) || restitution < kMinRestitution || restitution > 1.0)
     problems.add(rangeProblem("restitution [-]", restitution, "[0.01, 1]"));
   problems.throwIfAny();
@@ -141,6 +179,10 @@ HertzMindlinPair makeHertzMindlinPair(const HertzMaterial& a, const HertzMateria
   p.mu = std::min(a.friction, b.friction);
   p.mu_r = std::min(a.rolling_friction, b.rolling_friction);
   p.restitution = restitution;
+  p.rolling = rolling.model;
+  p.kr = rolling.kr;
+  p.ktw = rolling.ktw;
+  p.eta = rolling.eta;
   p.alpha = dampingFactorForRestitution(restitution);
   p.kn_coef = 4.0 / 3.0 * p.E_star;
   p.kt_coef = 8.0 * p.G_star;
@@ -155,13 +197,19 @@ double effectiveRadius(double r_a, double r_b) {
   return r_a * r_b / (r_a + r_b);
 }
 
+double meanRadius(double r_a, double r_b) {
+  if (std::isinf(r_a)) return r_b;
+  if (std::isinf(r_b)) return r_a;
+  return 0.5 * (r_a + r_b);
+}
+
 double effectiveMass(double m_a, double m_b) {
   if (std::isinf(m_a)) return m_b;
   if (std::isinf(m_b)) return m_a;
   return m_a * m_b / (m_a + m_b);
 }
 
-ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double m_star,
+ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double R_bar, double m_star,
                          const ContactKinematics& k, ContactHistory& h) {
   ContactLoad load;
   if (k.overlap <= 0.0) return load;
@@ -174,34 +222,55 @@ ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double m_s
   const double fn = std::max(0.0, pair.kn_coef * a * k.overlap - pair.cn_coef * sqrt_ma * vn);
   load.normal_force = fn;
 
-  // Tangential (Mindlin, incremental): rotate the history into the current tangent plane, add the
-  // elastic increment opposing the slip of b, add the dashpot, cap the sum at mu Fn.
+  // Tangential (Mindlin, incremental): rotate the elastic history into the current tangent plane
+  // and add the increment opposing the slip of b. Sliding when the elastic part alone exceeds
+  // mu Fn: it is held at the cap and is the whole force (Yade's rule). Sticking: the dashpot is
+  // added and the sum kept within the Coulomb cone. Only the elastic part is stored.
   const double kt = pair.kt_coef * a;
   const Vec3 vt = k.rel_velocity - vn * n;
-  Vec3 ft_elastic = rotateIntoPlane(h.tangential_force, n) - (kt * k.dt) * vt;
-  Vec3 ft = ft_elastic - (pair.ct_coef * sqrt_ma) * vt;
+  Vec3 ft_elastic = rotateIntoTangentPlane(h.tangential_force, n) - (kt * k.dt) * vt;
   const double cap_t = pair.mu * fn;
-  const double ft2 = ft.squaredNorm();
-  if (ft2 > cap_t * cap_t) {
-    // Sliding: the sum sits at the yield force and the spring holds it (see the header).
-    ft *= (ft2 > 0.0 ? cap_t / std::sqrt(ft2) : 0.0);
-    ft_elastic = ft;
+  Vec3 ft;
+  const double fe2 = ft_elastic.squaredNorm();
+  if (fe2 > cap_t * cap_t) {
+    ft_elastic *= (fe2 > 0.0 ? cap_t / std::sqrt(fe2) : 0.0);
+    ft = ft_elastic;
+  } else {
+    ft = ft_elastic - (pair.ct_coef * sqrt_ma) * vt;
+    capMagnitude(ft, cap_t);
   }
   h.tangential_force = ft_elastic;
   load.force = fn * n + ft;
 
-  // Rolling and twisting: elastic-plastic springs kr = ktw = kt R*^2, capped at mu_r R* Fn.
-  const double k_roll = kt * R_star * R_star;
-  const double cap_roll = pair.mu_r * R_star * fn;
+  // Rolling (bending) and twisting resistance.
   const double wn = k.rel_angular_velocity.dot(n);
   const Vec3 wr = k.rel_angular_velocity - wn * n;
-  Vec3 mr = rotateIntoPlane(h.rolling_moment, n);
-  mr -= k_roll * k.dt * wr;
-  capMagnitude(mr, cap_roll);
-  h.rolling_moment = mr;
-  const double mtw = std::clamp(h.twisting_moment - k_roll * k.dt * wn, -cap_roll, cap_roll);
-  h.twisting_moment = mtw;
-  load.moment = mr + mtw * n;
+  switch (pair.rolling) {
+    case RollingModel::YadeMindlin: {
+      // Yade: Mr -= kr wr dt, |Mr| <= eta Rbar Fn (eta > 0); Mtw -= ktw wn dt, never capped.
+      const double k_derived = kt * R_bar * R_bar;
+      const double kr = pair.kr > 0.0 ? pair.kr : k_derived;
+      const double ktw = pair.ktw > 0.0 ? pair.ktw : k_derived;
+      Vec3 mr = rotateIntoTangentPlane(h.rolling_moment, n) - (kr * k.dt) * wr;
+      if (pair.eta > 0.0) capMagnitude(mr, pair.eta * R_bar * fn);
+      h.rolling_moment = mr;
+      h.twisting_moment -= ktw * k.dt * wn;
+      load.moment = mr + h.twisting_moment * n;
+      break;
+    }
+    case RollingModel::Epsd2: {
+      // LIGGGHTS epsd2: kr = ktw = kt R*^2, both capped at mu_r R* Fn.
+      const double k_roll = kt * R_star * R_star;
+      const double cap_roll = pair.mu_r * R_star * fn;
+      Vec3 mr = rotateIntoTangentPlane(h.rolling_moment, n) - (k_roll * k.dt) * wr;
+      capMagnitude(mr, cap_roll);
+      h.rolling_moment = mr;
+      h.twisting_moment = std::clamp(h.twisting_moment - k_roll * k.dt * wn, -cap_roll, cap_roll);
+      load.moment = mr + h.twisting_moment * n;
+      break;
+    }
+    case RollingModel::None: break;
+  }
 
   h.normal = n;
   return load;

@@ -16,26 +16,31 @@
 ///   coast apart with Fn = 0 for the last part of the overlap. dampingFactorForRestitution()
 ///   includes this clamp, so the rebound restitution is exactly the input e.
 /// - tangential: the elastic force from the history is rotated into the current tangent plane
-///   (magnitude kept), incremented by -kt vt dt with kt = 8 G* a, then the viscous part -ct vt with
-///   ct = alpha sqrt(m* kt) (same alpha, tangential stiffness, same effective mass m*; this is a
-///   damping choice, not a tangential restitution) is added. The Coulomb cap |Ft| <= mu Fn applies
-///   to the elastic + viscous sum; when it is reached the capped sum is stored as the new history
-///   (the spring sits at the yield force while sliding, so it never points along the slip).
-///   The history is only projected, not also spun about the normal with the pair (Yade's twist
-///   correction), which is second order in the rotation per step.
-/// - rolling:    elastic-plastic spring on the rolling part wr = w - (w.n) n: the history moment
-///   is rotated into the current tangent plane (magnitude kept), incremented by -kr wr dt with
-///   kr = kt R*^2, and capped at |Mr| <= mu_r R* Fn. No rolling viscosity.
-/// - twisting:   the same about the normal: Mtw -= ktw (w.n) dt, ktw = kt R*^2, |Mtw| <= mu_r R* Fn
-///   (the "resistance of the same kind"; a Mindlin-Deresiewicz torsion cap (2/3) mu a Fn
-///   would be far weaker, a << R*). So no particle spins freely about a contact normal.
-/// - mu and mu_r are the smaller of the pair: a wall with mu = 0 is frictionless; its rolling
-///   resistance is whatever its HertzMaterial::rolling_friction says (default 0.1).
+///   (magnitude kept) and incremented by -kt vt dt with kt = 8 G* a. Coulomb (as Yade's
+///   Law2_ScGeom_MindlinPhys_Mindlin): if the elastic part exceeds mu Fn the contact slides, the
+///   elastic part is scaled to mu Fn and is the whole tangential force (no dashpot while sliding);
+///   otherwise the viscous part -ct vt, ct = alpha sqrt(m* kt) (same alpha and m*, a damping choice,
+///   not a tangential restitution), is added and the sum is held to mu Fn. The history is always
+///   the elastic part alone, so a dashpot's share never comes back as spring force after a stop or
+///   a slip reversal. The history is only projected, not also spun about the normal with the pair
+///   (Yade's twist correction), which is second order in the rotation per step.
+/// - rolling and twisting, one of two laws (RollingModel; wr = w - (w.n) n, wn = w.n):
+///   * YadeMindlin, the paper's engine (Yade, Law2_ScGeom_MindlinPhys_Mindlin with
+///     includeMoment = True): bending moment Mr -= kr wr dt (history rotated into the tangent
+///     plane), capped at eta Rbar Fn, with Rbar = (Ra + Rb)/2 for two spheres and R for a sphere
+///     on a face; eta = 0: no cap (purely elastic rolling). Twisting Mtw -= ktw wn dt, never capped.
+///     kr, ktw [N m/rad] as given; 0 = derived per contact as kt Rbar^2 (Iwashita and Oda 1998).
+///   * Epsd2 (LIGGGHTS' rolling_friction epsd2): kr = ktw = kt R*^2, |Mr| <= mu_r R* Fn, and the
+///     twisting spring capped the same way; mu_r = the smaller rolling_friction of the pair.
+///   * None: no moment.
+///   No rolling viscosity in either.
+/// - mu and mu_r are the smaller of the pair: a wall with mu = 0 is frictionless.
 ///
 /// R* (effectiveRadius): R_a R_b/(R_a+R_b) for two spheres, R for a sphere on a flat face (tile,
 /// wall, plate facet): the true Hertz sphere-plane value. Note: Yade's Ig2 functors pass R/2 for a
 /// sphere on a box and 2R/3 for a sphere on a facet (its "refR" convention), so its sphere-wall
 /// contacts are softer than Hertz by sqrt(2) resp. sqrt(3/2); we do not follow that.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,8 +56,30 @@ struct HertzMaterial {
   double rolling_friction = 0.1;  ///< rolling resistance mu_r [-]: moment cap mu_r R* Fn
 };
 
+/// Poisson's ratio allowed for an isotropic elastic material: -1 < nu <= 0.5 (E* needs 1 - nu^2 > 0
+/// and G = E / (2 (1 + nu)) > 0; 0.5 is the incompressible limit). The one rule, used by configs.
+inline bool validPoisson(double nu) { return nu > -1.0 && nu <= 0.5; }
+inline constexpr const char* kPoissonRange = "(-1, 0.5]";
+
 /// Every problem with a material, naming the field, its value and the allowed range.
 std::vector<std::string> validate(const HertzMaterial& m);
+
+/// Which rolling/twisting resistance law a pair uses (see the header comment).
+enum class RollingModel : std::uint8_t { None, Epsd2, YadeMindlin };
+
+/// "none", "epsd2", "yade"; the names config files use.
+const char* rollingModelName(RollingModel m);
+
+/// Rolling resistance of a pair beyond the materials: the law and, for YadeMindlin, its constants.
+struct RollingParams {
+  RollingModel model = RollingModel::Epsd2;
+  double kr = 0.0;   ///< YadeMindlin bending stiffness [N m/rad]; 0 = kt Rbar^2 per contact
+  double ktw = 0.0;  ///< YadeMindlin twisting stiffness [N m/rad]; 0 = kt Rbar^2 per contact
+  double eta = 0.0;  ///< YadeMindlin bending cap coefficient: |Mr| <= eta Rbar Fn [-]; 0 = no cap
+};
+
+/// Every problem with rolling parameters (kr, ktw, eta finite and >= 0).
+std::vector<std::string> validate(const RollingParams& r);
 
 /// Constants of one material pair, computed once at set-up.
 struct HertzMindlinPair {
@@ -62,6 +89,10 @@ struct HertzMindlinPair {
   double mu_r = 0.0;         ///< rolling resistance coefficient: the smaller of the pair [-]
   double alpha = 0.0;        ///< damping factor derived from the restitution coefficient [-]
   double restitution = 1.0;  ///< the coefficient of restitution it was built for [-]
+  RollingModel rolling = RollingModel::Epsd2;  ///< rolling/twisting law
+  double kr = 0.0;   ///< YadeMindlin bending stiffness [N m/rad]; 0 = kt Rbar^2
+  double ktw = 0.0;  ///< YadeMindlin twisting stiffness [N m/rad]; 0 = kt Rbar^2
+  double eta = 0.0;  ///< YadeMindlin bending cap coefficient [-]; 0 = no cap
   // Derived constants for the hot path (filled by makeHertzMindlinPair; 0 if built by hand).
   double kn_coef = 0.0;  ///< (4/3) E*: Fn_elastic = kn_coef a delta [Pa]
   double kt_coef = 0.0;  ///< 8 G*: kt = kt_coef a [Pa]
@@ -69,10 +100,15 @@ struct HertzMindlinPair {
   double ct_coef = 0.0;  ///< alpha sqrt(8 G*): ct = ct_coef sqrt(m* a) [Pa^0.5]
 };
 
-/// Pair constants for materials a and b and a normal coefficient of restitution e in [0.01, 1].
-/// Throws InputError listing every problem (materials prefixed "material a: "/"material b: ").
+/// Pair constants for materials a and b, a normal coefficient of restitution e in [0.01, 1] and
+/// a rolling law. Throws InputError listing every problem (materials prefixed "material a: " /
+/// "material b: ", rolling parameters "rolling: ").
 HertzMindlinPair makeHertzMindlinPair(const HertzMaterial& a, const HertzMaterial& b,
-                                      double restitution);
+                                      double restitution, const RollingParams& rolling = {});
+
+/// Problems of a pair that was filled by hand rather than by makeHertzMindlinPair (zero or
+/// non-finite moduli or hot-path coefficients would silently give zero force).
+std::vector<std::string> validate(const HertzMindlinPair& p);
 
 /// Damping factor alpha [-] that makes a Hertzian head-on impact rebound with restitution e.
 /// With m* d''(delta) = -Fn and the damping above, K = (4/3) E* sqrt(R*), delta = delta0 x,
@@ -94,10 +130,15 @@ double effectiveRadius(double r_a, double r_b);
 /// Effective mass: m_a m_b / (m_a + m_b); pass kInf for an immovable body [kg].
 double effectiveMass(double m_a, double m_b);
 
-/// The contact law. R_star [m], m_star [kg]. Updates the pair history (rotated into the current
-/// tangent plane). Returns zero load and leaves history untouched if overlap <= 0.
-/// Allocation-free; two square roots plus one per non-zero history term, more only when capping.
-ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double m_star,
+/// Mean radius of the rolling cap (Yade's Rbar): (R_a + R_b)/2; pass kInf for a flat face (gives
+/// the other radius) [m].
+double meanRadius(double r_a, double r_b);
+
+/// The contact law. R_star: effectiveRadius [m]; R_bar: meanRadius [m] (YadeMindlin rolling);
+/// m_star [kg]. Updates the pair history (rotated into the current tangent plane). Returns zero
+/// load and leaves history untouched if overlap <= 0. Allocation-free; two square roots plus one
+/// per non-zero history term, more only when capping.
+ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double R_bar, double m_star,
                          const ContactKinematics& k, ContactHistory& h);
 
 /// Normal stiffness dFn/d(delta) = 2 E* sqrt(R* delta) at an overlap [N/m] (critical time step).

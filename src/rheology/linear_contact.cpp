@@ -31,10 +31,7 @@ ContactLoad linearContact(const LinearContactParams& p, const ContactKinematics&
   load.normal_force = fn;
   load.force = fn * n;
   if (p.kt > 0.0) {
-    // Rotate the stored force into the current tangent plane, keeping its magnitude.
-    Vec3 ft = h.tangential_force - h.tangential_force.dot(n) * n;
-    const double old_mag = h.tangential_force.norm(), new_mag = ft.norm();
-    if (new_mag > 0.0) ft *= old_mag / new_mag;
+    Vec3 ft = rotateIntoTangentPlane(h.tangential_force, n);
     const Vec3 vt = k.rel_velocity - vn * n;
     ft -= p.kt * vt * k.dt;  // elastic increment opposing the tangential slip of b
     const double cap = p.mu * fn;

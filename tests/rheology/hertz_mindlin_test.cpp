@@ -76,7 +76,7 @@ TEST(HertzMindlin, NormalForceFollowsHertzLawExactly) {
   const double R_star = 0.005;
   for (double delta : {1e-8, 1e-7, 1e-6, 1e-5, 1e-4}) {
     ContactHistory h;
-    const ContactLoad load = hertzMindlin(p, R_star, kMass / 2.0, staticContact(delta), h);
+    const ContactLoad load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, staticContact(delta), h);
     const double expected = hertzForce(p.E_star, R_star, delta);
     // Same formula rearranged: only rounding differs.
     EXPECT_NEAR(load.normal_force, expected, 1e-13 * expected) << "delta " << delta;
@@ -89,7 +89,7 @@ TEST(HertzMindlin, NormalForceFollowsHertzLawExactly) {
   }
   ContactHistory h;
   h.tangential_force = Vec3(1, 0, 0);
-  const ContactLoad none = hertzMindlin(p, R_star, kMass, staticContact(-1e-6), h);
+  const ContactLoad none = hertzMindlin(p, R_star, 2.0 * R_star, kMass, staticContact(-1e-6), h);
   EXPECT_EQ(none.force.norm(), 0.0);
   EXPECT_EQ(h.tangential_force.x(), 1.0);  // untouched out of contact
 }
@@ -102,10 +102,10 @@ TEST(HertzMindlin, NormalDampingIsTsujiTypeAndNeverTensile) {
   ContactKinematics k = staticContact(delta);
   k.rel_velocity = Vec3(0, 0, -0.01);  // approaching: the dashpot adds to the spring
   ContactHistory h;
-  EXPECT_NEAR(hertzMindlin(p, R_star, m_star, k, h).normal_force, fe + cn * 0.01, 1e-12 * fe);
+  EXPECT_NEAR(hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h).normal_force, fe + cn * 0.01, 1e-12 * fe);
   k.rel_velocity = Vec3(0, 0, 10.0);  // separating fast: would pull, clamped to zero
   h = {};
-  const ContactLoad sep = hertzMindlin(p, R_star, m_star, k, h);
+  const ContactLoad sep = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h);
   EXPECT_EQ(sep.normal_force, 0.0);
   EXPECT_EQ(sep.force.norm(), 0.0);
 }
@@ -117,9 +117,9 @@ TEST(HertzMindlin, TangentialStiffnessIsMindlin) {
   ContactKinematics k = staticContact(delta, dt);
   k.rel_velocity = Vec3(1e-3, 0, 0);  // 1 nm per step: far below the Coulomb limit
   ContactHistory h;
-  ContactLoad load = hertzMindlin(p, R_star, kMass / 2.0, k, h);
+  ContactLoad load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   EXPECT_NEAR(-load.force.x() / (1e-3 * dt), kt, 1e-12 * kt);
-  load = hertzMindlin(p, R_star, kMass / 2.0, k, h);  // history accumulates
+  load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);  // history accumulates
   EXPECT_NEAR(-load.force.x() / (2e-3 * dt), kt, 1e-12 * kt);
   EXPECT_NEAR(h.tangential_force.x(), load.force.x(), 1e-15);
 
@@ -127,7 +127,7 @@ TEST(HertzMindlin, TangentialStiffnessIsMindlin) {
   const HertzMindlinPair pd = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5);
   const double ct = pd.alpha * std::sqrt(kMass / 2.0 * kt);
   h = {};
-  load = hertzMindlin(pd, R_star, kMass / 2.0, k, h);
+  load = hertzMindlin(pd, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   EXPECT_NEAR(-load.force.x(), (kt * dt + ct) * 1e-3, 1e-12 * (kt * dt + ct) * 1e-3);
   EXPECT_NEAR(-h.tangential_force.x(), kt * dt * 1e-3, 1e-12 * kt * dt * 1e-3);
 }
@@ -141,7 +141,7 @@ TEST(HertzMindlin, CoulombCapOpposesLargeSlip) {
   k.rel_velocity = 0.5 * slip_dir;
   ContactHistory h;
   ContactLoad load;
-  for (int i = 0; i < 100; ++i) load = hertzMindlin(p, R_star, kMass / 2.0, k, h);
+  for (int i = 0; i < 100; ++i) load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   const Vec3 ft = load.force - load.normal_force * k.normal;
   EXPECT_NEAR(ft.norm(), 0.577 * fn, 1e-12 * fn);
   EXPECT_NEAR(ft.normalized().dot(slip_dir), -1.0, 1e-12);
@@ -149,7 +149,7 @@ TEST(HertzMindlin, CoulombCapOpposesLargeSlip) {
   // A frictionless wall gives no tangential force at all.
   const HertzMindlinPair pw = makeHertzMindlinPair(particleMaterial(), wallMaterial(), 0.5);
   h = {};
-  load = hertzMindlin(pw, 0.01, kMass, k, h);
+  load = hertzMindlin(pw, 0.01, 0.01, kMass, k, h);
   EXPECT_EQ(load.force.x(), 0.0);
   EXPECT_EQ(load.force.y(), 0.0);
 }
@@ -163,7 +163,7 @@ TEST(HertzMindlin, HistoryIsRotatedIntoTheNewTangentPlane) {
   const double ft0 = h.tangential_force.norm(), mr0 = h.rolling_moment.norm();
   ContactKinematics k = staticContact(1e-5);  // Fn ~ 1.7 N: caps far above the stored loads
   k.normal = Vec3(std::sin(0.1), 0.05, std::cos(0.1)).normalized();
-  const ContactLoad load = hertzMindlin(p, 0.005, kMass / 2.0, k, h);
+  const ContactLoad load = hertzMindlin(p, 0.005, 0.01, kMass / 2.0, k, h);
   const Vec3 ft = load.force - load.normal_force * k.normal;
   EXPECT_NEAR(ft.norm(), ft0, 1e-15);
   EXPECT_NEAR(ft.dot(k.normal), 0.0, 1e-15);
@@ -181,12 +181,12 @@ TEST(HertzMindlin, RollingSpringHasStiffnessKtRSquaredAndCap) {
   ContactKinematics k = staticContact(delta, dt);
   k.rel_angular_velocity = Vec3(2.0, 0.0, 0.0);  // pure rolling: 2 urad per step
   ContactHistory h;
-  ContactLoad load = hertzMindlin(p, R_star, kMass / 2.0, k, h);
+  ContactLoad load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   EXPECT_NEAR(-load.moment.x() / (2.0 * dt), kr, 1e-12 * kr);
   EXPECT_EQ(load.moment.z(), 0.0);
   // The normal spin goes to the twisting spring only, the tangential spin to the rolling one.
   k.rel_angular_velocity = Vec3(0.0, 50.0, 0.0) + Vec3(0.0, 0.0, 7.0);
-  for (int i = 0; i < 2000; ++i) load = hertzMindlin(p, R_star, kMass / 2.0, k, h);
+  for (int i = 0; i < 2000; ++i) load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   const Vec3 mr = load.moment - load.moment.dot(k.normal) * k.normal;
   EXPECT_NEAR(mr.norm(), 0.1 * R_star * fn, 1e-12 * R_star * fn);
   // The first step's x-moment is negligible against the cap: the capped moment opposes the y-spin.
@@ -201,27 +201,42 @@ TEST(HertzMindlin, TwistingSpringResistsSpinAboutTheNormal) {
   ContactKinematics k = staticContact(delta, dt);
   k.rel_angular_velocity = Vec3(0.0, 0.0, 1.0);
   ContactHistory h;
-  ContactLoad load = hertzMindlin(p, R_star, kMass / 2.0, k, h);
+  ContactLoad load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   EXPECT_NEAR(-load.moment.z() / dt, ktw, 1e-12 * ktw);
   EXPECT_EQ(load.moment.x(), 0.0);
   k.rel_angular_velocity = Vec3(0.0, 0.0, -100.0);
-  for (int i = 0; i < 1000; ++i) load = hertzMindlin(p, R_star, kMass / 2.0, k, h);
+  for (int i = 0; i < 1000; ++i) load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, k, h);
   EXPECT_NEAR(load.moment.z(), 0.1 * R_star * fn, 1e-12 * R_star * fn);  // opposes the spin
   EXPECT_NEAR(h.twisting_moment, 0.1 * R_star * fn, 1e-12 * R_star * fn);
 }
 
 TEST(HertzMindlin, DampingFactorInvertsTheImpactMap) {
-  for (double e : {0.1, 0.5, 0.9}) {
-    const double alpha = dampingFactorForRestitution(e);
-    EXPECT_NEAR(restitutionForDampingFactor(alpha), e, 1e-9);
-    // The Tsuji closed form is close but not exact (and it ignores the no-tension clamp).
-    const double l = std::log(e);
-    const double tsuji = 2.0 * std::sqrt(5.0 / 6.0) * -l / std::sqrt(l * l + kPi * kPi);
-    const double e_tsuji = restitutionForDampingFactor(tsuji);
-    std::printf("[ damping ] e %.2f: alpha %.6f, Tsuji closed form %.6f would give e %.4f\n", e,
-                alpha, tsuji, e_tsuji);
-  }
+  for (double e : {0.1, 0.5, 0.9}) EXPECT_NEAR(restitutionForDampingFactor(dampingFactorForRestitution(e)), e, 1e-9);
   EXPECT_EQ(dampingFactorForRestitution(1.0), 0.0);
+}
+
+TEST(HertzMindlin, WeakDampingLosesTheFirstOrderEnergyOfTheUndampedImpact) {
+  // An independent check of the forward map e(alpha), which dampingFactorForRestitution inverts:
+  // for weak damping the energy lost is the dashpot's work along the undamped Hertz trajectory,
+  // dE = 2 c Int_0^xmax x^(1/4) x'(x) dx with x'(x) = sqrt(1 - (4/5) x^(5/2)), xmax = (5/4)^(2/5),
+  // c = sqrt(3/2) alpha (dimensionless impact of the header, E0 = 1/2), so e = sqrt(1 - 2 dE).
+  // Evaluated here by Simpson quadrature, no time integration; O(alpha^2) terms remain.
+  const double xmax = std::pow(1.25, 0.4);
+  const int n = 200000;
+  double integral = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double x = xmax * i / n;
+    const double f = std::pow(x, 0.25) * std::sqrt(std::max(0.0, 1.0 - 0.8 * std::pow(x, 2.5)));
+    integral += f * (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0));
+  }
+  integral *= xmax / n / 3.0;
+  for (double alpha : {1e-3, 3e-3}) {
+    const double dE = 2.0 * std::sqrt(1.5) * alpha * integral;
+    const double e_first_order = std::sqrt(1.0 - 2.0 * dE);
+    const double e = restitutionForDampingFactor(alpha);
+    // 1 - e is ~2e-3 resp. 6e-3; the second-order term is ~(1 - e)^2, so 1 % of (1 - e) resp. 3 %.
+    EXPECT_NEAR((1.0 - e) / (1.0 - e_first_order), 1.0, alpha * 10.0) << "alpha = " << alpha;
+  }
 }
 
 // Head-on collision of two Table 1 spheres, integrated with leapfrog (velocity Verlet with the
@@ -243,7 +258,7 @@ double headOnRestitution(const HertzMindlinPair& p, double impact_speed) {
     k.dt = dt;
     if (k.overlap > 0.0) touched = true;
     if (touched && k.overlap <= 0.0) break;
-    const double f = hertzMindlin(p, R_star, m_star, k, h).force.x();
+    const double f = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h).force.x();
     vb += f / m * dt;
     va -= f / m * dt;
     xa += va * dt;
@@ -278,7 +293,7 @@ TEST(HertzMindlin, SphereRestingOnFlatFaceHasHertzStaticOverlap) {
   for (int i = 0; i < 30000; ++i) {  // 30 ms: ~20 oscillation periods of ~1.5 ms, damped by e = 0.5
     ContactKinematics k = staticContact(kRadius - z, dt);
     k.rel_velocity = Vec3(0, 0, vz);
-    const double f = hertzMindlin(p, kRadius, m, k, h).force.z();
+    const double f = hertzMindlin(p, kRadius, kRadius, m, k, h).force.z();
     vz += (f / m - g) * dt;
     z += vz * dt;
   }
@@ -306,7 +321,7 @@ TEST(HertzMindlin, RollingSphereStopsAtTheEnergyBalanceDistance) {
     const Vec3 lever = -kRadius * k.normal;  // contact point relative to the centre
     k.rel_velocity = v + w.cross(lever);     // the plane is at rest
     k.rel_angular_velocity = w;
-    const ContactLoad load = hertzMindlin(p, kRadius, m, k, h);
+    const ContactLoad load = hertzMindlin(p, kRadius, kRadius, m, k, h);
     const Vec3 torque = lever.cross(load.force) + load.moment;
     v += (load.force / m - Vec3(0, 0, g)) * dt;
     w += torque / I * dt;
@@ -319,6 +334,108 @@ TEST(HertzMindlin, RollingSphereStopsAtTheEnergyBalanceDistance) {
   // A few %: the elastic spring-up of the rolling and tangential springs and the dashpot losses
   // while it settles are tiny compared with the plastic work.
   EXPECT_NEAR(stop_x / expected, 1.0, 0.02);
+}
+
+TEST(HertzMindlin, SlipReversalStoresOnlyTheElasticTangentialForce) {
+  // Hand computation. Static overlap (vn = 0), so Fn is the Hertz force; the cap is mu Fn.
+  // Step 1, slip +v: elastic e1 = -kt v dt is below the cap but e1 - ct v is beyond it, so the
+  // force is held at -mu Fn while the stored history is e1 alone. Step 2, at rest: the force is
+  // the stored e1 (a dashpot share stored as spring force would give -mu Fn here). Step 3,
+  // slip -v: elastic e1 + kt v dt = 0, force = ct v held to +mu Fn.
+  const HertzMindlinPair p = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5);
+  const double R_star = 0.005, delta = 1e-6, dt = 1e-6, m_star = kMass / 2.0;
+  const double fn = hertzForce(p.E_star, R_star, delta);
+  const double kt = 8.0 * p.G_star * std::sqrt(R_star * delta);
+  const double ct = p.alpha * std::sqrt(m_star * kt);
+  const double cap = 0.577 * fn;
+  const double v = 0.5 * cap / (kt * dt);  // elastic increment = half the cap
+  ASSERT_GT(kt * v * dt + ct * v, cap);     // the dashpot pushes the sum past the cap
+  ContactKinematics k = staticContact(delta, dt);
+  ContactHistory h;
+  k.rel_velocity = Vec3(v, 0, 0);
+  ContactLoad load = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h);
+  EXPECT_NEAR(load.force.x(), -cap, 1e-12 * cap);
+  EXPECT_NEAR(h.tangential_force.x(), -kt * v * dt, 1e-12 * cap);
+  k.rel_velocity = Vec3::Zero();
+  load = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h);
+  EXPECT_NEAR(load.force.x(), -0.5 * cap, 1e-12 * cap);
+  k.rel_velocity = Vec3(-v, 0, 0);
+  load = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h);
+  EXPECT_NEAR(h.tangential_force.x(), 0.0, 1e-12 * cap);
+  EXPECT_NEAR(load.force.x(), std::min(ct * v, cap), 1e-12 * cap);
+  // Gross sliding: the elastic part itself exceeds the cap and is the whole force (no dashpot).
+  k.rel_velocity = Vec3(-4.0 * v, 0, 0);
+  load = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h);
+  EXPECT_NEAR(load.force.x(), cap, 1e-12 * cap);
+  EXPECT_NEAR(h.tangential_force.x(), cap, 1e-12 * cap);
+}
+
+TEST(HertzMindlin, YadeRollingUsesGivenStiffnessesAndTheMeanRadiusCap) {
+  // Yade's Law2_ScGeom_MindlinPhys_Mindlin(includeMoment=True): Mr -= kr wr dt, capped at
+  // eta Rbar Fn; Mtw -= ktw wn dt, never capped.
+  RollingParams r{RollingModel::YadeMindlin, 298.0, 150.0, 0.05};
+  const HertzMindlinPair p = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, r);
+  EXPECT_TRUE(validate(p).empty());
+  const double Ra = 0.02, Rb = 0.03, R_star = Ra * Rb / (Ra + Rb), R_bar = 0.025, delta = 1e-5, dt = 1e-6;
+  EXPECT_DOUBLE_EQ(meanRadius(Ra, Rb), R_bar);
+  EXPECT_DOUBLE_EQ(meanRadius(kInf, Rb), Rb);
+  const double fn = hertzForce(p.E_star, R_star, delta);
+  ContactKinematics k = staticContact(delta, dt);
+  k.rel_angular_velocity = Vec3(2.0, 0.0, 3.0);
+  ContactHistory h;
+  ContactLoad load = hertzMindlin(p, R_star, R_bar, kMass / 2.0, k, h);
+  EXPECT_NEAR(load.moment.x(), -298.0 * 2.0 * dt, 1e-15);
+  EXPECT_NEAR(load.moment.z(), -150.0 * 3.0 * dt, 1e-15);
+  // Keep rolling and twisting far past the caps.
+  for (int i = 0; i < 20000; ++i) load = hertzMindlin(p, R_star, R_bar, kMass / 2.0, k, h);
+  const double cap = 0.05 * R_bar * fn;  // Rbar, not R* (which would give 0.48 of it)
+  EXPECT_NEAR(-load.moment.x(), cap, 1e-12 * cap);
+  EXPECT_NEAR(load.moment.z(), -150.0 * 3.0 * dt * 20001, 1e-9);  // twisting: elastic, no cap
+  EXPECT_GT(-load.moment.z(), 10.0 * cap);
+  // eta = 0: no cap at all, the bending spring stays elastic.
+  r.eta = 0.0;
+  const HertzMindlinPair pe = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, r);
+  h = {};
+  for (int i = 0; i < 20001; ++i) load = hertzMindlin(pe, R_star, R_bar, kMass / 2.0, k, h);
+  EXPECT_NEAR(load.moment.x(), -298.0 * 2.0 * dt * 20001, 1e-9);
+}
+
+TEST(HertzMindlin, YadeRollingDerivesItsStiffnessFromKtAndTheMeanRadius) {
+  // kr = ktw = 0: kt Rbar^2 per contact (Iwashita and Oda), with kt = 8 G* sqrt(R* delta).
+  const RollingParams r{RollingModel::YadeMindlin, 0.0, 0.0, 0.3};
+  const HertzMindlinPair p = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, r);
+  const double R_star = 0.005, R_bar = 0.01, delta = 1e-6, dt = 1e-6;
+  const double kr = 8.0 * p.G_star * std::sqrt(R_star * delta) * R_bar * R_bar;
+  ContactKinematics k = staticContact(delta, dt);
+  k.rel_angular_velocity = Vec3(0.0, 1.0, 1.0);
+  ContactHistory h;
+  const ContactLoad load = hertzMindlin(p, R_star, R_bar, kMass / 2.0, k, h);
+  EXPECT_NEAR(-load.moment.y() / dt, kr, 1e-12 * kr);
+  EXPECT_NEAR(-load.moment.z() / dt, kr, 1e-12 * kr);
+  // rolling_model none: no moment whatever the spin.
+  const HertzMindlinPair pn =
+      makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, {RollingModel::None, 0, 0, 0});
+  h = {};
+  EXPECT_EQ(hertzMindlin(pn, R_star, R_bar, kMass / 2.0, k, h).moment.norm(), 0.0);
+}
+
+TEST(HertzMindlin, HandFilledPairsAndBadRollingParametersAreReported) {
+  HertzMindlinPair hand;
+  hand.E_star = 5e8;
+  hand.G_star = 1e8;  // hot-path coefficients left at 0: would give zero force
+  const auto problems = validate(hand);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_NE(problems.front().find("kn_coef"), std::string::npos);
+  HertzMindlinPair stale = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5);
+  stale.E_star *= 2.0;  // edited after construction
+  EXPECT_EQ(validate(stale).size(), 1u);
+  EXPECT_EQ(validate(RollingParams{RollingModel::YadeMindlin, -1.0, kInf, -0.5}).size(), 3u);
+  try {
+    makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, {RollingModel::YadeMindlin, -1.0, 0.0, 0.0});
+    FAIL() << "expected InputError";
+  } catch (const InputError& err) {
+    EXPECT_NE(err.problems().at(0).find("rolling: kr [N m/rad] = -1"), std::string::npos);
+  }
 }
 
 TEST(HertzMindlin, RayleighTimeStepMatchesFormula) {
