@@ -139,9 +139,10 @@ int main(int argc, char** argv) {
     else if (scenario != "both")
       throw InputError({"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both"});
     const auto info = scenarios::runPlateLoad(cfg, opt);
-    std::printf("plate-load (%s): %d particles, layer %.4f m thick, porosity %.3f, dt = %.4g s\n",
+    std::printf("plate-load (%s): %d particles, layer %.4f m thick, porosity %.3f, coordination number %.2f, "
+                "dt = %.4g s\n",
                 config_file.empty() ? preset.c_str() : config_file.c_str(), info.layer.particles, info.layer.thickness,
-                info.layer.porosity, info.dt);
+                info.layer.porosity, info.layer.coordination, info.dt);
     bool complete = true;
     for (const auto& s : info.scenarios) {
       if (s.stopped_early) {

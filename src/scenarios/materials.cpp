@@ -7,15 +7,38 @@ rheology::HertzMaterial hertzMaterial(const MaterialConfig& m) {
 }
 
 void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles, const MaterialConfig& tiles,
-                              const MaterialConfig& plate, const MaterialConfig& walls, double restitution) {
+                              const MaterialConfig& plate, const MaterialConfig& walls, double restitution,
+                              const rheology::RollingParams& rolling) {
   const auto p = hertzMaterial(particles);
-  auto model = [&](const MaterialConfig& other) {
-    return world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(p, hertzMaterial(other), restitution));
+  auto model = [&](const MaterialConfig& other, const rheology::RollingParams& r) {
+    return world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(p, hertzMaterial(other), restitution, r));
   };
-  w.setContactModel(kParticles, kParticles, model(particles));
-  w.setContactModel(kParticles, kTiles, model(tiles));
-  w.setContactModel(kParticles, kPlate, model(plate));
-  w.setContactModel(kParticles, kWalls, model(walls));
+  rheology::RollingParams wall_rolling = rolling;
+  if (walls.friction == 0.0) wall_rolling.model = rheology::RollingModel::None;
+  w.setContactModel(kParticles, kParticles, model(particles, rolling));
+  w.setContactModel(kParticles, kTiles, model(tiles, rolling));
+  w.setContactModel(kParticles, kPlate, model(plate, rolling));
+  w.setContactModel(kParticles, kWalls, model(walls, wall_rolling));
+}
+
+void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, GranularPhase phase) {
+  if (phase == GranularPhase::Material) {
+    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution, rollingParams(c));
+    return;
+  }
+  // Deposition: the same elastic constants, the preparation's friction and (epsd2) rolling
+  // resistance. The contact histories carry over at the switch; after a frictionless deposition
+  // they are zero (the cap mu Fn = 0 holds every spring at zero), so the materials' friction acts
+  // on the increments from t_plate on.
+  auto deposit = [&](MaterialConfig m) {
+    m.friction = c.deposition_friction;
+    m.rolling_friction = c.deposition_rolling_friction;
+    return m;
+  };
+  rheology::RollingParams r;
+  r.model = rheology::RollingModel::Epsd2;
+  setGranularContactModels(w, deposit(c.particles), deposit(c.tiles), deposit(c.plate_material), c.walls,
+                           c.restitution, r);
 }
 
 std::vector<BodyId> addSquareFunnel(world::DemWorld& w, double L, double z_bottom, double z_top, double thickness) {

@@ -74,7 +74,7 @@ PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const Trian
   ws.domain_max = Vec3(1.2 * L, 1.2 * L, z_top + 0.5 * L);
   m_world = std::make_unique<world::DemWorld>(ws);
   world::DemWorld& w = *m_world;
-  setGranularContactModels(w, cfg.particles, cfg.tiles, cfg.plate_material, cfg.walls, cfg.restitution);
+  setPlateLoadContactModels(w, cfg, GranularPhase::Deposition);
 
   m_walls = addSquareFunnel(w, L, -cfg.tile_height, z_top + 0.1 * L, cfg.wall_thickness);
   // Tiles: dynamic boxes held fixed until t_ref, each carrying a permanent upward force equal to
@@ -109,6 +109,8 @@ PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const Trian
 void PlateLoadSimulation::placePlate() {
   SUBGRADE_ASSERT(!hasPlate(), "the plate is placed once");
   world::DemWorld& w = *m_world;
+  // Specimen preparation ends here: the materials' own friction and rolling law from now on.
+  setPlateLoadContactModels(w, m_cfg, GranularPhase::Material);
   const Vec3 c(0.5 * m_cfg.box_size, 0.5 * m_cfg.box_size, 0.0);
   double z_top = 0.0;
   for (int k = 0; k < m_n_particles; ++k) {
@@ -210,6 +212,14 @@ LayerInfo PlateLoadSimulation::measureLayer() const {
   // Tile tops are at z = 0 until the foundation moves.
   info.thickness = used ? sum / used : 0.0;
   info.porosity = info.thickness > 0.0 ? 1.0 - volume / (L * L * info.thickness) : 0.0;
+  // Coordination from the contacts of the last force evaluation (none before the first step).
+  long ends = 0;
+  const BodyId last = m_first_particle + m_n_particles;
+  for (const world::ContactInfo& c : w.contacts()) {
+    ends += (c.a >= m_first_particle && c.a < last) ? 1 : 0;
+    ends += (c.b >= m_first_particle && c.b < last) ? 1 : 0;
+  }
+  info.coordination = m_n_particles ? static_cast<double>(ends) / m_n_particles : 0.0;
   return info;
 }
 

@@ -36,6 +36,9 @@ struct LayerInfo {
   int particles = 0;
   double thickness = 0.0;  ///< mean height of the top surface above the tiles [m]
   double porosity = 0.0;   ///< 1 - particle volume / (L^2 thickness) [-]
+  /// Mean coordination number: contacts per particle at the last force evaluation, every contact
+  /// (particle, tile, wall) counted, a particle-particle contact for both particles [-]
+  double coordination = 0.0;
 };
 
 /// The scene and its state; one instance per run (settling, or one scenario).
@@ -118,6 +121,8 @@ struct PlateLoadRunInfo {
     double expected_tiles_force = 0.0;      ///< weight of particles and plate plus F_max [N]
     double hold_mean_tiles_force = 0.0;     ///< tiles_force_z averaged over the second half of the hold [N]
     double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
+    double settlement_at_F_max = 0.0;       ///< plate settlement when F_max is first reached [m]
+    double creep_end_of_hold = 0.0;         ///< plate settlement over the last 0.5 s of the hold [m]
     bool stopped_early = false;             ///< --stop-at reached: resumable
   };
   std::vector<Scenario> scenarios;

@@ -15,6 +15,7 @@
 #include <variant>
 
 #include "core/error.hpp"
+#include "rheology/hertz_mindlin.hpp"
 
 namespace subgrade::scenarios {
 
@@ -90,9 +91,28 @@ std::vector<Binding> makeBindings() {
   add("particles.porosity_estimate", "[-]", "porosity assumed to size the particle count",
       &C::porosity_estimate);
   add("particles.seed", "[-]", "random seed of the loose packing", &C::seed);
+  add("particles.deposition_friction", "[-]",
+      "Coulomb coefficient of the particles' contacts while the layer is deposited (t < t_plate; "
+      "not in the paper; 0: frictionless deposition, a dense specimen)",
+      &C::deposition_friction);
+  add("particles.deposition_rolling_friction", "[-]",
+      "rolling resistance while the layer is deposited: epsd2 mu_r, whatever materials.rolling_model "
+      "(not in the paper; 0: none)",
+      &C::deposition_rolling_friction);
 
   add("materials.restitution", "[-]",
       "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);
+  add("materials.rolling_model", "[-]",
+      "rolling/twisting law from t_plate on: yade (Yade's Mindlin with moments, kr ktw eta) | epsd2 "
+      "(LIGGGHTS, mu_r = rolling_friction) | none",
+      &C::rolling_model);
+  add("materials.kr", "[N m/rad]", "yade: bending stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
+      &C::kr);
+  add("materials.ktw", "[N m/rad]", "yade: twisting stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
+      &C::ktw);
+  add("materials.eta", "[-]",
+      "yade: bending moment cap eta Rbar |Fn|, Rbar = (Ra+Rb)/2 or R on a face; 0 = no cap (not in the paper)",
+      &C::eta);
   const MaterialBinding materials[] = {
       {"materials.particles", "particles", &C::particles, true, {"2650", "1.0e9", "0.25", "0.577"}},
       {"materials.tiles", "bottom tiles", &C::tiles, true, {"2650", "1.0e9", "0.25", "0.577"}},
@@ -118,7 +138,7 @@ std::vector<Binding> makeBindings() {
     b.push_back({s + ".friction", "[-]", who + ": Coulomb coefficient mu = tan(phi)" + paper(3),
                  MaterialField{m.member, &MaterialConfig::friction}});
     b.push_back({s + ".rolling_friction", "[-]",
-                 who + ": rolling/twisting resistance coefficient mu_r (not in the paper)",
+                 who + ": epsd2 rolling/twisting resistance coefficient mu_r (not in the paper)",
                  MaterialField{m.member, &MaterialConfig::rolling_friction}});
   }
 
@@ -690,10 +710,17 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
     const std::string s = section;
     if (m != &c.walls) ck.positive(s + ".density", m->density);  // the walls are fixed
     ck.positive(s + ".young", m->young);
-    ck.openInterval(s + ".poisson", m->poisson, -1.0, 0.5);
+    if (!rheology::validPoisson(m->poisson)) ck.fail(s + ".poisson", m->poisson, rheology::kPoissonRange);
     ck.nonNegative(s + ".friction", m->friction);
     ck.nonNegative(s + ".rolling_friction", m->rolling_friction);
   }
+  ck.nonNegative("particles.deposition_friction", c.deposition_friction);
+  ck.nonNegative("particles.deposition_rolling_friction", c.deposition_rolling_friction);
+  if (!parseRollingModel(c.rolling_model))
+    ck.fail("materials.rolling_model", "\"" + c.rolling_model + "\"", "yade, epsd2 or none");
+  ck.nonNegative("materials.kr", c.kr);
+  ck.nonNegative("materials.ktw", c.ktw);
+  ck.nonNegative("materials.eta", c.eta);
 
   // [plate]
   if (c.plate_mesh.empty()) ck.fail("plate.mesh", "\"\"", "a non-empty path");
@@ -794,6 +821,21 @@ std::string configFingerprint(const PlateLoadConfig& c) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
+}
+
+std::optional<rheology::RollingModel> parseRollingModel(const std::string& name) {
+  for (auto m : {rheology::RollingModel::YadeMindlin, rheology::RollingModel::Epsd2, rheology::RollingModel::None})
+    if (name == rheology::rollingModelName(m)) return m;
+  return std::nullopt;
+}
+
+rheology::RollingParams rollingParams(const PlateLoadConfig& c) {
+  rheology::RollingParams r;
+  r.model = parseRollingModel(c.rolling_model).value_or(rheology::RollingModel::YadeMindlin);
+  r.kr = c.kr;
+  r.ktw = c.ktw;
+  r.eta = c.eta;
+  return r;
 }
 
 }  // namespace subgrade::scenarios

@@ -5,8 +5,9 @@
 ///
 /// Keys ("section.name"; configKeys() lists them all with unit, description and default):
 ///   [geometry]   box_size tiles_nx tiles_ny tile_height wall_thickness
-///   [particles]  r_min r_max layer_thickness porosity_estimate seed
-///   [materials]  restitution
+///   [particles]  r_min r_max layer_thickness porosity_estimate seed deposition_friction
+///                deposition_rolling_friction
+///   [materials]  restitution rolling_model kr ktw eta
 ///   [materials.particles] [materials.tiles] [materials.plate]
 ///                density young poisson friction rolling_friction
 ///   [materials.walls]  young poisson friction rolling_friction (no density: the walls are fixed)
@@ -27,10 +28,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rheology/burgers.hpp"
+#include "rheology/hertz_mindlin.hpp"
 
 namespace subgrade::scenarios {
 
@@ -57,6 +60,12 @@ struct PlateLoadConfig {
   double layer_thickness = 0.4;  ///< target settled layer thickness [m] (sets the particle count)
   double porosity_estimate = 0.40;  ///< porosity assumed to size the particle count [-]
   std::uint64_t seed = 1;           ///< random seed of the packing [-]
+  /// Specimen preparation (not in the paper): the particles' Coulomb coefficient with every
+  /// body while the layer is deposited, t < t_plate; the materials' own values from t_plate on [-]
+  double deposition_friction = 0.0;
+  /// Rolling resistance while the layer is deposited: an epsd2 coefficient mu_r (0: none),
+  /// whatever rolling_model says [-]
+  double deposition_rolling_friction = 0.0;
 
   // [materials.particles], [materials.tiles], [materials.plate], [materials.walls]
   MaterialConfig particles{};
@@ -66,6 +75,12 @@ struct PlateLoadConfig {
   /// [materials] restitution: normal coefficient of restitution of every contact [-] (paper:
   /// none given)
   double restitution = 0.5;
+  /// [materials] rolling_model: "yade" (Yade's Hertz-Mindlin with moments: kr, ktw, eta), "epsd2"
+  /// (LIGGGHTS: the materials' rolling_friction) or "none" [-]
+  std::string rolling_model = "yade";
+  double kr = 0.0;   ///< [materials] yade bending stiffness [N m/rad]; 0 = kt Rbar^2 per contact
+  double ktw = 0.0;  ///< [materials] yade twisting stiffness [N m/rad]; 0 = kt Rbar^2 per contact
+  double eta = 0.3;  ///< [materials] yade bending cap coefficient, |Mr| <= eta Rbar Fn [-]; 0 = no cap
 
   // [plate]
   std::string plate_mesh = "assets/plate.obj";  ///< closed triangle mesh, centred, axis z [path]
@@ -148,6 +163,12 @@ void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 /// Applies every override in order; throws one InputError listing the problems of all of them
 /// (then `c` is unchanged).
 void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments);
+
+/// The rolling law named by materials.rolling_model ("yade", "epsd2", "none"), or nullopt.
+std::optional<rheology::RollingModel> parseRollingModel(const std::string& name);
+
+/// The rolling parameters of the material phase (t >= t_plate): model, kr, ktw, eta.
+rheology::RollingParams rollingParams(const PlateLoadConfig& c);
 
 /// Top area of one tile (box_size / tiles_nx) * (box_size / tiles_ny) [m^2].
 double tileTopArea(const PlateLoadConfig& c);

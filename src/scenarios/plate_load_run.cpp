@@ -131,6 +131,20 @@ std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
   return rows;
 }
 
+/// The layer statistics stored with a settled specimen (at t_plate); measured anew from the
+/// restored state (at t_ref, plate on) if the checkpoint predates them.
+LayerInfo settledLayer(const io::Checkpoint& settled, const PlateLoadSimulation& sim) {
+  LayerInfo l = sim.measureLayer();
+  const auto th = io::findScalar(settled, "layer_thickness"), po = io::findScalar(settled, "layer_porosity"),
+             co = io::findScalar(settled, "layer_coordination");
+  if (th && po && co) {
+    l.thickness = *th;
+    l.porosity = *po;
+    l.coordination = *co;
+  }
+  return l;
+}
+
 bool readMatchingCheckpoint(const fs::path& file, const std::string& fp, const std::string& label,
                             io::Checkpoint& out, std::FILE* progress) {
   if (!fs::exists(file)) return false;
@@ -173,7 +187,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     if (opt.progress) std::fprintf(opt.progress, "plate-load: reusing the settled state in %s\n", settled_file.c_str());
     PlateLoadSimulation sim(cfg, mesh);
     sim.restore(settled);
-    info.layer = sim.measureLayer();
+    info.layer = settledLayer(settled, sim);
     info.dt = sim.dt();
     info.dt_rayleigh = sim.rayleighTimeStep();
   } else {
@@ -191,11 +205,17 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", [] {});
     info.layer = sim.measureLayer();
     if (opt.progress)
-      std::fprintf(opt.progress, "plate-load: settled layer %.4f m thick, porosity %.3f; placing the plate\n",
-                   info.layer.thickness, info.layer.porosity);
+      std::fprintf(opt.progress,
+                   "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number %.2f; switching to "
+                   "the materials' friction and rolling law (%s), placing the plate\n",
+                   info.layer.thickness, info.layer.porosity, info.layer.coordination, cfg.rolling_model.c_str());
     sim.placePlate();
     st.runTo(stepIndex(cfg.t_ref, sim.dt()), "plate settling", [] {});
     settled = sim.capture("settled", fp);
+    // The layer as deposited (at t_plate), kept with the specimen so that a reuse reports it.
+    settled.scalars.emplace_back("layer_thickness", info.layer.thickness);
+    settled.scalars.emplace_back("layer_porosity", info.layer.porosity);
+    settled.scalars.emplace_back("layer_coordination", info.layer.coordination);
     io::writeCheckpoint(settled_file, settled);
     info.settle_wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   }
@@ -271,14 +291,29 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
         }
       si.hold_mean_tiles_force = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
     }
+    // Settlement when F_max is first reached, and the creep over the last 0.5 s of the hold (a
+    // plate still sinking there is failing slowly, not indenting).
+    double s_at_fmax = std::numeric_limits<double>::quiet_NaN(), s_before_end = s_at_fmax;
+    const double t_creep = std::max(cfg.t_ref + cfg.ramp_time, cfg.t_end - 0.5);
+    for (const auto& r : rows) {
+      if (std::isnan(s_at_fmax) && r.t >= cfg.t_ref + cfg.ramp_time - 0.5 * dt) s_at_fmax = r.plate_settlement;
+      if (std::isnan(s_before_end) && r.t >= t_creep - 0.5 * dt) s_before_end = r.plate_settlement;
+    }
     const TimeSeriesRow& fr = si.final_row;
+    si.settlement_at_F_max = s_at_fmax;
+    si.creep_end_of_hold = fr.plate_settlement - s_before_end;
     const nlohmann::json summary = {
         {"scenario", name},
         {"parameters_toml", toToml(cfg)},
         {"config_fingerprint", fp},
         {"counts", {{"particles", sim.particleCount()}, {"tiles", cfg.tiles_nx * cfg.tiles_ny},
                     {"bodies", sim.world().bodyCount()}, {"contacts_at_end", sim.world().activeContactCount()}}},
-        {"layer", {{"thickness_m", info.layer.thickness}, {"porosity", info.layer.porosity}}},
+        {"layer", {{"thickness_m", info.layer.thickness}, {"porosity", info.layer.porosity},
+                   {"coordination_number", info.layer.coordination},
+                   {"measured_at_s", cfg.t_plate},
+                   {"preparation", {{"deposition_friction", cfg.deposition_friction},
+                                    {"deposition_rolling_friction", cfg.deposition_rolling_friction},
+                                    {"rolling_model", cfg.rolling_model}}}}},
         {"time_step", {{"dt_s", dt}, {"rayleigh_dt_s", info.dt_rayleigh}}},
         {"final", {{"t_s", fr.t}, {"F_N", fr.F}, {"plate_settlement_m", fr.plate_settlement},
                    {"tiles_force_z_N", fr.tiles_force_z}, {"tiles_mean_uz_m", fr.tiles_mean_uz},
@@ -289,6 +324,9 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
                      {"hold_mean_tiles_force_z_N", si.hold_mean_tiles_force},
                      {"hold_mean_relative_error", si.hold_mean_tiles_force / expected - 1.0}}},
         {"tiles_force_cv_under_plate", si.tiles_force_cv_footprint},
+        {"plate", {{"settlement_at_F_max_m", s_at_fmax}, {"settlement_end_m", fr.plate_settlement},
+                   {"creep_window_s", fr.t - t_creep}, {"creep_m", si.creep_end_of_hold},
+                   {"settlement_over_layer_thickness", fr.plate_settlement / info.layer.thickness}}},
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
                          {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},
                          {"settle_wall_seconds", info.settle_wall_seconds}}}};

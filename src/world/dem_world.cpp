@@ -162,9 +162,10 @@ BodyId DemWorld::addMesh(const MeshDef& def) {
 
 void DemWorld::setContactModel(MaterialId a, MaterialId b, const ContactModel& model) {
   if (a < 0 || b < 0) throw InputError({"material ids must be >= 0"});
-  if (model.kind == ContactModel::Kind::Linear) {
+  {
     Problems pr;
-    pr.addAll(rheology::validate(model.linear), "linear contact: ");
+    if (model.kind == ContactModel::Kind::Linear) pr.addAll(rheology::validate(model.linear), "linear contact: ");
+    if (model.kind == ContactModel::Kind::HertzMindlin) pr.addAll(rheology::validate(model.hertz), "Hertz-Mindlin contact: ");
     pr.throwIfAny();
   }
   const int n = std::max({m_n_materials, a + 1, b + 1});
@@ -425,7 +426,8 @@ void DemWorld::computeContactForces() {
         const double ma = m_inv_mass[a] > 0.0 ? m_mass[a] : kInf;
         const double mb = m_inv_mass[b] > 0.0 ? m_mass[b] : kInf;
         load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, m_radius[b]),
-                                      rheology::effectiveMass(ma, mb), m_kin[k], m_pairs[k].history);
+                                      rheology::meanRadius(ra, m_radius[b]), rheology::effectiveMass(ma, mb),
+                                      m_kin[k], m_pairs[k].history);
         break;
       }
       case ContactModel::Kind::None: break;

@@ -353,9 +353,43 @@ TEST(PlateLoadConfig, ValidateCatchesTilesAndPlateThatDoNotFit) {
   EXPECT_TRUE(anyContains(sc::validate(c), "geometry.tile_height [m] = 0"));
 }
 
+TEST(PlateLoadConfig, PoissonFollowsTheContactLawsRule) {
+  // One rule in one place (rheology::validPoisson): 0.5, the incompressible limit, is accepted by
+  // the config exactly when the contact law accepts it.
+  for (double nu : {-0.99, 0.0, 0.5, 0.500001, -1.0}) {
+    PlateLoadConfig c;
+    c.tiles.poisson = nu;
+    subgrade::rheology::HertzMaterial m;
+    m.poisson = nu;
+    EXPECT_EQ(sc::validate(c).empty(), subgrade::rheology::validate(m).empty()) << "nu = " << nu;
+  }
+}
+
+TEST(PlateLoadConfig, RollingAndDepositionKeysAreValidated) {
+  PlateLoadConfig c;
+  c.rolling_model = "yadee";
+  c.eta = -0.1;
+  c.kr = -1.0;
+  c.ktw = std::numeric_limits<double>::quiet_NaN();
+  c.deposition_friction = -0.2;
+  c.deposition_rolling_friction = -0.3;
+  const auto problems = sc::validate(c);
+  EXPECT_EQ(problems.size(), 6u) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, "materials.rolling_model [-] = \"yadee\" is invalid: allowed yade, epsd2 or none"));
+  EXPECT_TRUE(anyContains(problems, "materials.eta [-] = -0.1"));
+  EXPECT_TRUE(anyContains(problems, "materials.kr [N m/rad] = -1"));
+  EXPECT_TRUE(anyContains(problems, "materials.ktw [N m/rad] = nan"));
+  EXPECT_TRUE(anyContains(problems, "particles.deposition_friction [-] = -0.2"));
+  EXPECT_TRUE(anyContains(problems, "particles.deposition_rolling_friction [-] = -0.3"));
+  EXPECT_EQ(sc::parseRollingModel("epsd2"), subgrade::rheology::RollingModel::Epsd2);
+  EXPECT_EQ(sc::parseRollingModel("yade"), subgrade::rheology::RollingModel::YadeMindlin);
+  EXPECT_EQ(sc::parseRollingModel("none"), subgrade::rheology::RollingModel::None);
+  EXPECT_FALSE(sc::parseRollingModel("Yade").has_value());
+}
+
 TEST(PlateLoadConfig, ValidateCatchesMaterialAndFoundationProblems) {
   PlateLoadConfig c;
-  c.particles.poisson = 0.5;
+  c.particles.poisson = 0.51;
   c.walls.friction = -0.1;
   c.restitution = 0.0;
   c.c2 = 0.0;  // ambiguous: the rheology rules reject it
@@ -365,7 +399,7 @@ TEST(PlateLoadConfig, ValidateCatchesMaterialAndFoundationProblems) {
   // are undefined, so the rheology check waits until kb2 is fixed.
   const auto problems = sc::validate(c);
   EXPECT_EQ(problems.size(), 5u) << joined(problems);
-  EXPECT_TRUE(anyContains(problems, "materials.particles.poisson [-] = 0.5"));
+  EXPECT_TRUE(anyContains(problems, "materials.particles.poisson [-] = 0.51 is invalid: allowed (-1, 0.5]"));
   EXPECT_TRUE(anyContains(problems, "materials.walls.friction [-] = -0.1"));
   EXPECT_TRUE(
       anyContains(problems, "materials.restitution [-] = 0 is invalid: allowed in [0.01, 1]"));
