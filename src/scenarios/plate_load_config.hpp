@@ -58,7 +58,7 @@ struct PlateLoadConfig {
   double r_min = 0.008;          ///< smallest particle radius [m]
   double r_max = 0.012;          ///< largest particle radius [m]
   double layer_thickness = 0.4;  ///< target settled layer thickness [m] (sets the particle count)
-  double porosity_estimate = 0.40;  ///< porosity assumed to size the particle count [-]
+  double porosity_estimate = 0.38;  ///< porosity assumed to size the particle count [-]
   std::uint64_t seed = 1;           ///< random seed of the packing [-]
   /// Specimen preparation (not in the paper): the particles' Coulomb coefficient with every
   /// body while the layer is deposited, t < t_plate; the materials' own values from t_plate on [-]

@@ -99,8 +99,9 @@ TEST(PlateLoadConfig, PaperPresetEqualsTheDefaults) {
   const PlateLoadConfig c = sc::loadPlateLoadConfig(presetPath("paper"));
   EXPECT_EQ(sc::toToml(c), sc::toToml(PlateLoadConfig{}));
   EXPECT_EQ(sc::configFingerprint(c), sc::configFingerprint(PlateLoadConfig{}));
-  // The estimate the issue quotes: "about 55,000 spheres".
-  EXPECT_NEAR(sc::estimatedParticleCount(c), 55000.0, 500.0);
+  // 55,000 spheres at porosity 0.40 (the earlier estimate), scaled by (1 - 0.38) / (1 - 0.40) for
+  // the porosity a frictionless deposition reaches: 56,800.
+  EXPECT_NEAR(sc::estimatedParticleCount(c), 55000.0 * 0.62 / 0.60, 500.0);
 }
 
 TEST(PlateLoadConfig, QuickAndTinyPresetsLoadAndValidate) {
@@ -123,6 +124,7 @@ TEST(PlateLoadConfig, QuickAndTinyPresetsLoadAndValidate) {
 
 TEST(PlateLoadConfig, EstimatedParticleCountUsesTheMeanCubedRadius) {
   PlateLoadConfig c;
+  c.porosity_estimate = 0.40;  // the formula below uses 1 - 0.40 = 0.6
   // Independent check: E[r^3] by the midpoint rule over [r_min, r_max] (error ~ 1e-7 relative
   // with 1000 points; tolerance 1e-6).
   const int n = 1000;
