@@ -28,6 +28,11 @@ expect 2 "foundation.k1" -- "$pl" --preset tiny --set foundation.k1=-5 --out "$t
 expect 2 "tiles_nx" -- "$pl" --preset tiny --set geometry.tiles_nx=0 --out "$tmp/out"
 expect 2 "nonexistent" -- "$pl" --preset tiny --set plate.mesh=/nonexistent/plate.obj --out "$tmp/out"
 expect 2 "unknown: allowed paper, quick, tiny" -- "$pl" --preset nosuch --out "$tmp/out"
+# Rolling law and specimen preparation (issue 7): one line each, exit 2, nothing written.
+expect 2 "materials.eta \[-\] = -0.1 is invalid" -- "$pl" --preset tiny --set materials.eta=-0.1 --out "$tmp/out"
+expect 2 "materials.kr \[N m/rad\] = -5 is invalid" -- "$pl" --preset tiny --set materials.kr=-5 --out "$tmp/out"
+expect 2 "particles.deposition_friction \[-\] = -0.3 is invalid" -- "$pl" --preset tiny --set particles.deposition_friction=-0.3 --out "$tmp/out"
+expect 2 "materials.rolling_model \[-\] = \"yad\" is invalid: allowed yade, epsd2 or none" -- "$pl" --preset tiny --set materials.rolling_model=yad --out "$tmp/out"
 expect 2 "--scenario" -- "$pl" --preset tiny --scenario rubber --out "$tmp/out"
 # A plate mesh with a hole (one triangle missing).
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n' > "$tmp/open.obj"
