@@ -3,6 +3,7 @@ add_library(subgrade_io STATIC
   mesh_loader.cpp
   output_file.cpp
   vtk_writer.cpp
+  vtk_xml.cpp
   checkpoint.cpp
 )
 target_link_libraries(subgrade_io PUBLIC subgrade_core subgrade_rheology PRIVATE assimp::assimp)
