@@ -2,8 +2,10 @@
 // figures (renders from saved results, never inside the physics step).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "apps/guarded_main.hpp"
 #include "core/error.hpp"
@@ -52,12 +54,16 @@ int main(int argc, char** argv) {
       "plate-load: DEM plate load test (paper §2.3): a ~0.4 m granular layer in a 1 m x 1 m funnel of "
       "frictionless walls on 40 x 40 bottom tiles, fixed or held by Burgers supports, loaded through a faceted "
       "steel plate to 250 kPa. Writes DIR/<scenario>/{timeseries.csv, tiles.csv, particles.csv, particles.vtk, "
-      "tiles.vtk, plate.vtk, scene.json, summary.json} and renders the figures."};
+      "tiles.vtk, plate.vtk, scene.json, summary.json}, ParaView series (DIR/settling/ and DIR/<scenario>/: "
+      "particles.pvd, tiles.pvd, plate.pvd) and renders the figures. Refuses to overwrite the results of another "
+      "configuration (--out NEW or --force); reuses DIR/settled.ckpt or --specimen FILE when only the loading, "
+      "foundation or outputs differ."};
   app.require_subcommand(0, 1);
   std::string preset = "quick", config_file, scenario = "both", out_dir = "out/plate-load", renders = "renders";
   std::string soft_contact_csv = "out/soft-contact/soft_contact.csv";
   std::vector<std::string> overrides;
-  bool resume = false, no_render = false;
+  std::string specimen;
+  bool resume = false, no_render = false, force = false;
   double stop_at = 0.0;
   int threads = 0;
   auto* preset_opt = app.add_option("--preset", preset, "paper | quick | tiny (assets/presets/NAME.toml)")
@@ -66,8 +72,14 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "fixed | viscoelastic | both")->capture_default_str();
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--set", overrides, "override a parameter: section.key=value (repeatable)");
-  app.add_option("--threads", threads, "OpenMP threads (overrides output.threads; results do not depend on it)");
+  auto* threads_opt = app.add_option(
+      "--threads", threads, "OpenMP threads, 0 = all cores (overrides output.threads; results do not depend on it)");
   app.add_flag("--resume", resume, "continue from the checkpoints in the output directory");
+  app.add_flag("--force", force,
+               "replace the results of another configuration in the output directory (refused without it)");
+  app.add_option("--specimen", specimen,
+                 "start from this settled.ckpt (same geometry, particles, materials, plate, gravity, time step and "
+                 "times to t_ref; loading, foundation and outputs may differ)");
   app.add_option("--stop-at", stop_at, "stop with a checkpoint at this simulated time [s] (resume later)");
   app.add_option("--renders", renders, "where the figures go")->capture_default_str();
   app.add_option("--soft-contact-csv", soft_contact_csv, "soft-contact results to render as Fig. 5 if present")
@@ -128,11 +140,17 @@ int main(int argc, char** argv) {
       throw InputError({"--preset " + preset + " is unknown: allowed paper, quick, tiny (no " + file.string() + ")"});
     cfg = scenarios::loadPlateLoadConfig(file);
     scenarios::applyOverrides(cfg, overrides);
-    if (threads != 0) cfg.threads = threads;
+    if (threads_opt->count() > 0) {
+      if (threads < 0)
+        throw InputError({"--threads = " + std::to_string(threads) + " is invalid: allowed 0 (all cores) or 1..256"});
+      cfg.threads = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    }
     cfg.plate_mesh = resolveAsset(cfg.plate_mesh).string();
     scenarios::PlateLoadRunOptions opt;
     opt.out_dir = out_dir;
     opt.resume = resume;
+    opt.force = force;
+    opt.specimen = specimen;
     opt.stop_at = stop_at;
     if (scenario == "fixed") opt.scenarios = {scenarios::PlateScenario::Fixed};
     else if (scenario == "viscoelastic") opt.scenarios = {scenarios::PlateScenario::Viscoelastic};

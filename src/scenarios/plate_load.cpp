@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "io/output_file.hpp"
 #include "io/vtk_writer.hpp"
+#include "io/vtk_xml.hpp"
 #include "rheology/hertz_mindlin.hpp"
 #include "scenarios/materials.hpp"
 #include "scenarios/packing.hpp"
@@ -316,6 +317,47 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
   io::OutputFile f(dir / "scene.json");
   f.printf("%s\n", scene.dump(2).c_str());
   f.commit();
+}
+
+PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::filesystem::path& dir, int index) const {
+  const world::DemWorld& w = *m_world;
+  const double t = w.forceTime();
+  char num[16];
+  std::snprintf(num, sizeof num, "%06d", index);
+  io::makeDirectories(dir / "frames");
+  FrameFiles files;
+  files.particles = std::string("frames/particles_") + num + ".vtp";
+  files.tiles = std::string("frames/tiles_") + num + ".vtu";
+  std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
+  std::vector<double> rad(pos.size());
+  std::vector<std::int32_t> ids(pos.size());
+  for (int k = 0; k < m_n_particles; ++k) {
+    const BodyId i = m_first_particle + k;
+    pos[k] = w.positionAtForces(i);
+    disp[k] = pos[k] - referencePosition(i);
+    vel[k] = w.velocityAtForces(i);
+    rad[k] = w.radius(i);
+    ids[k] = i;
+  }
+  io::writeVtpPoints(dir / files.particles, pos, {{"radius", rad}}, {{"displacement", disp}, {"velocity", vel}},
+                     {{"id", ids}}, t);
+  const std::vector<Vec3> tile_c = tileCentres();
+  std::vector<Vec3> tile_h(m_tiles.size());
+  std::vector<double> uz(m_tiles.size());
+  for (size_t k = 0; k < m_tiles.size(); ++k) {
+    uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
+    tile_h[k] = w.halfExtents(m_tiles[k]);
+  }
+  io::writeVtuBoxes(dir / files.tiles, tile_c, tile_h, {{"Fz", tileForces()}, {"uz", uz}}, t);
+  if (hasPlate()) {
+    files.plate = std::string("frames/plate_") + num + ".vtp";
+    const Vec3 pc = w.positionAtForces(m_plate);
+    const Quat q = w.orientation(m_plate);
+    std::vector<Vec3> verts;
+    for (const Vec3& v : m_mesh.vertices) verts.push_back(pc + q * v);
+    io::writeVtpMesh(dir / files.plate, verts, m_mesh.triangles, t);
+  }
+  return files;
 }
 
 std::vector<double> PlateLoadSimulation::tileForces() const {

@@ -75,6 +75,17 @@ class PlateLoadSimulation {
   /// Writes tiles.csv, particles.csv, particles.vtk, tiles.vtk, plate.vtk and scene.json into dir.
   void writeState(const std::filesystem::path& dir) const;
 
+  /// The files of one frame of a ParaView series, relative to the series folder (plate empty
+  /// while there is no plate).
+  struct FrameFiles {
+    std::string particles, tiles, plate;
+  };
+  /// Writes frame `index` of a series at forceTime() into dir/frames/ (each file atomically):
+  /// particles_NNNNNN.vtp (point arrays radius [m], displacement since t_ref [m] (zero before
+  /// t_ref), velocity [m/s], id), tiles_NNNNNN.vtu (cell arrays Fz [N, positive down], uz [m]) and
+  /// plate_NNNNNN.vtp (the plate's triangles where it is).
+  FrameFiles writeFrame(const std::filesystem::path& dir, int index) const;
+
   double rayleighTimeStep() const { return m_dt_rayleigh; }
   /// Vertical force each tile receives from the layer at the last step, positive down [N].
   std::vector<double> tileForces() const;
@@ -121,6 +132,8 @@ struct PlateLoadRunInfo {
     bool stopped_early = false;             ///< --stop-at reached: resumable
   };
   std::vector<Scenario> scenarios;
+  /// The settled.ckpt whose specimen was reused (this folder's or --specimen); empty: settled here.
+  std::filesystem::path specimen_from;
 };
 
 struct PlateLoadRunOptions {
@@ -128,12 +141,31 @@ struct PlateLoadRunOptions {
   std::vector<PlateScenario> scenarios{PlateScenario::Fixed, PlateScenario::Viscoelastic};
   bool resume = false;       ///< continue from the checkpoints in out_dir when they match
   double stop_at = 0.0;      ///< stop (with a checkpoint) at this simulated time [s]; 0 = run to t_end
+  /// Replace the results of another configuration in out_dir (without it such a run is refused).
+  bool force = false;
+  /// A settled.ckpt to start from (it must hold the same specimen); empty = out_dir's or settle.
+  std::filesystem::path specimen;
   std::FILE* progress = stderr;
 };
 
-/// Settles (or reuses out_dir/settled.ckpt), runs each scenario from the same settled state,
-/// writes every output. Throws InputError / IoError / std::runtime_error (unhealthy step).
+/// Settles (or reuses a settled.ckpt of the same specimen: out_dir's or opt.specimen), runs each
+/// scenario from the same settled state, writes every output and the ParaView series. Throws
+/// InputError / IoError before anything is written for bad input, a time step above the critical
+/// one (timeStepProblems), an opt.specimen of another specimen, or an out_dir holding the results
+/// of another configuration (unless opt.force); std::runtime_error for an unhealthy step.
 PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt);
+
+/// The time step checked before a run (cfg valid): the dt used (time.dt, or time.dt_fraction x
+/// the Rayleigh step) must not exceed the Rayleigh time step of particles.r_min, nor the critical
+/// step the health check's Gershgorin estimate gives for one contact of an r_min particle with a
+/// particle, a tile, the plate or a wall at the overlap limit (WorldSettings::max_overlap_fraction
+/// of r_min), nor, when `foundation` (a viscoelastic scenario runs), that of a tile on its Burgers
+/// support. One problem per limit exceeded, with the value, the limit and the recommended dt.
+std::vector<std::string> timeStepProblems(const PlateLoadConfig& cfg, bool foundation);
+
+/// The settled specimen's key: configFingerprint() with every [loading], [foundation] and
+/// [output] key at its default, so that a run changing only those reuses a settled.ckpt.
+std::string specimenFingerprint(const PlateLoadConfig& cfg);
 
 /// Coefficient of variation (std / mean) of the tile forces whose centres lie under the plate.
 double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres, const Vec3& plate_centre,

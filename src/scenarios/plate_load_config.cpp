@@ -163,6 +163,9 @@ std::vector<Binding> makeBindings() {
       &C::sample_interval);
   add("output.checkpoint_interval", "[s]", "simulated time between checkpoints; 0 = only at t_ref",
       &C::checkpoint_interval);
+  add("output.vtk_interval", "[s]",
+      "simulated time between ParaView frames (settling/, <scenario>/ *.pvd); 0 = none",
+      &C::vtk_interval);
   add("output.progress_interval", "[s]", "wall-clock time between progress lines on stderr",
       &C::progress_interval);
   add("output.threads", "[-]", "OpenMP threads", &C::threads);
@@ -753,6 +756,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   // [output]
   ck.positive("output.sample_interval", c.sample_interval);
   ck.nonNegative("output.checkpoint_interval", c.checkpoint_interval, " (0 = only at t_ref)");
+  ck.nonNegative("output.vtk_interval", c.vtk_interval, " (0 = no series)");
   ck.positive("output.progress_interval", c.progress_interval);
   ck.intRange("output.threads", c.threads, 1, 256);
   return problems.items();

@@ -14,7 +14,7 @@
 ///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2
 ///   [loading]    F_max ramp_time t_end
 ///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
-///   [output]     sample_interval checkpoint_interval progress_interval threads
+///   [output]     sample_interval checkpoint_interval vtk_interval progress_interval threads
 /// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
 /// integers accept TOML integers only. Relative paths (plate.mesh) are kept as written: the
 /// caller resolves them.
@@ -103,6 +103,9 @@ struct PlateLoadConfig {
   double sample_interval = 0.01;  ///< time series interval [s]
   /// checkpoint every this much simulated time [s]; 0 = only at t_ref
   double checkpoint_interval = 0.5;
+  /// a ParaView frame (VTK XML) of settling and of each scenario every this much simulated time
+  /// [s]; 0 = no series. 0.025 s: about 130 MB for the whole quick run
+  double vtk_interval = 0.025;
   double progress_interval = 2.0;  ///< progress line on stderr every this many wall seconds [s]
   int threads = 2;                 ///< OpenMP threads [-]
 };

@@ -1,17 +1,27 @@
 // The plate-load driver: settle once, run each scenario from the same settled state, checkpoints,
 // progress with ETA, outputs.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/output_file.hpp"
+#include "io/vtk_xml.hpp"
+#include "rheology/burgers.hpp"
+#include "rheology/hertz_mindlin.hpp"
+#include "scenarios/materials.hpp"
 #include "scenarios/plate_load.hpp"
 
 namespace fs = std::filesystem;
@@ -22,16 +32,173 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The configuration that determines the trajectory: [output] keys (threads included: results do
-/// not depend on the thread count) are left out, so a resumed run may change them.
-std::string trajectoryFingerprint(const PlateLoadConfig& c) {
+using Sections = std::span<const std::string_view>;
+/// Sections that do not change the trajectory: [output] (threads included: results do not depend
+/// on the thread count), so a resumed run may change them.
+constexpr std::string_view kNotTrajectory[] = {"output"};
+/// Sections that do not change the settled specimen: everything that acts from t_ref on.
+constexpr std::string_view kNotSpecimen[] = {"loading", "foundation", "output"};
+
+bool inSections(const std::string& key, Sections sections) {
+  return std::any_of(sections.begin(), sections.end(), [&key](std::string_view s) {
+    return key.size() > s.size() && key.compare(0, s.size(), s) == 0 && key[s.size()] == '.';
+  });
+}
+
+/// c with every key of the given sections reset to its default, through the same key table as
+/// --set: keys added to those sections later are reset without being named here.
+PlateLoadConfig withSectionsAtDefaults(const PlateLoadConfig& c, Sections sections) {
   PlateLoadConfig t = c;
-  const PlateLoadConfig d;
-  t.sample_interval = d.sample_interval;
-  t.checkpoint_interval = d.checkpoint_interval;
-  t.progress_interval = d.progress_interval;
-  t.threads = d.threads;
-  return configFingerprint(t);
+  for (const ConfigKeyInfo& k : configKeys()) {
+    if (!inSections(k.key, sections)) continue;
+    std::string v = k.default_value;
+    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);  // a TOML string
+    SUBGRADE_ASSERT(v.find('\\') == std::string::npos, "a default string with an escape cannot be reset");
+    applyOverride(t, k.key + "=" + v);
+  }
+  return t;
+}
+
+/// The configuration that determines the trajectory.
+std::string trajectoryFingerprint(const PlateLoadConfig& c) {
+  return configFingerprint(withSectionsAtDefaults(c, kNotTrajectory));
+}
+
+/// "section.key" -> value text, from toToml() ("[section]" lines, "key = value  # [unit] ...").
+std::map<std::string, std::string> keyValues(const PlateLoadConfig& c) {
+  std::map<std::string, std::string> m;
+  std::istringstream in(toToml(c));
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const auto eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    std::string value = line.substr(eq + 3, line.rfind("  # [") - eq - 3);
+    value.erase(value.find_last_not_of(' ') + 1);
+    m[section + "." + line.substr(0, eq)] = value;
+  }
+  return m;
+}
+
+/// The keys (outside `ignored`) whose values differ: "key = there / here", at most 6 named.
+std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here, Sections ignored) {
+  const auto a = keyValues(there), b = keyValues(here);
+  std::vector<std::string> diff;
+  for (const auto& [key, value] : b) {
+    if (inSections(key, ignored)) continue;
+    const auto it = a.find(key);
+    if (it == a.end() || it->second != value)
+      diff.push_back(key + " = " + (it == a.end() ? std::string("?") : it->second) + " there, " + value + " here");
+  }
+  std::string s;
+  for (std::size_t i = 0; i < diff.size() && i < 6; ++i) s += (i ? "; " : "") + diff[i];
+  if (diff.size() > 6) s += "; and " + std::to_string(diff.size() - 6) + " more";
+  return s.empty() ? "no key differs, but the fingerprints do" : s;
+}
+
+/// The configuration saved beside a result (DIR/config.toml), or a reason why there is none.
+std::optional<PlateLoadConfig> savedConfig(const fs::path& file, std::string& why) {
+  try {
+    PlateLoadConfig c = loadPlateLoadConfig(file);
+    std::error_code ec;
+    const fs::path mesh = fs::weakly_canonical(c.plate_mesh, ec);
+    if (!ec) c.plate_mesh = mesh.string();
+    return c;
+  } catch (const InputError& e) {
+    why = file.string() + " does not read as a configuration of this version (" + e.problems().front() + ")";
+  } catch (const IoError& e) {
+    why = e.what();
+  }
+  return std::nullopt;
+}
+
+enum class Folder { Fresh, SameConfiguration, ReplaceOther };
+
+/// A run never overwrites the results of another configuration: out_dir's config.toml must have
+/// the same trajectory fingerprint, unless opt.force. Reads only; throws InputError (one line).
+Folder inspectOutputFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt) {
+  const fs::path file = opt.out_dir / "config.toml";
+  if (!fs::exists(file)) return Folder::Fresh;
+  std::string why;
+  if (const auto old = savedConfig(file, why)) {
+    if (trajectoryFingerprint(*old) == trajectoryFingerprint(cfg)) return Folder::SameConfiguration;
+    why = "differs in " + differingKeys(*old, cfg, kNotTrajectory);
+  }
+  if (opt.force) {
+    if (opt.progress)
+      std::fprintf(opt.progress, "plate-load: --force: replacing the results of another configuration in %s (%s)\n",
+                   opt.out_dir.c_str(), why.c_str());
+    return Folder::ReplaceOther;
+  }
+  throw InputError({opt.out_dir.string() + " holds the results of another configuration (" + why +
+                    "); nothing was changed" + (opt.resume ? ", nothing to resume" : "") +
+                    ": write this run elsewhere with --out NEW_DIR, or replace those results with --force"});
+}
+
+/// Ticks off the frames of a ParaView series: a frame every `interval` of simulated time from
+/// first_step on (force times first_step dt + k interval), one .pvd per object rewritten
+/// (atomically) after each frame, so a killed run leaves a series readable to its last frame.
+class FrameSeries {
+ public:
+  FrameSeries(fs::path dir, double interval, double dt, long first_step)
+      : m_dir(std::move(dir)), m_every(interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : 0),
+        m_first(first_step) {}
+
+  /// Starts afresh: removes the frames and collections of an earlier run in dir.
+  void reset() {
+    if (m_every == 0) return;
+    std::error_code ec;
+    fs::remove_all(m_dir / "frames", ec);
+    for (const char* k : kKinds) fs::remove(m_dir / (std::string(k) + ".pvd"), ec);
+  }
+  /// Continues a resumed run: keeps the frames listed before simulated time t (later ones were
+  /// written after the checkpoint and will be written again, identically).
+  void resumeBefore(double t, double dt) {
+    if (m_every == 0) return;
+    for (int k = 0; k < 3; ++k) {
+      const fs::path pvd = m_dir / (std::string(kKinds[k]) + ".pvd");
+      if (!fs::exists(pvd)) continue;
+      for (const io::PvdEntry& e : io::readPvd(pvd))
+        if (e.time < t - 0.5 * dt) m_entries[k].push_back(e);
+    }
+  }
+  /// After a step: a frame if its force time is on the grid.
+  void onStep(const PlateLoadSimulation& sim) {
+    const long n = sim.world().stepCount() - 1 - m_first;
+    if (m_every > 0 && n >= 0 && n % m_every == 0) write(sim, static_cast<int>(n / m_every));
+  }
+  /// At the end of a run: a last frame of the final state if the grid missed it.
+  void finish(const PlateLoadSimulation& sim) {
+    const long n = sim.world().stepCount() - 1 - m_first;
+    if (m_every > 0 && n % m_every != 0) write(sim, static_cast<int>(n / m_every + 1));
+  }
+
+ private:
+  static constexpr const char* kKinds[3] = {"particles", "tiles", "plate"};
+  void write(const PlateLoadSimulation& sim, int index) {
+    const auto files = sim.writeFrame(m_dir, index);
+    const double t = sim.world().forceTime();
+    const std::string* names[3] = {&files.particles, &files.tiles, &files.plate};
+    for (int k = 0; k < 3; ++k) {
+      if (names[k]->empty()) continue;
+      m_entries[k].push_back({t, *names[k]});
+      io::writePvd(m_dir / (std::string(kKinds[k]) + ".pvd"), m_entries[k]);
+    }
+  }
+  fs::path m_dir;
+  long m_every, m_first;
+  std::vector<io::PvdEntry> m_entries[3];
+};
+
+/// Four significant digits, for the time step messages.
+std::string g4(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
 }
 
 std::string formatDuration(double s) {
@@ -146,34 +313,143 @@ bool readMatchingCheckpoint(const fs::path& file, const std::string& fp, const s
 
 }  // namespace
 
-PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt) {
+std::string specimenFingerprint(const PlateLoadConfig& cfg) {
+  return configFingerprint(withSectionsAtDefaults(cfg, kNotSpecimen));
+}
+
+std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundation) {
+  Problems pr;
+  const double dt_r = rheology::rayleighTimeStep(c.r_min, c.particles.density, c.particles.young, c.particles.poisson);
+  const bool automatic = !(c.dt > 0.0);
+  const double dt = automatic ? c.dt_fraction * dt_r : c.dt;
+  const std::string what = automatic ? "time.dt_fraction [-] = " + g4(c.dt_fraction) + " gives dt = " +
+                                           g4(dt) + " s, which"
+                                     : "time.dt [s] = " + g4(dt);
+  const std::string advice = "; recommended: time.dt = 0, i.e. time.dt_fraction = 0.25 of the Rayleigh step = " +
+                             g4(0.25 * dt_r) + " s";
+  if (dt > dt_r) {
+    pr.add(what + " is above the Rayleigh time step " + g4(dt_r) + " s of the smallest particle (r = " +
+           g4(c.r_min) + " m, " + g4(dt / dt_r) + " times it): allowed at most that" + advice);
+    return pr.items();  // the estimates below are stricter still
+  }
+  // The health check's Gershgorin estimate (DemWorld::estimateCriticalTimeStep) for one contact of
+  // an r_min particle at the overlap the health check still accepts: the stiffest single contact a
+  // run may meet. Translation with the rotation coupling of a sphere: kc = max(kn, 3.5 kt).
+  const double overlap = world::WorldSettings{}.max_overlap_fraction * c.r_min;
+  const double m_p = c.particles.density * 4.0 / 3.0 * std::numbers::pi * c.r_min * c.r_min * c.r_min;
+  const double m_tile = c.tiles.density * tileTopArea(c) * c.tile_height;
+  struct Partner {
+    const char* name;
+    const MaterialConfig& material;
+    double radius, mass;  // kInf: a flat face, an immovable body
+  };
+  const Partner partners[] = {{"particle", c.particles, c.r_min, m_p},
+                              {"tile", c.tiles, kInf, m_tile},
+                              {"plate", c.plate_material, kInf, c.plate_mass},
+                              {"wall", c.walls, kInf, kInf}};
+  double dt_c = kInf;
+  const char* worst = "";
+  for (const Partner& q : partners) {
+    const auto pair = rheology::makeHertzMindlinPair(hertzMaterial(c.particles), hertzMaterial(q.material), c.restitution);
+    const double kn = rheology::hertzNormalStiffness(pair, rheology::effectiveRadius(c.r_min, q.radius), overlap);
+    const double kc = std::max(kn, 3.5 * kn * 4.0 * pair.G_star / pair.E_star);
+    const double lambda = kc / m_p + (std::isfinite(q.mass) ? kc / std::sqrt(m_p * q.mass) : 0.0);
+    if (2.0 / std::sqrt(lambda) < dt_c) {
+      dt_c = 2.0 / std::sqrt(lambda);
+      worst = q.name;
+    }
+  }
+  if (dt > dt_c)
+    pr.add(what + " is above the critical time step " + g4(dt_c) + " s (" + g4(dt_c / dt_r) +
+           " of the Rayleigh step) of one particle-" + worst + " contact at the overlap limit of the health check (" +
+           g4(overlap / c.r_min * 100.0) + " % of r_min = " + g4(c.r_min) +
+           " m): allowed at most that" + advice);
+  if (foundation) {
+    const double k = rheology::BurgersStepper(tileBurgersParams(c), dt).effectiveStiffness();
+    const double dt_s = 2.0 / std::sqrt(k / m_tile);
+    if (dt > dt_s)
+      pr.add(what + " is above the critical time step " + g4(dt_s) + " s of a tile (" + g4(m_tile) +
+             " kg) on its Burgers support (stiffness " + g4(k) +
+             " N/m per step at this dt, the health check's estimate): allowed at most that; reduce time.dt or the "
+             "foundation's stiffness or damping (a rigid k1 makes the Kelvin-Voigt dashpot act as c2/dt)");
+  }
+  return pr.items();
+}
+
+PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions& opt) {
+  PlateLoadConfig cfg = cfg_in;
   {
     Problems pr;
     pr.addAll(validate(cfg));
     if (opt.stop_at < 0.0 || !std::isfinite(opt.stop_at))
       pr.add("--stop-at [s] = " + formatValue(opt.stop_at) + " is invalid: allowed >= 0 (0 = run to the end)");
+    if (pr.empty()) {
+      const bool foundation = std::find(opt.scenarios.begin(), opt.scenarios.end(), PlateScenario::Viscoelastic) !=
+                              opt.scenarios.end();
+      pr.addAll(timeStepProblems(cfg, foundation));
+    }
     pr.throwIfAny();
   }
+  // The same mesh file by another path is the same configuration.
+  if (std::error_code ec; fs::exists(cfg.plate_mesh, ec)) cfg.plate_mesh = fs::weakly_canonical(cfg.plate_mesh).string();
   // Everything that can fail on input is checked before anything is written.
   const TriangleMesh mesh = io::loadMesh(cfg.plate_mesh);
   { PlateLoadSimulation probe(cfg, mesh); }
 
   const std::string fp = trajectoryFingerprint(cfg);
+  const std::string specimen_fp = specimenFingerprint(cfg);
+  const fs::path settled_file = opt.out_dir / "settled.ckpt";
+  io::Checkpoint settled;
+  PlateLoadRunInfo info;
+  if (!opt.specimen.empty()) {
+    settled = io::readCheckpoint(opt.specimen);
+    if (settled.label != "settled" || settled.config_fingerprint != specimen_fp) {
+      std::string why, diff = "its specimen key " + settled.config_fingerprint + ", this run's " + specimen_fp;
+      if (const auto there = savedConfig(opt.specimen.parent_path() / "config.toml", why))
+        diff = differingKeys(*there, cfg, kNotSpecimen);
+      throw InputError({"--specimen " + opt.specimen.string() +
+                        (settled.label != "settled" ? " is not a settled state (label '" + settled.label + "')"
+                                                    : " holds another specimen (" + diff + ")") +
+                        ": allowed a settled.ckpt of the same geometry, particles, materials, plate, gravity, time "
+                        "step and times up to t_ref (the loading, foundation and outputs may differ)"});
+    }
+    info.specimen_from = opt.specimen;
+  }
+  const Folder folder = inspectOutputFolder(cfg, opt);
+  if (info.specimen_from.empty() && fs::exists(settled_file)) {
+    io::Checkpoint c = io::readCheckpoint(settled_file);
+    if (c.label == "settled" && c.config_fingerprint == specimen_fp) {
+      settled = std::move(c);
+      info.specimen_from = settled_file;
+    } else if (opt.progress) {
+      std::fprintf(opt.progress, "plate-load: %s holds another specimen; settling anew\n", settled_file.c_str());
+    }
+  }
+
+  // Input checked: from here on the folder is written.
   io::makeDirectories(opt.out_dir);
+  if (folder == Folder::ReplaceOther) {
+    std::error_code ec;
+    for (const char* d : {"fixed", "viscoelastic"}) fs::remove_all(opt.out_dir / d, ec);
+  }
   {
     io::OutputFile f(opt.out_dir / "config.toml");
     f.printf("%s", toToml(cfg).c_str());
     f.commit();
   }
-  PlateLoadRunInfo info;
-  const fs::path settled_file = opt.out_dir / "settled.ckpt";
-  io::Checkpoint settled;
-  const bool have_settled = readMatchingCheckpoint(settled_file, fp, "settled", settled, opt.progress);
-  if (have_settled) {
-    if (opt.progress) std::fprintf(opt.progress, "plate-load: reusing the settled state in %s\n", settled_file.c_str());
+  if (!info.specimen_from.empty()) {
+    if (opt.progress)
+      std::fprintf(opt.progress,
+                   "plate-load: reusing the settled specimen of %s (same geometry, particles, materials, plate, "
+                   "gravity, time step and times to t_ref)\n",
+                   info.specimen_from.c_str());
+    std::error_code ec;
+    if (!fs::equivalent(info.specimen_from, settled_file, ec)) io::writeCheckpoint(settled_file, settled);
     PlateLoadSimulation sim(cfg, mesh);
     sim.restore(settled);
     info.layer = sim.measureLayer();
+    if (const auto t = io::findScalar(settled, "layer_thickness")) info.layer.thickness = *t;
+    if (const auto p = io::findScalar(settled, "layer_porosity")) info.layer.porosity = *p;
     info.dt = sim.dt();
     info.dt_rayleigh = sim.rayleighTimeStep();
   } else {
@@ -187,15 +463,19 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
                    "%d threads\n",
                    sim.particleCount(), cfg.r_min, cfg.r_max, sim.dt(), sim.dt() / sim.rayleighTimeStep(),
                    sim.rayleighTimeStep(), cfg.threads);
+    FrameSeries series(opt.out_dir / "settling", cfg.vtk_interval, sim.dt(), 0);
+    series.reset();
     Stepper st(sim, cfg, opt.progress, "settling");
-    st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", [] {});
+    st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", [&] { series.onStep(sim); });
     info.layer = sim.measureLayer();
     if (opt.progress)
       std::fprintf(opt.progress, "plate-load: settled layer %.4f m thick, porosity %.3f; placing the plate\n",
                    info.layer.thickness, info.layer.porosity);
     sim.placePlate();
-    st.runTo(stepIndex(cfg.t_ref, sim.dt()), "plate settling", [] {});
-    settled = sim.capture("settled", fp);
+    st.runTo(stepIndex(cfg.t_ref, sim.dt()), "plate settling", [&] { series.onStep(sim); });
+    settled = sim.capture("settled", specimen_fp);
+    settled.scalars.emplace_back("layer_thickness", info.layer.thickness);
+    settled.scalars.emplace_back("layer_porosity", info.layer.porosity);
     io::writeCheckpoint(settled_file, settled);
     info.settle_wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   }
@@ -210,14 +490,18 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     std::vector<TimeSeriesRow> rows;
     const fs::path ck_file = dir / "checkpoint.ckpt", ck_rows = dir / "checkpoint_timeseries.csv";
     io::Checkpoint ck;
+    const double dt = sim.dt();
+    const long ref_step = settled.world.steps;
+    FrameSeries series(dir, cfg.vtk_interval, dt, ref_step);
     if (opt.resume && readMatchingCheckpoint(ck_file, fp, name, ck, opt.progress) && fs::exists(ck_rows)) {
       sim.restore(ck);
       rows = readTimeSeries(ck_rows);
+      series.resumeBefore(sim.time(), dt);
       if (opt.progress)
         std::fprintf(opt.progress, "plate-load: [%s] resuming from t = %.4f s\n", name.c_str(), sim.time());
+    } else {
+      series.reset();
     }
-    const double dt = sim.dt();
-    const long ref_step = settled.world.steps;
     const long every_sample = std::max(1L, stepIndex(cfg.sample_interval, dt));
     const long every_ckpt = cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, dt)) : 0;
     const long end_step = ref_step + stepIndex(cfg.t_end - cfg.t_ref, dt);
@@ -228,6 +512,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     auto on_step = [&] {
       const long n = sim.world().stepCount() - 1 - ref_step;
       if (n % every_sample == 0) rows.push_back(sim.sample());
+      series.onStep(sim);
       const long done = sim.world().stepCount() - ref_step;
       if (every_ckpt > 0 && done % every_ckpt == 0 && sim.world().stepCount() < end_step) {
         writeTimeSeries(ck_rows, rows, true);
@@ -250,6 +535,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
       info.scenarios.push_back(si);
       continue;
     }
+    series.finish(sim);
     si.final_row = rows.empty() ? sim.sample() : rows.back();
     writeTimeSeries(dir / "timeseries.csv", rows, false);
     sim.writeState(dir);
@@ -276,6 +562,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
         {"scenario", name},
         {"parameters_toml", toToml(cfg)},
         {"config_fingerprint", fp},
+        {"specimen", {{"fingerprint", specimen_fp}, {"reused_from", info.specimen_from.string()}}},
         {"counts", {{"particles", sim.particleCount()}, {"tiles", cfg.tiles_nx * cfg.tiles_ny},
                     {"bodies", sim.world().bodyCount()}, {"contacts_at_end", sim.world().activeContactCount()}}},
         {"layer", {{"thickness_m", info.layer.thickness}, {"porosity", info.layer.porosity}}},
