@@ -1,3 +1,4 @@
 subgrade_test(scenarios_test
   SOURCES packing_test.cpp soft_contact_test.cpp plate_load_config_test.cpp plate_load_test.cpp
+          plate_load_outputs_test.cpp
   LIBS subgrade_scenarios)
