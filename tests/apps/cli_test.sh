@@ -36,6 +36,22 @@ printf '[particles]\nr_min = "big"\n' > "$tmp/bad.toml"
 expect 2 "r_min" -- "$pl" --config "$tmp/bad.toml" --out "$tmp/out"
 expect 2 "not found" -- "$pl" render --from "$tmp/nothing" --out "$tmp/out"
 expect 2 "nothing.txt" -- "$pl" bench --packing "$tmp/nothing.txt"
+# A time step above the critical one is refused before anything is written (issue 11).
+expect 2 "time.dt \[s\] = 0.01 is above the Rayleigh time step" -- "$pl" --preset quick --set time.dt=1e-2 --out "$tmp/out"
+expect 2 "--threads = -1 is invalid" -- "$pl" --preset tiny --threads -1 --out "$tmp/out"
+expect 2 "nothing.ckpt" -- "$pl" --preset tiny --specimen "$tmp/nothing.ckpt" --out "$tmp/out"
+# A folder holding another configuration's results is refused, and left as it was.
+mkdir -p "$tmp/other"
+printf '[loading]\nF_max = 10000.0\n' > "$tmp/other/config.toml"
+for extra in "" "--resume"; do
+  err=$("$pl" --preset tiny --out "$tmp/other" $extra 2>&1 >/dev/null); got=$?
+  if [ "$got" -eq 2 ] && grep -q "holds the results of another configuration" <<<"$err" && grep -q -- "--force" <<<"$err" &&
+     [ "$(cat "$tmp/other/config.toml")" = "$(printf '[loading]\nF_max = 10000.0')" ] && [ "$(ls "$tmp/other")" = "config.toml" ]; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL: plate-load into another configuration's folder ($extra) -> status $got, stderr: $err"; fails=$((fails + 1))
+  fi
+done
 # --help lists every parameter with its unit.
 if "$pl" --help | grep -q "particles.r_min  *\[m\]" && "$pl" --help | grep -q "foundation.c2  *\[N s/m\]"; then
   passes=$((passes + 1))
