@@ -119,7 +119,7 @@ struct PlateLoadConfig {
 /// bedding moduli NaN (unset) or finite (kb1, kb2 > 0; cb1, cb2 > 0 or negative = off), the
 /// per-tile Burgers parameters of tileBurgersParams() by rheology::validate (prefix
 /// "foundation."), 0 < t_plate < t_ref < t_end, t_end >= t_ref + ramp_time (F_max is reached),
-/// 0 < dt_fraction <= 1, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
+/// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
 /// plate.mesh non-empty. Does not open the mesh file (the scene builder does).
 std::vector<std::string> validate(const PlateLoadConfig& c);
 

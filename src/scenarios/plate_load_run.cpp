@@ -391,7 +391,10 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     pr.throwIfAny();
   }
   // The same mesh file by another path is the same configuration.
-  if (std::error_code ec; fs::exists(cfg.plate_mesh, ec)) cfg.plate_mesh = fs::weakly_canonical(cfg.plate_mesh).string();
+  if (std::error_code ec; fs::exists(cfg.plate_mesh, ec)) {
+    const fs::path canonical = fs::weakly_canonical(cfg.plate_mesh, ec);
+    if (!ec) cfg.plate_mesh = canonical.string();
+  }
   // Everything that can fail on input is checked before anything is written.
   const TriangleMesh mesh = io::loadMesh(cfg.plate_mesh);
   { PlateLoadSimulation probe(cfg, mesh); }
