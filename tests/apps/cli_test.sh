@@ -52,6 +52,13 @@ for extra in "" "--resume"; do
     echo "FAIL: plate-load into another configuration's folder ($extra) -> status $got, stderr: $err"; fails=$((fails + 1))
   fi
 done
+# --threads 0 means all cores (a short run: settling, then a stop at the first loading step).
+err=$("$pl" --preset tiny --threads 0 --stop-at 0.61 --no-render --out "$tmp/threads" 2>&1 >/dev/null); got=$?
+if [ "$got" -eq 0 ] && grep -q ", $(getconf _NPROCESSORS_ONLN) threads" <<<"$err"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --threads 0 -> status $got, want $(getconf _NPROCESSORS_ONLN) threads; stderr: $err"; fails=$((fails + 1))
+fi
 # --help lists every parameter with its unit.
 if "$pl" --help | grep -q "particles.r_min  *\[m\]" && "$pl" --help | grep -q "foundation.c2  *\[N s/m\]"; then
   passes=$((passes + 1))
