@@ -349,14 +349,16 @@ PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::files
     tile_h[k] = w.halfExtents(m_tiles[k]);
   }
   io::writeVtuBoxes(dir / files.tiles, tile_c, tile_h, {{"Fz", tileForces()}, {"uz", uz}}, t);
+  // Before t_plate an empty plate: ParaView would otherwise show the first plate frame at every
+  // earlier time, hovering over the falling packing.
+  files.plate = std::string("frames/plate_") + num + ".vtp";
+  std::vector<Vec3> verts;
   if (hasPlate()) {
-    files.plate = std::string("frames/plate_") + num + ".vtp";
     const Vec3 pc = w.positionAtForces(m_plate);
     const Quat q = w.orientation(m_plate);
-    std::vector<Vec3> verts;
     for (const Vec3& v : m_mesh.vertices) verts.push_back(pc + q * v);
-    io::writeVtpMesh(dir / files.plate, verts, m_mesh.triangles, t);
   }
+  io::writeVtpMesh(dir / files.plate, verts, hasPlate() ? m_mesh.triangles : std::vector<std::array<int, 3>>{}, t);
   return files;
 }
 

@@ -75,15 +75,14 @@ class PlateLoadSimulation {
   /// Writes tiles.csv, particles.csv, particles.vtk, tiles.vtk, plate.vtk and scene.json into dir.
   void writeState(const std::filesystem::path& dir) const;
 
-  /// The files of one frame of a ParaView series, relative to the series folder (plate empty
-  /// while there is no plate).
+  /// The files of one frame of a ParaView series, relative to the series folder.
   struct FrameFiles {
     std::string particles, tiles, plate;
   };
   /// Writes frame `index` of a series at forceTime() into dir/frames/ (each file atomically):
   /// particles_NNNNNN.vtp (point arrays radius [m], displacement since t_ref [m] (zero before
   /// t_ref), velocity [m/s], id), tiles_NNNNNN.vtu (cell arrays Fz [N, positive down], uz [m]) and
-  /// plate_NNNNNN.vtp (the plate's triangles where it is).
+  /// plate_NNNNNN.vtp (the plate's triangles where it is; no points before it is placed).
   FrameFiles writeFrame(const std::filesystem::path& dir, int index) const;
 
   double rayleighTimeStep() const { return m_dt_rayleigh; }

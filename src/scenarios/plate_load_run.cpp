@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <numbers>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <span>
 #include <sstream>
 #include <stdexcept>

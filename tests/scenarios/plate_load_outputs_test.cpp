@@ -106,7 +106,7 @@ TEST(PlateLoadFolder, AnotherConfigurationIsRefusedAndTheEarlierResultsStayByteI
   PlateLoadConfig same = cfg;
   same.sample_interval = 0.02;
   same.threads = 1;
-  EXPECT_NO_THROW(shortRun(same, dir));
+  EXPECT_EQ(shortRun(same, dir).specimen_from, dir / "settled.ckpt");  // and reuses its specimen
 }
 
 TEST(PlateLoadSpecimen, KeyIgnoresLoadingFoundationAndOutputsOnly) {
@@ -238,11 +238,18 @@ TEST(PlateLoadSeries, ReadsBackWithCountsArraysAndTimesAndEndsInTheFinalState) {
     const auto& ids = f.arrays.at("PointData/id").values;
     EXPECT_EQ(std::set<double>(ids.begin(), ids.end()).size(), static_cast<size_t>(n));  // unique
   }
-  // The plate's series starts once it is placed; the tiles' series has every frame.
+  // The plate and tile series have every frame; the plate has no points before t_plate.
   const auto plate = io::readPvd(dir / "settling/plate.pvd");
-  ASSERT_FALSE(plate.empty());
-  EXPECT_GE(plate.front().time, cfg.t_plate - dt);
-  EXPECT_EQ(plate.back().time, settling.back().time);
+  ASSERT_EQ(plate.size(), settling.size());
+  const long plate_step = std::lround(cfg.t_plate / dt);
+  for (size_t k = 0; k < plate.size(); ++k) {
+    EXPECT_EQ(plate[k].time, settling[k].time);
+    const auto f = io::readVtkXml(dir / "settling" / plate[k].file);
+    EXPECT_EQ(f.points == 0, static_cast<long>(k) * every < plate_step) << k;
+    if (f.points > 0) {
+      EXPECT_GT(f.arrays.at("Polys/offsets").values.size(), 20u);  // the 20-edge prism
+    }
+  }
   EXPECT_EQ(io::readPvd(dir / "settling/tiles.pvd").size(), settling.size());
 
   // The scenario: from t_ref to t_end, the last frame being the final state of particles.csv.
