@@ -13,6 +13,8 @@
 #include <limits>
 #include <string>
 
+#include <unistd.h>
+
 #include "core/error.hpp"
 
 namespace {
@@ -22,7 +24,10 @@ using subgrade::Vec3;
 using namespace subgrade::io;
 namespace fs = std::filesystem;
 
-fs::path tempPath(const std::string& name) { return fs::temp_directory_path() / ("subgrade_vtk_xml_test_" + name); }
+// The pid: test processes of other builds on the same machine must not share files.
+fs::path tempPath(const std::string& name) {
+  return fs::temp_directory_path() / ("subgrade_vtk_xml_test_" + std::to_string(::getpid()) + "_" + name);
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
