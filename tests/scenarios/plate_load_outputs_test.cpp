@@ -15,7 +15,9 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "io/mesh_loader.hpp"
 #include "io/vtk_xml.hpp"
+#include "scenarios/materials.hpp"
 #include "scenarios/plate_load.hpp"
 
 namespace fs = std::filesystem;
@@ -196,6 +198,53 @@ TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritt
   p = timeStepProblems(c, true);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_TRUE(has(p[0], "Burgers support")) << p[0];
+
+  // The same limit as the health check's: released at t = 0 (no contact yet), the first checked
+  // step stops with the critical step of a tile on its support.
+  {
+    const TriangleMesh mesh = io::loadMesh(c.plate_mesh);
+    PlateLoadSimulation sim(c, mesh);
+    sim.beginScenario(PlateScenario::Viscoelastic);
+    const world::StepReport r = sim.step();
+    ASSERT_EQ(r.status, world::StepReport::Status::TimeStepTooLarge) << r.message;
+    EXPECT_TRUE(has(p[0], "critical time step " + [&] {
+                  char b[32];
+                  std::snprintf(b, sizeof b, "%.4g", r.value);
+                  return std::string(b);
+                }() + " s of a tile"))
+        << p[0] << " vs " << r.message;
+  }
+
+  // The contact estimate is the health check's too: with soft tiles, plate and walls the stiffest
+  // contact is particle-particle; two r_min spheres at 19.9 % overlap (just inside the overlap
+  // limit) at a dt just above the estimate stop at the first checked step with the same limit
+  // (scaled by (0.2 / 0.199)^(1/4): Hertz stiffness grows as sqrt(overlap)).
+  {
+    c = tinyConfig();
+    for (MaterialConfig* m : {&c.tiles, &c.plate_material, &c.walls}) m->young = 1e6;
+    c.dt_fraction = 0.6;
+    const auto q = timeStepProblems(c, false);
+    ASSERT_EQ(q.size(), 1u);
+    const auto at = q[0].find("critical time step ");
+    ASSERT_TRUE(at != std::string::npos && has(q[0], "particle-particle contact")) << q[0];
+    const double estimate = std::stod(q[0].substr(at + 19));
+    world::WorldSettings ws;
+    ws.gravity = Vec3::Zero();
+    ws.dt = 1.01 * estimate;
+    ws.verlet_distance = 0.005;
+    world::DemWorld w(ws);
+    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution);
+    world::SphereDef d;
+    d.radius = c.r_min;
+    d.density = c.particles.density;
+    d.material = kParticles;
+    w.addSphere(d);
+    d.position = Vec3(2.0 * c.r_min - 0.199 * c.r_min, 0, 0);
+    w.addSphere(d);
+    const world::StepReport r = w.step();
+    ASSERT_EQ(r.status, world::StepReport::Status::TimeStepTooLarge) << r.message;
+    EXPECT_NEAR(r.value * std::pow(0.199 / 0.2, 0.25), estimate, 1e-3 * estimate);  // 4 digits in the message
+  }
 
   const fs::path dir = freshDir("dt");
   c = tinyConfig();
