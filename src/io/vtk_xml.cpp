@@ -19,7 +19,8 @@ namespace {
 constexpr std::size_t kMaxNameLength = 255;
 constexpr std::size_t kMaxListed = 5;  // per-element problems quoted before the rest is counted
 constexpr std::uint8_t kVtkHexahedron = 12;
-constexpr const char* kByteOrder = std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+constexpr const char* kByteOrder =
+    std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
 
 std::string fmt17(double v) {
   char buf[40];
@@ -27,7 +28,8 @@ std::string fmt17(double v) {
   return buf;
 }
 
-void checkName(Problems& pr, const std::string& what, const std::string& name, std::set<std::string>& seen) {
+void checkName(Problems& pr, const std::string& what, const std::string& name,
+               std::set<std::string>& seen) {
   if (name.empty() || name.size() > kMaxNameLength)
     pr.add(what + " name \"" + name + "\": 1-255 characters required");
   if (name.find_first_of(" \t\r\n\v\f\"<>&") != std::string::npos)
@@ -36,18 +38,19 @@ void checkName(Problems& pr, const std::string& what, const std::string& name, s
 }
 
 template <class Field>
-void checkFields(Problems& pr, const std::string& what, const std::vector<Field>& fields, std::size_t n,
-                 std::set<std::string>& seen) {
+void checkFields(Problems& pr, const std::string& what, const std::vector<Field>& fields,
+                 std::size_t n, std::set<std::string>& seen) {
   for (const auto& f : fields) {
     checkName(pr, what, f.name, seen);
     if (f.values.size() != n)
-      pr.add(what + " \"" + f.name + "\": " + std::to_string(f.values.size()) + " values, must be " +
-             std::to_string(n));
+      pr.add(what + " \"" + f.name + "\": " + std::to_string(f.values.size()) +
+             " values, must be " + std::to_string(n));
   }
 }
 
 void checkTime(Problems& pr, double time) {
-  if (!std::isfinite(time)) pr.add("time [s] = " + formatValue(time) + " is invalid: allowed finite");
+  if (!std::isfinite(time))
+    pr.add("time [s] = " + formatValue(time) + " is invalid: allowed finite");
 }
 
 void throwNamingFile(const Problems& pr, const std::filesystem::path& file) {
@@ -61,14 +64,18 @@ void throwNamingFile(const Problems& pr, const std::filesystem::path& file) {
 class XmlVtk {
  public:
   XmlVtk(const char* type, double time) : m_type(type) {
-    m_head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"" + m_type + "\" version=\"1.0\" byte_order=\"" +
-             kByteOrder + "\" header_type=\"UInt64\">\n  <" + m_type + ">\n    <FieldData>\n" +
-             "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">" +
+    m_head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"" + m_type +
+             "\" version=\"1.0\" byte_order=\"" + kByteOrder + "\" header_type=\"UInt64\">\n  <" +
+             m_type + ">\n    <FieldData>\n" +
+             "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+             "format=\"ascii\">" +
              fmt17(time) + "</DataArray>\n    </FieldData>\n";
   }
   /// Opens an element (e.g. "<Points>") or closes one ("</Points>"), indented by nesting depth.
   void open(const std::string& tag) { m_head += std::string(2 * m_depth++ + 4, ' ') + tag + "\n"; }
-  void close(const std::string& tag) { m_head += std::string(2 * --m_depth + 4, ' ') + "</" + tag + ">\n"; }
+  void close(const std::string& tag) {
+    m_head += std::string(2 * --m_depth + 4, ' ') + "</" + tag + ">\n";
+  }
 
   void floats(const std::string& name, int components, const double* v, std::size_t count) {
     std::vector<float> f(count);
@@ -103,9 +110,12 @@ class XmlVtk {
   }
 
  private:
-  void array(const char* type, const std::string& name, int components, const void* p, std::size_t n) {
-    m_head += std::string(2 * m_depth + 4, ' ') + "<DataArray type=\"" + std::string(type) + "\" Name=\"" + name + "\"" +
-              (components > 1 ? " NumberOfComponents=\"" + std::to_string(components) + "\"" : std::string()) +
+  void array(const char* type, const std::string& name, int components, const void* p,
+             std::size_t n) {
+    m_head += std::string(2 * m_depth + 4, ' ') + "<DataArray type=\"" + std::string(type) +
+              "\" Name=\"" + name + "\"" +
+              (components > 1 ? " NumberOfComponents=\"" + std::to_string(components) + "\""
+                              : std::string()) +
               " format=\"appended\" offset=\"" + std::to_string(m_data.size()) + "\"/>\n";
     const std::uint64_t count = n;
     const auto* c = reinterpret_cast<const char*>(&count);
@@ -117,8 +127,8 @@ class XmlVtk {
   int m_depth = 0;
 };
 
-void pointData(XmlVtk& x, const std::vector<VtkScalarField>& scalars, const std::vector<VtkVectorField>& vectors,
-               const std::vector<VtkIntField>& ints) {
+void pointData(XmlVtk& x, const std::vector<VtkScalarField>& scalars,
+               const std::vector<VtkVectorField>& vectors, const std::vector<VtkIntField>& ints) {
   std::string tag = "<PointData";
   if (!scalars.empty()) tag += " Scalars=\"" + scalars.front().name + "\"";
   if (!vectors.empty()) tag += " Vectors=\"" + vectors.front().name + "\"";
@@ -191,7 +201,8 @@ double decode(const std::string& t, const char* p, bool swap) {
 }  // namespace
 
 void writeVtpPoints(const std::filesystem::path& file, const std::vector<Vec3>& points,
-                    const std::vector<VtkScalarField>& scalars, const std::vector<VtkVectorField>& vectors,
+                    const std::vector<VtkScalarField>& scalars,
+                    const std::vector<VtkVectorField>& vectors,
                     const std::vector<VtkIntField>& ints, double time) {
   const std::size_t n = points.size();
   Problems pr;
@@ -205,8 +216,8 @@ void writeVtpPoints(const std::filesystem::path& file, const std::vector<Vec3>& 
   throwNamingFile(pr, file);
 
   XmlVtk x("PolyData", time);
-  x.open("<Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" + std::to_string(n) +
-         "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">");
+  x.open("<Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" +
+         std::to_string(n) + "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">");
   pointData(x, scalars, vectors, ints);
   x.open("<Points>");
   x.vectors("Points", points);
@@ -225,32 +236,36 @@ void writeVtpPoints(const std::filesystem::path& file, const std::vector<Vec3>& 
 }
 
 void writeVtuBoxes(const std::filesystem::path& file, const std::vector<Vec3>& centres,
-                   const std::vector<Vec3>& half_extents, const std::vector<VtkScalarField>& cell_scalars,
-                   double time) {
+                   const std::vector<Vec3>& half_extents,
+                   const std::vector<VtkScalarField>& cell_scalars, double time) {
   const std::size_t n = centres.size();
   Problems pr;
   checkTime(pr, time);
   if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 8))
     pr.add(std::to_string(n) + " boxes exceed the Int32 connectivity");
   if (half_extents.size() != n)
-    pr.add("half_extents: " + std::to_string(half_extents.size()) + " values, must be " + std::to_string(n) +
-           " (one per centre)");
+    pr.add("half_extents: " + std::to_string(half_extents.size()) + " values, must be " +
+           std::to_string(n) + " (one per centre)");
   std::size_t bad = 0;
   for (std::size_t i = 0; i < half_extents.size(); ++i) {
     const Vec3& h = half_extents[i];
     if (h.allFinite() && (h.array() >= 0.0).all()) continue;
     if (bad++ < kMaxListed)
-      pr.add("half_extents[" + std::to_string(i) + "] = (" + formatValue(h.x()) + ", " + formatValue(h.y()) + ", " +
-             formatValue(h.z()) + ") m: every component must be finite and >= 0");
+      pr.add("half_extents[" + std::to_string(i) + "] = (" + formatValue(h.x()) + ", " +
+             formatValue(h.y()) + ", " + formatValue(h.z()) +
+             ") m: every component must be finite and >= 0");
   }
-  if (bad > kMaxListed) pr.add("half_extents: " + std::to_string(bad - kMaxListed) + " more entries invalid");
+  if (bad > kMaxListed)
+    pr.add("half_extents: " + std::to_string(bad - kMaxListed) + " more entries invalid");
   std::set<std::string> seen;
   checkFields(pr, "cell scalar array", cell_scalars, n, seen);
   throwNamingFile(pr, file);
 
   XmlVtk x("UnstructuredGrid", time);
-  x.open("<Piece NumberOfPoints=\"" + std::to_string(8 * n) + "\" NumberOfCells=\"" + std::to_string(n) + "\">");
-  x.open(cell_scalars.empty() ? "<CellData>" : "<CellData Scalars=\"" + cell_scalars.front().name + "\">");
+  x.open("<Piece NumberOfPoints=\"" + std::to_string(8 * n) + "\" NumberOfCells=\"" +
+         std::to_string(n) + "\">");
+  x.open(cell_scalars.empty() ? "<CellData>"
+                              : "<CellData Scalars=\"" + cell_scalars.front().name + "\">");
   for (const auto& f : cell_scalars) x.floats(f.name, 1, f.values.data(), f.values.size());
   x.close("CellData");
   std::vector<Vec3> corners;
@@ -286,15 +301,17 @@ void writeVtpMesh(const std::filesystem::path& file, const std::vector<Vec3>& ve
     bool ok = true;
     for (int v : triangles[t]) ok = ok && v >= 0 && static_cast<std::size_t>(v) < nv;
     if (!ok && bad++ < kMaxListed)
-      pr.add("triangles[" + std::to_string(t) + "]: every index must be in [0, " + std::to_string(nv) + ")");
+      pr.add("triangles[" + std::to_string(t) + "]: every index must be in [0, " +
+             std::to_string(nv) + ")");
   }
-  if (bad > kMaxListed) pr.add("triangles: " + std::to_string(bad - kMaxListed) + " more with an index out of range");
+  if (bad > kMaxListed)
+    pr.add("triangles: " + std::to_string(bad - kMaxListed) + " more with an index out of range");
   throwNamingFile(pr, file);
 
   XmlVtk x("PolyData", time);
   x.open("<Piece NumberOfPoints=\"" + std::to_string(nv) +
-         "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(nt) +
-         "\">");
+         "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+         std::to_string(nt) + "\">");
   x.open("<Points>");
   x.vectors("Points", vertices);
   x.close("Points");
@@ -315,12 +332,14 @@ void writePvd(const std::filesystem::path& file, const std::vector<PvdEntry>& en
   Problems pr;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const PvdEntry& e = entries[i];
-    if (!std::isfinite(e.time)) pr.add("entry " + std::to_string(i) + ": time " + formatValue(e.time) + " not finite");
+    if (!std::isfinite(e.time))
+      pr.add("entry " + std::to_string(i) + ": time " + formatValue(e.time) + " not finite");
     if (i > 0 && !(e.time > entries[i - 1].time))
-      pr.add("entry " + std::to_string(i) + ": time " + formatValue(e.time) + " s does not follow " +
-             formatValue(entries[i - 1].time) + " s (times must increase)");
+      pr.add("entry " + std::to_string(i) + ": time " + formatValue(e.time) +
+             " s does not follow " + formatValue(entries[i - 1].time) + " s (times must increase)");
     if (e.file.empty() || e.file.find_first_of("\"<>&\r\n") != std::string::npos)
-      pr.add("entry " + std::to_string(i) + ": file \"" + e.file + "\" must be non-empty without \" < > & or line breaks");
+      pr.add("entry " + std::to_string(i) + ": file \"" + e.file +
+             "\" must be non-empty without \" < > & or line breaks");
   }
   if (!pr.empty()) {
     Problems prefixed;
@@ -328,11 +347,13 @@ void writePvd(const std::filesystem::path& file, const std::vector<PvdEntry>& en
     prefixed.throwIfAny();
   }
   OutputFile out(file);
-  out.printf("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
-             "  <Collection>\n", kByteOrder);
+  out.printf(
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
+      "  <Collection>\n",
+      kByteOrder);
   for (const PvdEntry& e : entries)
-    out.printf("    <DataSet timestep=\"%s\" group=\"\" part=\"0\" file=\"%s\"/>\n", fmt17(e.time).c_str(),
-               e.file.c_str());
+    out.printf("    <DataSet timestep=\"%s\" group=\"\" part=\"0\" file=\"%s\"/>\n",
+               fmt17(e.time).c_str(), e.file.c_str());
   out.printf("  </Collection>\n</VTKFile>\n");
   out.commit();
 }
@@ -343,11 +364,13 @@ std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
   std::size_t p = 0;
   while ((p = text.find("<DataSet", p)) != std::string::npos) {
     const std::size_t end = text.find('>', p);
-    if (end == std::string::npos) throw InputError({file.string() + ": unterminated DataSet at byte " + std::to_string(p)});
+    if (end == std::string::npos)
+      throw InputError({file.string() + ": unterminated DataSet at byte " + std::to_string(p)});
     const auto a = attributes(text.substr(p, end - p));
     const auto t = a.find("timestep"), f = a.find("file");
     if (t == a.end() || f == a.end())
-      throw InputError({file.string() + ": DataSet at byte " + std::to_string(p) + " has no timestep or file"});
+      throw InputError(
+          {file.string() + ": DataSet at byte " + std::to_string(p) + " has no timestep or file"});
     char* stop = nullptr;
     const double time = std::strtod(t->second.c_str(), &stop);
     if (stop == t->second.c_str() || *stop != '\0')
@@ -361,7 +384,9 @@ std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
 VtkXmlFile readVtkXml(const std::filesystem::path& file) {
   const std::string bytes = slurp(file);
   const std::string name = file.string();
-  auto fail = [&name](const std::string& what) { throw InputError({"VTK file " + name + ": " + what}); };
+  auto fail = [&name](const std::string& what) {
+    throw InputError({"VTK file " + name + ": " + what});
+  };
   const std::size_t app = bytes.find("<AppendedData");
   const std::size_t data = app == std::string::npos ? std::string::npos : bytes.find('_', app);
   if (app != std::string::npos && data == std::string::npos) fail("AppendedData without '_'");
@@ -390,41 +415,52 @@ VtkXmlFile readVtkXml(const std::filesystem::path& file) {
     if (tname == "VTKFile") {
       out.type = a.count("type") ? a.at("type") : "";
       swap = (a.count("byte_order") && a.at("byte_order") != kByteOrder);
-      if (a.count("header_type") && a.at("header_type") != "UInt64") fail("only header_type UInt64 is read");
+      if (a.count("header_type") && a.at("header_type") != "UInt64")
+        fail("only header_type UInt64 is read");
     } else if (tname == "Piece") {
       out.points = toLong(a, "NumberOfPoints");
-      out.cells = a.count("NumberOfCells") ? toLong(a, "NumberOfCells")
-                                           : toLong(a, "NumberOfVerts") + toLong(a, "NumberOfPolys") +
-                                                 toLong(a, "NumberOfLines") + toLong(a, "NumberOfStrips");
+      out.cells = a.count("NumberOfCells")
+                      ? toLong(a, "NumberOfCells")
+                      : toLong(a, "NumberOfVerts") + toLong(a, "NumberOfPolys") +
+                            toLong(a, "NumberOfLines") + toLong(a, "NumberOfStrips");
     } else if (tname == "DataArray") {
       VtkXmlFile::Array arr;
       arr.type = a.count("type") ? a.at("type") : "";
       const std::size_t size = typeSize(arr.type);
       if (size == 0) fail("DataArray of unknown type \"" + arr.type + "\"");
-      arr.components = a.count("NumberOfComponents") ? static_cast<int>(toLong(a, "NumberOfComponents")) : 1;
+      arr.components =
+          a.count("NumberOfComponents") ? static_cast<int>(toLong(a, "NumberOfComponents")) : 1;
       const std::string aname = a.count("Name") ? a.at("Name") : "";
       const std::string format = a.count("format") ? a.at("format") : "";
       if (format == "appended") {
-        if (data == std::string::npos) fail("appended array \"" + aname + "\" without AppendedData");
+        if (data == std::string::npos)
+          fail("appended array \"" + aname + "\" without AppendedData");
         const std::size_t at = data + 1 + static_cast<std::size_t>(toLong(a, "offset"));
-        if (at + 8 > bytes.size()) fail("array \"" + aname + "\" starts beyond the end of the file");
+        if (at + 8 > bytes.size())
+          fail("array \"" + aname + "\" starts beyond the end of the file");
         const auto count = load<std::uint64_t>(bytes.data() + at, swap);
-        if (count > bytes.size() - at - 8) fail("array \"" + aname + "\" runs beyond the end of the file");
-        if (count % size != 0) fail("array \"" + aname + "\": " + std::to_string(count) + " bytes is not a whole number of values");
-        for (std::size_t i = 0; i < count / size; ++i) arr.values.push_back(decode(arr.type, bytes.data() + at + 8 + i * size, swap));
+        if (count > bytes.size() - at - 8)
+          fail("array \"" + aname + "\" runs beyond the end of the file");
+        if (count % size != 0)
+          fail("array \"" + aname + "\": " + std::to_string(count) +
+               " bytes is not a whole number of values");
+        for (std::size_t i = 0; i < count / size; ++i)
+          arr.values.push_back(decode(arr.type, bytes.data() + at + 8 + i * size, swap));
       } else if (format == "ascii") {
         const std::size_t close = head.find("</DataArray>", p);
         if (close == std::string::npos) fail("unterminated ascii array \"" + aname + "\"");
         std::istringstream is(head.substr(p, close - p));
         for (double v; is >> v;) arr.values.push_back(v);
       } else {
-        fail("array \"" + aname + "\": format \"" + format + "\" is not read (appended raw or ascii)");
+        fail("array \"" + aname + "\": format \"" + format +
+             "\" is not read (appended raw or ascii)");
       }
       if (arr.components < 1 || arr.values.size() % static_cast<std::size_t>(arr.components) != 0)
         fail("array \"" + aname + "\": " + std::to_string(arr.values.size()) + " values for " +
              std::to_string(arr.components) + " components");
       const std::string section = sections.empty() ? "" : sections.back();
-      if (section == "FieldData" && aname == "TimeValue" && !arr.values.empty()) out.time = arr.values.front();
+      if (section == "FieldData" && aname == "TimeValue" && !arr.values.empty())
+        out.time = arr.values.front();
       out.arrays[section + "/" + aname] = std::move(arr);
     }
     if (!self_closing && tname != "DataArray") sections.push_back(tname);

@@ -37,15 +37,16 @@ struct VtkIntField {
 /// vector and integer arrays. time: the frame's simulated time [s], finite. Throws InputError for
 /// a size mismatch, a bad or repeated name, a non-finite time; IoError if it cannot be written.
 void writeVtpPoints(const std::filesystem::path& file, const std::vector<Vec3>& points,
-                    const std::vector<VtkScalarField>& scalars, const std::vector<VtkVectorField>& vectors,
+                    const std::vector<VtkScalarField>& scalars,
+                    const std::vector<VtkVectorField>& vectors,
                     const std::vector<VtkIntField>& ints, double time);
 
 /// Axis-aligned boxes (the tiles) as an UnstructuredGrid of VTK_HEXAHEDRON cells (8 own corners
 /// each, VTK order), CellData: the scalar arrays (e.g. "Fz" [N], "uz" [m]). Errors as
 /// writeVtpPoints, and for half extents that are not finite and >= 0.
 void writeVtuBoxes(const std::filesystem::path& file, const std::vector<Vec3>& centres,
-                   const std::vector<Vec3>& half_extents, const std::vector<VtkScalarField>& cell_scalars,
-                   double time);
+                   const std::vector<Vec3>& half_extents,
+                   const std::vector<VtkScalarField>& cell_scalars, double time);
 
 /// A triangle mesh (the plate) as PolyData Polys. Errors as writeVtpPoints, and for an index
 /// outside [0, vertices.size()).

@@ -4,6 +4,7 @@
 #include "io/vtk_xml.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -12,8 +13,6 @@
 #include <iterator>
 #include <limits>
 #include <string>
-
-#include <unistd.h>
 
 #include "core/error.hpp"
 
@@ -26,7 +25,8 @@ namespace fs = std::filesystem;
 
 // The pid: test processes of other builds on the same machine must not share files.
 fs::path tempPath(const std::string& name) {
-  return fs::temp_directory_path() / ("subgrade_vtk_xml_test_" + std::to_string(::getpid()) + "_" + name);
+  return fs::temp_directory_path() /
+         ("subgrade_vtk_xml_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 std::string slurp(const fs::path& p) {
@@ -40,7 +40,8 @@ TEST(VtkXml, PointsReadBackWithCountsArraysAndTime) {
   const fs::path f = tempPath("points.vtp");
   const std::vector<Vec3> pts{{0.1, 0.2, 0.3}, {1.5, -2.0, 3.25}, {0, 0, 1e-3}};
   writeVtpPoints(f, pts, {{"radius", {0.02, 0.025, 0.03}}},
-                 {{"displacement", {{0, 0, -1e-3}, {1e-4, 0, 0}, {0, 0, 0}}}, {"velocity", {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}}},
+                 {{"displacement", {{0, 0, -1e-3}, {1e-4, 0, 0}, {0, 0, 0}}},
+                  {"velocity", {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}}},
                  {{"id", {1600, 1601, 1602}}}, 2.025);
   const VtkXmlFile r = readVtkXml(f);
   EXPECT_EQ(r.type, "PolyData");
@@ -53,7 +54,8 @@ TEST(VtkXml, PointsReadBackWithCountsArraysAndTime) {
   EXPECT_EQ(p.components, 3);
   ASSERT_EQ(p.values.size(), 9u);
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(p.values[3 * i + k], static_cast<float>(pts[i][k]));  // exact to Float32
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(p.values[3 * i + k], static_cast<float>(pts[i][k]));  // exact to Float32
   EXPECT_EQ(r.arrays.at("PointData/radius").values, (std::vector<double>{0.02f, 0.025f, 0.03f}));
   EXPECT_EQ(r.arrays.at("PointData/velocity").components, 3);
   EXPECT_EQ(r.arrays.at("PointData/velocity").values.at(5), 6.0);
@@ -72,7 +74,9 @@ TEST(VtkXml, AppendedBlockIsAByteCountThenTheValuesAtTheStatedOffset) {
   writeVtpPoints(f, {{1, 2, 3}, {4, 5, 6}}, {{"radius", {0.5, 0.75}}}, {}, {}, 0.0);
   const std::string s = slurp(f);
   ASSERT_NE(s.find("header_type=\"UInt64\""), std::string::npos);
-  ASSERT_NE(s.find("<DataArray type=\"Float32\" Name=\"radius\" format=\"appended\" offset=\"0\"/>"), std::string::npos);
+  ASSERT_NE(
+      s.find("<DataArray type=\"Float32\" Name=\"radius\" format=\"appended\" offset=\"0\"/>"),
+      std::string::npos);
   const std::size_t under = s.find('_', s.find("<AppendedData encoding=\"raw\">"));
   ASSERT_NE(under, std::string::npos);
   std::uint64_t count = 0;
@@ -87,8 +91,8 @@ TEST(VtkXml, AppendedBlockIsAByteCountThenTheValuesAtTheStatedOffset) {
 
 TEST(VtkXml, BoxesAreHexahedraWithCellData) {
   const fs::path f = tempPath("boxes.vtu");
-  writeVtuBoxes(f, {{0, 0, 0}, {1, 0, -0.5}}, {{0.5, 0.5, 0.25}, {0.1, 0.2, 0.3}}, {{"Fz", {10, 20}}, {"uz", {0, -1e-3}}},
-                1.0);
+  writeVtuBoxes(f, {{0, 0, 0}, {1, 0, -0.5}}, {{0.5, 0.5, 0.25}, {0.1, 0.2, 0.3}},
+                {{"Fz", {10, 20}}, {"uz", {0, -1e-3}}}, 1.0);
   const VtkXmlFile r = readVtkXml(f);
   EXPECT_EQ(r.type, "UnstructuredGrid");
   EXPECT_EQ(r.points, 16);
@@ -119,8 +123,8 @@ TEST(VtkXml, BadInputIsReportedInFullAndNothingIsWritten) {
   const fs::path f = tempPath("bad.vtp");
   fs::remove(f);
   try {
-    writeVtpPoints(f, {{0, 0, 0}}, {{"radius", {1, 2}}, {"a b", {1}}}, {{"radius", {{0, 0, 0}}}}, {},
-                   std::numeric_limits<double>::quiet_NaN());
+    writeVtpPoints(f, {{0, 0, 0}}, {{"radius", {1, 2}}, {"a b", {1}}}, {{"radius", {{0, 0, 0}}}},
+                   {}, std::numeric_limits<double>::quiet_NaN());
     FAIL();
   } catch (const InputError& e) {
     const auto& p = e.problems();
@@ -134,7 +138,9 @@ TEST(VtkXml, BadInputIsReportedInFullAndNothingIsWritten) {
 
 TEST(VtkXml, CollectionListsEveryFrameWithItsExactTime) {
   const fs::path f = tempPath("series.pvd");
-  const std::vector<PvdEntry> in{{0.0, "frames/p_000000.vtp"}, {0.1 + 0.2, "frames/p_000001.vtp"}, {2.0000000000000004, "frames/p_000002.vtp"}};
+  const std::vector<PvdEntry> in{{0.0, "frames/p_000000.vtp"},
+                                 {0.1 + 0.2, "frames/p_000001.vtp"},
+                                 {2.0000000000000004, "frames/p_000002.vtp"}};
   writePvd(f, in);
   const auto out = readPvd(f);
   ASSERT_EQ(out.size(), 3u);
@@ -151,7 +157,8 @@ TEST(VtkXml, CollectionListsEveryFrameWithItsExactTime) {
 
 TEST(VtkXml, TruncatedFileIsAnInputErrorNamingIt) {
   const fs::path f = tempPath("cut.vtp");
-  writeVtpPoints(f, std::vector<Vec3>(100, Vec3(1, 2, 3)), {{"radius", std::vector<double>(100, 0.1)}}, {}, {}, 0.0);
+  writeVtpPoints(f, std::vector<Vec3>(100, Vec3(1, 2, 3)),
+                 {{"radius", std::vector<double>(100, 0.1)}}, {}, {}, 0.0);
   const std::string s = slurp(f);
   {
     std::ofstream out(f, std::ios::binary | std::ios::trunc);

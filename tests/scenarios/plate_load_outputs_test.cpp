@@ -2,6 +2,7 @@
 // specimen is reused when only what acts after t_ref changes, the time step is checked before a
 // run, and the ParaView series reads back.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "io/mesh_loader.hpp"
@@ -27,14 +26,16 @@ using namespace subgrade::scenarios;
 namespace {
 
 PlateLoadConfig tinyConfig() {
-  PlateLoadConfig c = loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
+  PlateLoadConfig c =
+      loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
   c.plate_mesh = (fs::path(SUBGRADE_SOURCE_DIR) / "assets/plate.obj").string();
   c.threads = 2;
   return c;
 }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("subgrade_outputs_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("subgrade_outputs_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -55,8 +56,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 }
 
 /// Settles the tiny specimen and runs a few steps of one scenario (stops with a checkpoint).
-PlateLoadRunInfo shortRun(const PlateLoadConfig& cfg, const fs::path& dir, PlateScenario s = PlateScenario::Fixed,
-                          const fs::path& specimen = {}, bool force = false) {
+PlateLoadRunInfo shortRun(const PlateLoadConfig& cfg, const fs::path& dir,
+                          PlateScenario s = PlateScenario::Fixed, const fs::path& specimen = {},
+                          bool force = false) {
   PlateLoadRunOptions opt;
   opt.out_dir = dir;
   opt.progress = nullptr;
@@ -78,7 +80,9 @@ std::string messageOf(const std::function<void()>& f) {
   return {};
 }
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -87,7 +91,8 @@ TEST(PlateLoadFolder, AnotherConfigurationIsRefusedAndTheEarlierResultsStayByteI
   const PlateLoadConfig cfg = tinyConfig();
   shortRun(cfg, dir);
   const auto before = snapshot(dir);
-  ASSERT_TRUE(before.count("config.toml") && before.count("settled.ckpt") && before.count("fixed/checkpoint.ckpt"));
+  ASSERT_TRUE(before.count("config.toml") && before.count("settled.ckpt") &&
+              before.count("fixed/checkpoint.ckpt"));
 
   PlateLoadConfig other = cfg;
   other.F_max = 10000.0;  // the example
@@ -162,7 +167,8 @@ TEST(PlateLoadSpecimen, ChangingTheFoundationOrFmaxReusesTheSettledStateAndARadi
   // Another radius: --specimen is refused (naming the key), nothing written ...
   PlateLoadConfig radius = cfg;
   radius.r_max = 0.031;
-  const std::string m = messageOf([&] { shortRun(radius, c, PlateScenario::Fixed, a / "settled.ckpt"); });
+  const std::string m =
+      messageOf([&] { shortRun(radius, c, PlateScenario::Fixed, a / "settled.ckpt"); });
   EXPECT_TRUE(has(m, "particles.r_max = 0.03 there, 0.031 here")) << m;
   EXPECT_FALSE(fs::exists(c));
   // ... and in the same folder the specimen is settled anew.
@@ -187,7 +193,8 @@ TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritt
   c.dt_fraction = 0.6;
   p = timeStepProblems(c, false);
   ASSERT_EQ(p.size(), 1u);
-  EXPECT_TRUE(has(p[0], "time.dt_fraction [-] = 0.6") && has(p[0], "particle-plate contact")) << p[0];
+  EXPECT_TRUE(has(p[0], "time.dt_fraction [-] = 0.6") && has(p[0], "particle-plate contact"))
+      << p[0];
   c.dt_fraction = 0.4;
   EXPECT_TRUE(timeStepProblems(c, false).empty());
   // A rigid Maxwell spring leaves the Kelvin-Voigt dashpot as c2/dt = 2.8e8 N/m on a 0.083 kg
@@ -207,11 +214,14 @@ TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritt
     sim.beginScenario(PlateScenario::Viscoelastic);
     const world::StepReport r = sim.step();
     ASSERT_EQ(r.status, world::StepReport::Status::TimeStepTooLarge) << r.message;
-    EXPECT_TRUE(has(p[0], "critical time step " + [&] {
-                  char b[32];
-                  std::snprintf(b, sizeof b, "%.4g", r.value);
-                  return std::string(b);
-                }() + " s of a tile"))
+    EXPECT_TRUE(has(
+        p[0], "critical time step " +
+                  [&] {
+                    char b[32];
+                    std::snprintf(b, sizeof b, "%.4g", r.value);
+                    return std::string(b);
+                  }() +
+                  " s of a tile"))
         << p[0] << " vs " << r.message;
   }
 
@@ -243,7 +253,8 @@ TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritt
     w.addSphere(d);
     const world::StepReport r = w.step();
     ASSERT_EQ(r.status, world::StepReport::Status::TimeStepTooLarge) << r.message;
-    EXPECT_NEAR(r.value * std::pow(0.199 / 0.2, 0.25), estimate, 1e-3 * estimate);  // 4 digits in the message
+    EXPECT_NEAR(r.value * std::pow(0.199 / 0.2, 0.25), estimate,
+                1e-3 * estimate);  // 4 digits in the message
   }
 
   const fs::path dir = freshDir("dt");
@@ -282,8 +293,10 @@ TEST(PlateLoadSeries, ReadsBackWithCountsArraysAndTimesAndEndsInTheFinalState) {
     EXPECT_EQ(f.time, settling[k].time);
     EXPECT_EQ(f.arrays.at("PointData/radius").values.size(), static_cast<size_t>(n));
     EXPECT_EQ(f.arrays.at("PointData/velocity").components, 3);
-    for (double u : f.arrays.at("PointData/displacement").values) ASSERT_EQ(u, 0.0);  // before t_ref
-    for (double r : f.arrays.at("PointData/radius").values) ASSERT_TRUE(r >= 0.02f && r <= 0.03f) << r;
+    for (double u : f.arrays.at("PointData/displacement").values)
+      ASSERT_EQ(u, 0.0);  // before t_ref
+    for (double r : f.arrays.at("PointData/radius").values)
+      ASSERT_TRUE(r >= 0.02f && r <= 0.03f) << r;
     const auto& ids = f.arrays.at("PointData/id").values;
     EXPECT_EQ(std::set<double>(ids.begin(), ids.end()).size(), static_cast<size_t>(n));  // unique
   }
@@ -320,7 +333,9 @@ TEST(PlateLoadSeries, ReadsBackWithCountsArraysAndTimesAndEndsInTheFinalState) {
   while (std::getline(csv, line)) {
     int id;
     double x, y, z, r, ux, uy, uz;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &id, &x, &y, &z, &r, &ux, &uy, &uz), 8);
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &id, &x, &y, &z, &r, &ux,
+                          &uy, &uz),
+              8);
     ASSERT_LT(row, n);
     EXPECT_EQ(ids[row], id);
     // Float32 in the frame (6e-8 relative), 9 digits for positions in the CSV.
@@ -331,7 +346,8 @@ TEST(PlateLoadSeries, ReadsBackWithCountsArraysAndTimesAndEndsInTheFinalState) {
   }
   EXPECT_EQ(row, n);
   EXPECT_GT(max_disp, 1e-3);  // the layer did deform under the plate
-  const auto tiles = io::readVtkXml(dir / "viscoelastic" / io::readPvd(dir / "viscoelastic/tiles.pvd").back().file);
+  const auto tiles = io::readVtkXml(dir / "viscoelastic" /
+                                    io::readPvd(dir / "viscoelastic/tiles.pvd").back().file);
   EXPECT_EQ(tiles.cells, cfg.tiles_nx * cfg.tiles_ny);
   EXPECT_EQ(tiles.points, 8 * tiles.cells);
   // The same final state as tiles.csv, tile by tile (Float32 against 9 digits).
@@ -366,11 +382,13 @@ TEST(PlateLoadSeries, AKilledRunLeavesAReadableSeriesAndResumingContinuesItIdent
   const auto whole = runPlateLoad(cfg, opt);
 
   // A run "killed" at 0.83 s whose last checkpoint is that of 0.80 s: stopped at 0.80, its
-  // checkpoint kept, continued to 0.83 (frames written after the checkpoint), the checkpoint put back.
+  // checkpoint kept, continued to 0.83 (frames written after the checkpoint), the checkpoint put
+  // back.
   opt.out_dir = dir;
   opt.stop_at = 0.80;
   runPlateLoad(cfg, opt);
-  const fs::path ck = dir / "viscoelastic/checkpoint.ckpt", rows = dir / "viscoelastic/checkpoint_timeseries.csv";
+  const fs::path ck = dir / "viscoelastic/checkpoint.ckpt",
+                 rows = dir / "viscoelastic/checkpoint_timeseries.csv";
   const std::string ck_080 = slurp(ck), rows_080 = slurp(rows);
   opt.resume = true;
   opt.stop_at = 0.83;
@@ -383,8 +401,10 @@ TEST(PlateLoadSeries, AKilledRunLeavesAReadableSeriesAndResumingContinuesItIdent
   ASSERT_FALSE(left.empty());
   EXPECT_GT(left.back().time, 0.80);
   EXPECT_LT(left.back().time, 0.83);
-  for (const auto& e : left) EXPECT_EQ(io::readVtkXml(dir / "viscoelastic" / e.file).points, whole.layer.particles);
-  for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".partial");
+  for (const auto& e : left)
+    EXPECT_EQ(io::readVtkXml(dir / "viscoelastic" / e.file).points, whole.layer.particles);
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".partial");
 
   // Resumed from 0.80 s: the frames after it are written again, the series equals the whole run's.
   cfg.threads = 1;
@@ -393,6 +413,7 @@ TEST(PlateLoadSeries, AKilledRunLeavesAReadableSeriesAndResumingContinuesItIdent
   for (const char* pvd : {"particles.pvd", "tiles.pvd", "plate.pvd"}) {
     EXPECT_EQ(slurp(dir / "viscoelastic" / pvd), slurp(full / "viscoelastic" / pvd)) << pvd;
     for (const auto& e : io::readPvd(full / "viscoelastic" / pvd))
-      ASSERT_EQ(slurp(dir / "viscoelastic" / e.file), slurp(full / "viscoelastic" / e.file)) << e.file;
+      ASSERT_EQ(slurp(dir / "viscoelastic" / e.file), slurp(full / "viscoelastic" / e.file))
+          << e.file;
   }
 }
