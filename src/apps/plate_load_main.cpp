@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
     if (threads_opt->count() > 0) {
       if (threads < 0)
         throw InputError({"--threads = " + std::to_string(threads) + " is invalid: allowed 0 (all cores) or 1..256"});
-      cfg.threads = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+      // 0: every online core, within output.threads' range 1..256.
+      cfg.threads = threads > 0 ? threads : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256);
     }
     cfg.plate_mesh = resolveAsset(cfg.plate_mesh).string();
     scenarios::PlateLoadRunOptions opt;
