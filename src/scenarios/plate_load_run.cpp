@@ -424,6 +424,12 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     if (c.label == "settled" && c.config_fingerprint == specimen_fp) {
       settled = std::move(c);
       info.specimen_from = settled_file;
+    } else if (folder == Folder::Fresh && !opt.force) {
+      // No config.toml to compare with, but a settled state that a new one would replace.
+      throw InputError({settled_file.string() + " holds another specimen (label '" + c.label + "', key " +
+                        c.config_fingerprint + ", this run's " + specimen_fp +
+                        "); nothing was changed: write this run elsewhere with --out NEW_DIR, or replace it with "
+                        "--force"});
     } else if (opt.progress) {
       std::fprintf(opt.progress, "plate-load: %s holds another specimen; settling anew\n", settled_file.c_str());
     }

@@ -109,6 +109,15 @@ TEST(PlateLoadFolder, AnotherConfigurationIsRefusedAndTheEarlierResultsStayByteI
   EXPECT_TRUE(has(r, "loading.F_max")) << r;
   EXPECT_EQ(snapshot(dir), before);  // byte-identical, nothing added
 
+  // Without config.toml, a settled.ckpt of another specimen is not replaced either.
+  fs::remove(dir / "config.toml");
+  PlateLoadConfig radius = cfg;
+  radius.r_max = 0.031;
+  const std::string s = messageOf([&] { shortRun(radius, dir); });
+  EXPECT_TRUE(has(s, "settled.ckpt holds another specimen") && has(s, "--force")) << s;
+  PlateLoadConfig same_again = cfg;  // the same specimen: reused
+  EXPECT_EQ(shortRun(same_again, dir).specimen_from, dir / "settled.ckpt");
+
   // The same configuration with other outputs (not part of the trajectory) is accepted.
   PlateLoadConfig same = cfg;
   same.sample_interval = 0.02;
