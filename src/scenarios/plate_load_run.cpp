@@ -419,11 +419,13 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     info.specimen_from = opt.specimen;
   }
   const Folder folder = inspectOutputFolder(cfg, opt);
-  if (info.specimen_from.empty() && fs::exists(settled_file)) {
+  if (fs::exists(settled_file)) {
     io::Checkpoint c = io::readCheckpoint(settled_file);
     if (c.label == "settled" && c.config_fingerprint == specimen_fp) {
-      settled = std::move(c);
-      info.specimen_from = settled_file;
+      if (info.specimen_from.empty()) {
+        settled = std::move(c);
+        info.specimen_from = settled_file;
+      }
     } else if (folder == Folder::Fresh && !opt.force) {
       // No config.toml to compare with, but a settled state that a new one would replace.
       throw InputError({settled_file.string() + " holds another specimen (label '" + c.label + "', key " +
