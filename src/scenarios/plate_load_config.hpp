@@ -15,7 +15,7 @@
 ///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2
 ///   [loading]    F_max ramp_time t_end
 ///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
-///   [output]     sample_interval checkpoint_interval progress_interval threads
+///   [output]     sample_interval checkpoint_interval vtk_interval progress_interval threads
 /// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
 /// integers accept TOML integers only. Relative paths (plate.mesh) are kept as written: the
 /// caller resolves them.
@@ -118,6 +118,9 @@ struct PlateLoadConfig {
   double sample_interval = 0.01;  ///< time series interval [s]
   /// checkpoint every this much simulated time [s]; 0 = only at t_ref
   double checkpoint_interval = 0.5;
+  /// a ParaView frame (VTK XML) of settling and of each scenario every this much simulated time
+  /// [s]; 0 = no series. 0.025 s: about 130 MB for the whole quick run
+  double vtk_interval = 0.025;
   double progress_interval = 2.0;  ///< progress line on stderr every this many wall seconds [s]
   int threads = 2;                 ///< OpenMP threads [-]
 };
@@ -131,7 +134,7 @@ struct PlateLoadConfig {
 /// bedding moduli NaN (unset) or finite (kb1, kb2 > 0; cb1, cb2 > 0 or negative = off), the
 /// per-tile Burgers parameters of tileBurgersParams() by rheology::validate (prefix
 /// "foundation."), 0 < t_plate < t_ref < t_end, t_end >= t_ref + ramp_time (F_max is reached),
-/// 0 < dt_fraction <= 1, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
+/// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
 /// plate.mesh non-empty. Does not open the mesh file (the scene builder does).
 std::vector<std::string> validate(const PlateLoadConfig& c);
 
