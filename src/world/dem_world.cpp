@@ -87,7 +87,12 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
   m_pos_at_rebuild.push_back(x);
   m_rot_at_rebuild.push_back(q.normalized());
   m_mesh_index.push_back(-1);
-  // Force a broadphase rebuild so the new body gets candidate pairs.
+  // Force a broadphase rebuild so the new body gets candidate pairs. The sweep and prune was
+  // sized (handles, domain) for the bodies it was built with: one added later is beyond both, and
+  // Bullet only asserts on overflow. So it is rebuilt for all bodies at the next step (contact
+  // histories survive: they are keyed by body pair).
+  if (m_collision) m_broadphase_runs_before += m_collision->broadphaseRuns();
+  m_collision.reset();
   m_candidates.clear();
   m_pairs_need_rebuild = true;
   return id;
@@ -112,7 +117,6 @@ BodyId DemWorld::addSphere(const SphereDef& def) {
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(Mat3::Identity() / I);
   m_vel_half[id] = def.velocity.cwiseProduct(def.dofs.linear);
   m_angvel_half[id] = def.angular_velocity.cwiseProduct(def.dofs.angular);
-  if (m_collision) m_collision->addSphere(id, r, m_pos[id]);
   return id;
 }
 
@@ -135,7 +139,6 @@ BodyId DemWorld::addBox(const BoxDef& def) {
                m / 3.0 * (h.x() * h.x() + h.y() * h.y()));
   m_inertia_body[id] = I.asDiagonal();
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(I.cwiseInverse().asDiagonal());
-  if (m_collision) m_collision->addBox(id, h, m_pos[id], m_rot[id]);
   return id;
 }
 
@@ -156,7 +159,6 @@ BodyId DemWorld::addMesh(const MeshDef& def) {
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(def.inertia.inverse());
   m_mesh_index[id] = static_cast<int>(m_meshes.size());
   m_meshes.push_back(std::make_unique<TriangleMesh>(*def.mesh));
-  if (m_collision) m_collision->addMesh(id, *m_meshes.back(), m_pos[id], m_rot[id]);
   return id;
 }
 
@@ -223,6 +225,9 @@ void DemWorld::setDofs(BodyId i, const DofMask& d) {
   m_vel_half[i] = m_vel_half[i].cwiseProduct(d.linear);
   m_acc[i] = m_acc[i].cwiseProduct(d.linear);
   m_angvel_half[i] = m_angvel_half[i].cwiseProduct(d.angular);
+  // Candidates of two immovable bodies were dropped at the last rebuild: a body released next to
+  // one needs that pair now, not once something has moved half a skin.
+  m_pairs_need_rebuild = true;
 }
 
 // ----------------------------------------------------------------------------------------
@@ -611,7 +616,9 @@ double DemWorld::contactForceMagnitudeSum() const {
   return sum;
 }
 
-long DemWorld::broadphaseRuns() const { return m_collision ? m_collision->broadphaseRuns() : 0; }
+long DemWorld::broadphaseRuns() const {
+  return m_broadphase_runs_before + (m_collision ? m_collision->broadphaseRuns() : 0);
+}
 
 double DemWorld::kineticEnergy() const {
   double e = 0.0;

@@ -150,6 +150,7 @@ class DemWorld {
   DemWorld& operator=(const DemWorld&) = delete;
 
   // --- set-up ---------------------------------------------------------------------------
+  /// Bodies may be added at any time; the broadphase is rebuilt for them at the next step.
   BodyId addSphere(const SphereDef& def);
   BodyId addBox(const BoxDef& def);
   BodyId addMesh(const MeshDef& def);
@@ -208,7 +209,7 @@ class DemWorld {
   const DofMask& dofs(BodyId i) const { return m_dofs[i]; }
   void setPosition(BodyId i, const Vec3& x);  ///< teleport (set-up only) [m]
   void setVelocity(BodyId i, const Vec3& v);  ///< [m/s]
-  void setDofs(BodyId i, const DofMask& d);
+  void setDofs(BodyId i, const DofMask& d);  ///< also requests a candidate rebuild at the next step
   const Vec3& gravity() const { return m_settings.gravity; }
   void setGravity(const Vec3& g) { m_settings.gravity = g; }
 
@@ -290,6 +291,7 @@ class DemWorld {
   std::vector<std::unique_ptr<PreIntegrationCallback>> m_callbacks;
   std::vector<std::function<void(const DemWorld&)>> m_observers;
   std::unique_ptr<bullet::CollisionAdapter> m_collision;
+  long m_broadphase_runs_before = 0;  // runs of broadphases dropped for bodies added later
 };
 
 }  // namespace subgrade::world

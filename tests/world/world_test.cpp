@@ -380,3 +380,47 @@ TEST(DemWorld, SphereOnAMeshEdgeIsPushedAlongTheEdgeNormal) {
   EXPECT_NEAR(cs[0].overlap, 1e-3, 1e-12);
   EXPECT_TRUE(cs[0].normal.isApprox(dir, 1e-12));
 }
+
+TEST(DemWorld, BodiesAddedAfterTheFirstStepGetTheirContacts) {
+  // The broadphase is sized at the first step (2 N handles, at least 1024). Bodies added later,
+  // beyond that capacity and outside the domain it was given, must still find their contacts:
+  // 700 pairs of spheres, each pair overlapping by 1 mm, added after one step of a single ball.
+  DemWorld w(settings(1e-6, 0.0));
+  const double kn = 1e5, r = 0.01, overlap = 1e-3;
+  w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = kn}));
+  addBall(w, Vec3(0, 0, 0), r);
+  stepOk(w, 1);
+  constexpr int kPairs = 700;  // 1401 bodies: beyond the 1024 handles of the first broadphase
+  std::vector<BodyId> left;
+  for (int k = 0; k < kPairs; ++k) {
+    const Vec3 c(5.0 + 0.1 * (k % 30), 0.1 * (k / 30), 3.0);  // far outside the first domain
+    left.push_back(addBall(w, c, r));
+    addBall(w, c + Vec3(2 * r - overlap, 0, 0), r);
+  }
+  stepOk(w, 1);
+  EXPECT_EQ(w.activeContactCount(), kPairs);
+  for (const BodyId a : left) ASSERT_NEAR(w.contactForce(a).x(), -kn * overlap, 1e-9 * kn * overlap) << a;
+}
+
+TEST(DemWorld, ABodyReleasedNextToAnImmovableOneGetsItsContactAtOnce) {
+  // Pairs of two immovable bodies are dropped from the candidates. A ball held fixed while it
+  // overlaps the fixed floor by 1 mm, then released: its very next step must see the floor
+  // (kn * overlap upward), not wait until something moves half a skin.
+  DemWorld w(settings(1e-6, 0.0));
+  const double kn = 2e4, r = 0.05, overlap = 1e-3;
+  w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = kn}));
+  addFloor(w);
+  SphereDef s;
+  s.position = Vec3(0, 0, r - overlap);
+  s.radius = r;
+  s.density = 1000.0;
+  s.material = kBall;
+  s.dofs = DofMask::fixed();
+  const BodyId b = w.addSphere(s);
+  stepOk(w, 3);
+  EXPECT_EQ(w.activeContactCount(), 0);  // two immovable bodies: no contact computed
+  w.setDofs(b, DofMask::free());
+  stepOk(w, 1);
+  EXPECT_EQ(w.activeContactCount(), 1);
+  EXPECT_NEAR(w.contactForce(b).z(), kn * overlap, 1e-9 * kn * overlap);
+}
