@@ -83,6 +83,7 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
   m_half.push_back(Vec3::Zero());
   m_inertia_body.push_back(Mat3::Zero());
   m_inv_inertia_body.push_back(Mat3::Zero());
+  m_inv_inertia_free.push_back(Mat3::Zero());
   m_dofs.push_back(d);
   m_pos_at_rebuild.push_back(x);
   m_rot_at_rebuild.push_back(q.normalized());
@@ -114,7 +115,8 @@ BodyId DemWorld::addSphere(const SphereDef& def) {
   m_radius[id] = r;
   m_bound_radius[id] = r;
   m_inertia_body[id] = Mat3::Identity() * I;
-  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(Mat3::Identity() / I);
+  m_inv_inertia_free[id] = Mat3::Identity() / I;
+  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : m_inv_inertia_free[id];
   m_vel_half[id] = def.velocity.cwiseProduct(def.dofs.linear);
   m_angvel_half[id] = def.angular_velocity.cwiseProduct(def.dofs.angular);
   return id;
@@ -138,7 +140,8 @@ BodyId DemWorld::addBox(const BoxDef& def) {
   const Vec3 I(m / 3.0 * (h.y() * h.y() + h.z() * h.z()), m / 3.0 * (h.x() * h.x() + h.z() * h.z()),
                m / 3.0 * (h.x() * h.x() + h.y() * h.y()));
   m_inertia_body[id] = I.asDiagonal();
-  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(I.cwiseInverse().asDiagonal());
+  m_inv_inertia_free[id] = I.cwiseInverse().asDiagonal();
+  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : m_inv_inertia_free[id];
   return id;
 }
 
@@ -156,7 +159,8 @@ BodyId DemWorld::addMesh(const MeshDef& def) {
   m_inv_mass[id] = def.dofs.linear.isZero() ? 0.0 : 1.0 / def.mass;
   m_bound_radius[id] = def.bounding_radius;
   m_inertia_body[id] = def.inertia;
-  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : Mat3(def.inertia.inverse());
+  m_inv_inertia_free[id] = def.inertia.inverse();
+  m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : m_inv_inertia_free[id];
   m_mesh_index[id] = static_cast<int>(m_meshes.size());
   m_meshes.push_back(std::make_unique<TriangleMesh>(*def.mesh));
   return id;
@@ -221,7 +225,9 @@ void DemWorld::setVelocity(BodyId i, const Vec3& v) {
 void DemWorld::setDofs(BodyId i, const DofMask& d) {
   m_dofs[i] = d;
   m_inv_mass[i] = d.linear.isZero() ? 0.0 : 1.0 / m_mass[i];
-  m_inv_inertia_body[i] = d.angular.isZero() ? Mat3::Zero() : Mat3(m_inertia_body[i].inverse());
+  // The inverse computed when the body was added: recomputing it (a cofactor inverse) could differ
+  // in the last bit, and a run restored from a checkpoint would drift from the original.
+  m_inv_inertia_body[i] = d.angular.isZero() ? Mat3::Zero() : m_inv_inertia_free[i];
   m_vel_half[i] = m_vel_half[i].cwiseProduct(d.linear);
   m_acc[i] = m_acc[i].cwiseProduct(d.linear);
   m_angvel_half[i] = m_angvel_half[i].cwiseProduct(d.angular);

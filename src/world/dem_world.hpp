@@ -261,6 +261,7 @@ class DemWorld {
   std::vector<double> m_mass, m_inv_mass, m_radius, m_bound_radius;
   std::vector<Vec3> m_half;
   std::vector<Mat3> m_inertia_body, m_inv_inertia_body;
+  std::vector<Mat3> m_inv_inertia_free;  // inverse inertia with every rotation free, fixed at creation
   std::vector<DofMask> m_dofs;
   std::vector<Vec3> m_pos_at_rebuild;
   std::vector<Quat> m_rot_at_rebuild;

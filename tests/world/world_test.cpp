@@ -424,3 +424,37 @@ TEST(DemWorld, ABodyReleasedNextToAnImmovableOneGetsItsContactAtOnce) {
   EXPECT_EQ(w.activeContactCount(), 1);
   EXPECT_NEAR(w.contactForce(b).z(), kn * overlap, 1e-9 * kn * overlap);
 }
+
+TEST(DemWorld, ARestoredStateContinuesBitwiseLikeTheOriginal) {
+  // Checkpoint/resume rests on this: a world restored from a captured state, in a scene built
+  // the same way, continues exactly as the original (every double equal). Spinning balls with
+  // friction on a floor and on a free box, so that rotations and inertia tensors matter.
+  auto build = [](DemWorld& w) {
+    const rheology::LinearContactParams p{.kn = 1e5, .cn = 5.0, .kt = 5e4, .mu = 0.5};
+    w.setContactModel(kWall, kBall, ContactModel::makeLinear(p));
+    w.setContactModel(kBall, kBall, ContactModel::makeLinear(p));
+    addFloor(w);
+    BoxDef box;
+    box.position = Vec3(0.3, 0, 0.05);
+    box.half_extents = Vec3(0.04, 0.03, 0.05);
+    box.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3(0, 0, 1)));
+    box.mass = 0.5;
+    box.material = kBall;
+    box.dofs = DofMask{Vec3(1, 1, 0), Vec3::Ones()};  // no box-floor contact: it slides on z = 0.05
+    w.addBox(box);
+    for (int k = 0; k < 4; ++k) addBall(w, Vec3(0.1 * k, 0.02 * k, 0.06 + 0.03 * k), 0.03 + 0.005 * k);
+  };
+  DemWorld a(settings(1e-5)), b(settings(1e-5));
+  build(a);
+  build(b);
+  for (BodyId i = 2; i < a.bodyCount(); ++i) a.setVelocity(i, Vec3(1.0, -0.2 * i, 0));
+  stepOk(a, 3000);
+  b.restoreState(a.captureState());
+  stepOk(a, 3000);
+  stepOk(b, 3000);
+  for (int i = 0; i < a.bodyCount(); ++i) {
+    EXPECT_EQ(a.position(i), b.position(i)) << "body " << i;
+    EXPECT_EQ(a.orientation(i).coeffs(), b.orientation(i).coeffs()) << "body " << i;
+    EXPECT_EQ(a.angularVelocity(i), b.angularVelocity(i)) << "body " << i;
+  }
+}
