@@ -4,6 +4,7 @@ add_library(subgrade_io STATIC
   output_file.cpp
   vtk_writer.cpp
   checkpoint.cpp
+  csv_reader.cpp
 )
 target_link_libraries(subgrade_io PUBLIC subgrade_core subgrade_rheology PRIVATE assimp::assimp)
 subgrade_warnings(subgrade_io)

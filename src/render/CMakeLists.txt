@@ -10,5 +10,6 @@ add_library(subgrade_render STATIC
 )
 target_link_libraries(subgrade_render
   PUBLIC subgrade_core
+  PRIVATE subgrade_io  # the shared CSV reader
   PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG nlohmann_json::nlohmann_json)
 subgrade_warnings(subgrade_render)

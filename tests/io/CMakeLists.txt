@@ -1,3 +1,3 @@
 subgrade_test(io_test
-  SOURCES mesh_loader_test.cpp vtk_writer_test.cpp checkpoint_test.cpp
+  SOURCES mesh_loader_test.cpp vtk_writer_test.cpp checkpoint_test.cpp csv_reader_test.cpp
   LIBS subgrade_io)
