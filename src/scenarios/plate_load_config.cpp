@@ -14,6 +14,8 @@
 #include <utility>
 #include <variant>
 
+#include <unistd.h>
+
 #include "core/error.hpp"
 
 namespace subgrade::scenarios {
@@ -552,6 +554,23 @@ bool bedding(Checker& ck, const std::string& key, double v, bool dashpot) {
 
 constexpr long long kMaxTiles = 1'000'000;
 
+// Upper bounds for finite but absurd sizes.
+// Memory per particle of a run, measured: the paper preset, 55,092 particles, peaks at 426 MB
+// (7.7 kB each: state, contacts, broadphase proxies, packing, checkpoint buffers).
+constexpr double kBytesPerParticle = 8e3;
+// Body ids are 32-bit and the sweep-and-prune broadphase (bt32BitAxisSweep3) holds 2 handles per
+// body: a hard limit independent of the machine.
+constexpr double kMaxParticlesHard = 1e9;
+// The broadphase quantises its domain into 2^32 cells per axis; beyond this many smallest radii
+// a cell exceeds 1e-3 r_min and every AABB grows by the rounding.
+constexpr double kMaxSpanInRadii = 4.0e6;
+
+/// Physical memory of this machine [bytes]; 0 if unknown.
+double physicalMemory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -670,7 +689,39 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
     ck.fail("particles.layer_thickness", c.layer_thickness,
             "> 2 particles.r_max = " + formatValue(2.0 * c.r_max));
   }
-  ck.openInterval("particles.porosity_estimate", c.porosity_estimate, 0.0, 1.0);
+  const bool porosity_ok = ck.openInterval("particles.porosity_estimate", c.porosity_estimate, 0.0, 1.0);
+  // Sizes the broadphase must span: each at most kMaxSpanInRadii smallest radii.
+  if (rmin_ok) {
+    const double span = kMaxSpanInRadii * c.r_min;
+    for (const auto& [key, v] : {std::pair<const char*, double>{"geometry.box_size", c.box_size},
+                                 {"geometry.tile_height", c.tile_height},
+                                 {"geometry.wall_thickness", c.wall_thickness},
+                                 {"particles.layer_thickness", c.layer_thickness}}) {
+      if (std::isfinite(v) && v > span) {
+        ck.fail(key, v,
+                "at most " + formatValue(kMaxSpanInRadii) + " particles.r_min = " + formatValue(span) +
+                    " m (the sweep-and-prune broadphase quantises its domain into 2^32 cells; beyond this a cell "
+                    "exceeds 1e-3 r_min)");
+      }
+    }
+  }
+  // The particle count the configuration asks for must fit this machine.
+  if (box_ok && rmin_ok && rmax_ok && porosity_ok && std::isfinite(c.layer_thickness) && c.layer_thickness > 0.0) {
+    const double n = estimatedParticleCount(c);
+    const double memory = physicalMemory();
+    const double by_memory = memory > 0.0 ? memory / kBytesPerParticle : kMaxParticlesHard;
+    const double limit = std::min(kMaxParticlesHard, by_memory);
+    if (!(n <= limit)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g", n);
+      problems.add("particles.layer_thickness x geometry.box_size^2 with r in [particles.r_min, particles.r_max] "
+                   "gives about " + std::string(buf) + " particles: allowed at most " + formatValue(std::floor(limit)) +
+                   (limit == by_memory && memory > 0.0
+                        ? " (this machine's " + formatValue(std::round(memory / 1e8) / 10) +
+                              " GB of memory at ~8 kB per particle, measured: 426 MB for the paper preset's 55,092)"
+                        : " (32-bit body ids and broadphase handles)"));
+    }
+  }
   if (c.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
     ck.fail("particles.seed", std::to_string(c.seed),
             "an integer in [0, 9223372036854775807] (TOML integers are signed 64-bit)");

@@ -459,3 +459,32 @@ TEST(PlateLoadConfig, FingerprintIsStableAndChangesWithAnyValue) {
 }
 
 }  // namespace
+
+TEST(PlateLoadConfig, ValidateBoundsAbsurdlyLargeSizesAndParticleCounts) {
+  // Tried from outside (issue 10): these aborted the program (exit 134) in the packing's assert.
+  PlateLoadConfig c;
+  c.layer_thickness = 1e308;
+  auto problems = sc::validate(c);
+  EXPECT_TRUE(anyContains(problems, "particles.layer_thickness [m] = 1e+308 is invalid: allowed at most 4e+06 "
+                                    "particles.r_min = 32000 m (the sweep-and-prune broadphase"))
+      << joined(problems);
+  c = PlateLoadConfig{};
+  c.box_size = 1e308;
+  problems = sc::validate(c);
+  EXPECT_TRUE(anyContains(problems, "geometry.box_size [m] = 1e+308 is invalid: allowed at most")) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, "particles: allowed at most")) << joined(problems);
+  c = PlateLoadConfig{};
+  c.tile_height = 1e300;
+  EXPECT_TRUE(anyContains(sc::validate(c), "geometry.tile_height [m] = 1e+300 is invalid: allowed at most"));
+  // Finite sizes inside the broadphase's span but far beyond any machine: 1.4e11 particles of
+  // r = 1 mm in a 10 m box, 10 m deep. The bound is the smaller of 32-bit ids and memory.
+  c = PlateLoadConfig{};
+  c.r_min = c.r_max = 0.001;
+  c.box_size = 10.0;
+  c.layer_thickness = 10.0;
+  problems = sc::validate(c);
+  ASSERT_EQ(problems.size(), 1u) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, "gives about 1.43e+11 particles: allowed at most")) << joined(problems);
+  // The paper's 55,000 particles pass.
+  EXPECT_TRUE(sc::validate(PlateLoadConfig{}).empty());
+}
