@@ -2,6 +2,7 @@
 // figures (renders from saved results, never inside the physics step).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -16,11 +17,41 @@ using namespace subgrade;
 
 namespace {
 
-/// A relative asset path is looked up in the working directory, then in the source tree.
-fs::path resolveAsset(const fs::path& p) {
+/// A relative asset path is looked up in the working directory, then in the source tree this
+/// binary was built from; saying so on stderr when the source tree's copy is the one used.
+fs::path resolveAsset(const fs::path& p, const char* what) {
   if (p.is_absolute() || fs::exists(p)) return p;
   const fs::path in_tree = fs::path(SUBGRADE_SOURCE_DIR) / p;
-  return fs::exists(in_tree) ? in_tree : p;
+  if (!fs::exists(in_tree)) return p;
+  std::fprintf(stderr, "plate-load: %s: %s is not in the working directory; using the source tree's %s\n", what,
+               p.c_str(), in_tree.c_str());
+  return in_tree;
+}
+
+/// Raised by SIGINT/SIGTERM: the run stops after the current step with a checkpoint.
+volatile std::sig_atomic_t g_interrupt = 0;
+extern "C" void onInterrupt(int sig) { g_interrupt = sig; }
+
+void installInterruptHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;  // a second signal ends the program at once
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+/// The command line again, with --resume (for the line that says how to continue).
+std::string resumeCommand(int argc, char** argv) {
+  std::string s;
+  bool has_resume = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    has_resume = has_resume || a == "--resume";
+    const bool plain = a.find_first_of(" \t'\"$\\`") == std::string::npos && !a.empty();
+    s += (i ? " " : "") + (plain ? a : "'" + a + "'");
+  }
+  return has_resume ? s : s + " --resume";
 }
 
 std::string keysHelp() {
@@ -39,6 +70,9 @@ std::vector<fs::path> renderAll(const fs::path& plate_results, const fs::path& s
   std::vector<fs::path> written;
   if (!soft_contact_csv.empty() && fs::exists(soft_contact_csv))
     written.push_back(render::renderSoftContactFigure(soft_contact_csv, out));
+  else if (!soft_contact_csv.empty())
+    std::fprintf(stderr, "plate-load: Fig. 5 skipped: %s not found (run ./build/soft-contact first, or pass "
+                 "--soft-contact-csv FILE)\n", soft_contact_csv.c_str());
   if (!plate_results.empty()) {
     for (const auto& p : render::renderPlateLoadFigures(plate_results, out)) written.push_back(p);
   }
@@ -57,7 +91,7 @@ int main(int argc, char** argv) {
   std::string preset = "quick", config_file, scenario = "both", out_dir = "out/plate-load", renders = "renders";
   std::string soft_contact_csv = "out/soft-contact/soft_contact.csv";
   std::vector<std::string> overrides;
-  bool resume = false, no_render = false;
+  bool resume = false, no_render = false, check = false;
   double stop_at = 0.0;
   int threads = 0;
   auto* preset_opt = app.add_option("--preset", preset, "paper | quick | tiny (assets/presets/NAME.toml)")
@@ -73,6 +107,7 @@ int main(int argc, char** argv) {
   app.add_option("--soft-contact-csv", soft_contact_csv, "soft-contact results to render as Fig. 5 if present")
       ->capture_default_str();
   app.add_flag("--no-render", no_render, "do not render figures");
+  app.add_flag("--check", check, "validate the configuration, the plate mesh and the scene, then exit writing nothing");
   app.footer(keysHelp());
 
   scenarios::BenchConfig bench;
@@ -123,22 +158,39 @@ int main(int argc, char** argv) {
     }
     // The simulation.
     scenarios::PlateLoadConfig cfg;
-    const fs::path file = config_file.empty() ? resolveAsset("assets/presets/" + preset + ".toml") : fs::path(config_file);
+    const fs::path file = config_file.empty() ? resolveAsset("assets/presets/" + preset + ".toml", "--preset") : fs::path(config_file);
     if (config_file.empty() && !fs::exists(file))
       throw InputError({"--preset " + preset + " is unknown: allowed paper, quick, tiny (no " + file.string() + ")"});
     cfg = scenarios::loadPlateLoadConfig(file);
     scenarios::applyOverrides(cfg, overrides);
     if (threads != 0) cfg.threads = threads;
-    cfg.plate_mesh = resolveAsset(cfg.plate_mesh).string();
+    cfg.plate_mesh = resolveAsset(cfg.plate_mesh, "plate.mesh").string();
     scenarios::PlateLoadRunOptions opt;
     opt.out_dir = out_dir;
     opt.resume = resume;
     opt.stop_at = stop_at;
+    opt.interrupt = &g_interrupt;
+    opt.check_only = check;
+    installInterruptHandlers();
     if (scenario == "fixed") opt.scenarios = {scenarios::PlateScenario::Fixed};
     else if (scenario == "viscoelastic") opt.scenarios = {scenarios::PlateScenario::Viscoelastic};
     else if (scenario != "both")
       throw InputError({"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both"});
     const auto info = scenarios::runPlateLoad(cfg, opt);
+    if (check) {
+      std::printf("plate-load: %s is valid: %d particles, dt = %.4g s, %.4g steps to t_end\n",
+                  config_file.empty() ? file.c_str() : config_file.c_str(), info.layer.particles, info.dt,
+                  cfg.t_end / info.dt);
+      return 0;
+    }
+    if (info.interrupted) {
+      std::fprintf(stderr,
+                   "plate-load: interrupted by %s at t = %.6g s; checkpoint written to %s\n"
+                   "plate-load: resume with: %s\n",
+                   g_interrupt == SIGTERM ? "SIGTERM" : "SIGINT", info.interrupted_at, info.checkpoint.c_str(),
+                   resumeCommand(argc, argv).c_str());
+      return 128 + static_cast<int>(g_interrupt);
+    }
     std::printf("plate-load (%s): %d particles, layer %.4f m thick, porosity %.3f, dt = %.4g s\n",
                 config_file.empty() ? preset.c_str() : config_file.c_str(), info.layer.particles, info.layer.thickness,
                 info.layer.porosity, info.dt);

@@ -2,6 +2,7 @@
 /// The plate load test of paper §2.3: a granular layer in a 1 m x 1 m funnel of frictionless
 /// walls on 40 x 40 bottom tiles (fixed, or held by Burgers supports from t_ref on), a faceted
 /// steel plate loaded to F_max. Used by the plate-load executable and the tests.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -118,9 +119,12 @@ struct PlateLoadRunInfo {
     double expected_tiles_force = 0.0;      ///< weight of particles and plate plus F_max [N]
     double hold_mean_tiles_force = 0.0;     ///< tiles_force_z averaged over the second half of the hold [N]
     double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
-    bool stopped_early = false;             ///< --stop-at reached: resumable
+    bool stopped_early = false;             ///< --stop-at reached or interrupted: resumable
   };
   std::vector<Scenario> scenarios;
+  bool interrupted = false;        ///< PlateLoadRunOptions::interrupt was raised: stopped with a checkpoint
+  double interrupted_at = 0.0;     ///< simulated time of that checkpoint [s]
+  std::filesystem::path checkpoint;  ///< the checkpoint written when interrupted
 };
 
 struct PlateLoadRunOptions {
@@ -129,6 +133,10 @@ struct PlateLoadRunOptions {
   bool resume = false;       ///< continue from the checkpoints in out_dir when they match
   double stop_at = 0.0;      ///< stop (with a checkpoint) at this simulated time [s]; 0 = run to t_end
   std::FILE* progress = stderr;
+  /// Raised (e.g. by a SIGINT/SIGTERM handler) to stop after the current step with a checkpoint
+  /// that --resume continues from; nullptr = never.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
+  bool check_only = false;  ///< validate everything (config, mesh, scene) and return without writing
 };
 
 /// Settles (or reuses out_dir/settled.ckpt), runs each scenario from the same settled state,

@@ -36,6 +36,30 @@ printf '[particles]\nr_min = "big"\n' > "$tmp/bad.toml"
 expect 2 "r_min" -- "$pl" --config "$tmp/bad.toml" --out "$tmp/out"
 expect 2 "not found" -- "$pl" render --from "$tmp/nothing" --out "$tmp/out"
 expect 2 "nothing.txt" -- "$pl" bench --packing "$tmp/nothing.txt"
+# Absurd sizes: a range error naming the bound, not an abort (these exited with 134).
+expect 2 "layer_thickness \[m\] = 1e\+308 is invalid: allowed at most" -- "$pl" --preset tiny --set particles.layer_thickness=1e308 --out "$tmp/out"
+expect 2 "box_size \[m\] = 1e\+308 is invalid: allowed at most" -- "$pl" --preset tiny --set geometry.box_size=1e308 --out "$tmp/out"
+expect 2 "particles: allowed at most" -- "$pl" --preset tiny --set particles.r_min=0.001 --set particles.r_max=0.001 --set particles.layer_thickness=50 --out "$tmp/out"
+expect 2 "steps is invalid: allowed at most" -- "$pl" --preset tiny --set time.dt=1e-12 --out "$tmp/out"
+# --check validates and writes nothing; run outside the source tree it says which asset it used.
+if (cd "$tmp" && "$pl" --preset tiny --check --out "$tmp/out" 2>"$tmp/err" >/dev/null) &&
+   grep -q "using the source tree's .*assets/presets/tiny.toml" "$tmp/err" && [ ! -e "$tmp/out" ]; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --check from another directory: $(cat "$tmp/err")"; fails=$((fails + 1))
+fi
+# The main command without the soft-contact CSV: Fig. 5 is skipped with a message saying why,
+# the other figures are drawn (a tiny run on a 0.03 s timeline).
+short=(--set time.t_plate=0.01 --set time.t_ref=0.02 --set loading.ramp_time=0.01 --set loading.t_end=0.03)
+if "$pl" --preset tiny "${short[@]}" --scenario fixed --threads 1 --out "$tmp/run" --renders "$tmp/renders" \
+     --soft-contact-csv "$tmp/none.csv" 2>"$tmp/err" >/dev/null &&
+   grep -q "Fig. 5 skipped: .*none.csv not found" "$tmp/err" && [ -f "$tmp/renders/fig7a_fixed.png" ] &&
+   [ ! -e "$tmp/renders/fig5_soft_contact.png" ]; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load without the soft-contact CSV does not say that Fig. 5 was skipped: $(cat "$tmp/err")"
+  fails=$((fails + 1))
+fi
 # --help lists every parameter with its unit.
 if "$pl" --help | grep -q "particles.r_min  *\[m\]" && "$pl" --help | grep -q "foundation.c2  *\[N s/m\]"; then
   passes=$((passes + 1))
