@@ -85,18 +85,30 @@ TEST(DemWorld, ElasticBounceConservesEnergyOver20Bounces) {
   int bounces = 0;
   bool touching = false;
   double max_rel = 0.0;
+  // Apex of each flight (highest centre between two contacts) [m].
+  std::vector<double> apex;
+  double z_max = -kInf;
   while (bounces < 20) {
     stepOk(w, 1);
     const bool now = w.activeContactCount() > 0;
-    if (now && !touching) ++bounces;
+    if (now && !touching) {
+      ++bounces;
+      if (bounces > 1) apex.push_back(z_max);
+      z_max = -kInf;
+    }
     touching = now;
+    if (!now) z_max = std::max(z_max, w.positionAtForces(b).z());
     max_rel = std::max(max_rel, std::abs(energy() / e0 - 1.0));
     ASSERT_LT(w.time(), 20.0) << "the ball stopped bouncing";
   }
   // Issue 2: within 0.1 % over 20 bounces. Leapfrog's energy error is bounded, O((omega dt)^2).
   EXPECT_LT(max_rel, 1e-3);
-  // And the ball still rebounds to its initial height (elastic): apex checked loosely.
-  RecordProperty("max_relative_energy_error", std::to_string(max_rel));
+  // And the ball rebounds to its initial height after every bounce (elastic contact, no
+  // damping). Measured: within 7e-7 m (the leapfrog's bounded energy error, sampled at dt: the
+  // sampling adds at most g dt^2 / 2 = 5e-10 m). 1e-5 m leaves room for round-off and is still
+  // tight: a restitution of 0.9999 would lose 4e-5 m at the first bounce, 8e-4 m after 19.
+  ASSERT_EQ(apex.size(), 19u);
+  for (size_t k = 0; k < apex.size(); ++k) EXPECT_NEAR(apex[k], r + h0, 1e-5) << "after bounce " << k + 1;
 }
 
 TEST(DemWorld, FirstStepForceUsesTheCurrentOverlap) {
