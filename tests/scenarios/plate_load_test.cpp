@@ -2,6 +2,7 @@
 // the qualitative acceptance of issue 4, checkpoint/resume identity, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "io/csv_reader.hpp"
 #include "scenarios/plate_load.hpp"
 
 namespace fs = std::filesystem;
@@ -70,14 +72,52 @@ const PlateLoadRunInfo& sharedRun(fs::path* dir_out = nullptr) {
 
 }  // namespace
 
-TEST(PlateLoad, FixedTilesStayAndViscoelasticTilesSettleUnderThePlate) {
+TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) {
   fs::path dir;
   const auto& info = sharedRun(&dir);
   ASSERT_EQ(info.scenarios.size(), 2u);
-  const auto fixed = readTiles(dir / "fixed/tiles.csv");
   const auto visco = readTiles(dir / "viscoelastic/tiles.csv");
-  ASSERT_EQ(fixed.size(), 400u);
-  for (const auto& t : fixed) EXPECT_EQ(t.uz, 0.0);  // fixed scenario: tiles do not move at all
+  ASSERT_EQ(visco.size(), 400u);
+  // The tiles' supports are identical linear elements, so their sum is one element driven by the
+  // total force the tiles carry: c1 off, u = R / k1 + x with c2 x' + k2 x = R (x: Kelvin-Voigt
+  // branch). Integrated here from the sampled force (every 0.01 s; exact for R constant over a
+  // sample), it predicts the mean tile displacement the run reports. Tolerances: the layer rings,
+  // and a tile's force differs from its support's by its inertia, so single samples scatter
+  // (measured: rms 10 %, worst 20 %) while the means agree (measured: +0.6 % over the series,
+  // +1.3 % over the hold). A support on the wrong axis, a missing Kelvin-Voigt branch (ratio 1.44
+  // at the end), another k1 or tiles that stay fixed fail.
+  {
+    const PlateLoadConfig cfg = tinyConfig();
+    const rheology::BurgersParams bp = tileBurgersParams(cfg);
+    ASSERT_LT(bp.c1, 0.0);  // the paper's Zener support: Maxwell dashpot off
+    Problems pr;
+    auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv", {"t", "tiles_force_z", "tiles_mean_uz"}, pr);
+    ASSERT_TRUE(pr.empty());
+    const auto& t = ts["t"];
+    const auto& R = ts["tiles_force_z"];
+    const auto& mean_uz = ts["tiles_mean_uz"];
+    const double n_tiles = cfg.tiles_nx * cfg.tiles_ny;
+    double x = 0.0, hold_sum = 0.0, sum = 0.0, sq = 0.0;
+    int hold_n = 0, n = 0;
+    for (size_t k = 1; k < t.size(); ++k) {
+      const double a = std::exp(-bp.k2 / bp.c2 * (t[k] - t[k - 1]));
+      x = x * a + (1.0 - a) * 0.5 * (R[k - 1] + R[k]) / bp.k2;
+      const double predicted = -(R[k] / bp.k1 + x) / n_tiles;
+      if (t[k] < cfg.t_ref + 0.05) continue;  // the first samples: the supports are still picking up the weight
+      const double ratio = mean_uz[k] / predicted;
+      sum += ratio;
+      sq += (ratio - 1.0) * (ratio - 1.0);
+      ++n;
+      if (t[k] >= cfg.t_ref + cfg.ramp_time) {
+        hold_sum += ratio;
+        ++hold_n;
+      }
+    }
+    ASSERT_GT(hold_n, 10);
+    EXPECT_NEAR(hold_sum / hold_n, 1.0, 0.03);
+    EXPECT_NEAR(sum / n, 1.0, 0.03);
+    EXPECT_LT(std::sqrt(sq / n), 0.15);
+  }
   // Viscoelastic: tiles under the plate (r < 0.15 m from the centre) settle more than tiles near
   // the walls (within one tile of them).
   double under = 0.0, edge = 0.0;
@@ -104,9 +144,24 @@ TEST(PlateLoad, FixedTilesStayAndViscoelasticTilesSettleUnderThePlate) {
 TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
   fs::path dir;
   const auto& info = sharedRun(&dir);
+  // The weight of the layer and the plate, computed here from particles.csv (not by the run).
+  const PlateLoadConfig cfg = tinyConfig();
+  Problems pr;
+  auto particles = io::readNumericCsv(dir / "viscoelastic/particles.csv", {"r"}, pr);
+  ASSERT_TRUE(pr.empty());
+  double weight = cfg.plate_mass * cfg.gravity;
+  for (const double r : particles["r"]) weight += cfg.particles.density * 4.0 / 3.0 * M_PI * r * r * r * cfg.gravity;
   for (const auto& s : info.scenarios) {
-    // Weight of ~330 particles (~0.18 kg each), of the 10 kg plate, and F_max.
-    EXPECT_NEAR(s.expected_tiles_force, 17715.0 + 100.0 + 600.0, 60.0) << s.name;
+    EXPECT_NEAR(s.expected_tiles_force, weight + cfg.F_max, 1e-9 * weight) << s.name;
+    // Static equilibrium of the settled layer and plate at t_ref, before any load: the
+    // frictionless walls carry nothing, the tiles everything. The first sample of the series;
+    // 3 % because the layer still rings a little (measured -1.3 %).
+    Problems p2;
+    auto ts = io::readNumericCsv(dir / s.name / "timeseries.csv", {"t", "F", "tiles_force_z"}, p2);
+    ASSERT_TRUE(p2.empty());
+    ASSERT_NEAR(ts["t"].front(), cfg.t_ref, 1e-4);
+    EXPECT_LT(ts["F"].front(), 1e-5 * cfg.F_max);  // the ramp has just begun
+    EXPECT_NEAR(ts["tiles_force_z"].front() / weight, 1.0, 0.03) << s.name;
     // The tiny layer still rings during its short hold: the force averaged over the last 0.15 s
     // balances the weight and the load within the issue's 2 % (measured: -0.15 % and +0.48 %).
     EXPECT_NEAR(s.hold_mean_tiles_force / s.expected_tiles_force, 1.0, 0.02) << s.name;
