@@ -2,3 +2,15 @@
 add_test(NAME cli.bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:soft-contact> $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Crash safety: SIGKILL at random moments (fixed seed) and --resume give the uninterrupted outputs;
+# damaged checkpoints fall back to the previous one; SIGINT/SIGTERM stop with a resumable checkpoint.
+add_test(NAME cli.kill_and_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:plate-load> 10
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.kill_and_resume PROPERTIES TIMEOUT 900)
+# Input fuzzing (fixed seed, fixed case count): exit 0, 2 or 3 only, nothing written on 2.
+add_test(NAME cli.fuzz_inputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs_test.sh $<TARGET_FILE:plate-load>
+                 $<TARGET_FILE:make-packing> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.fuzz_inputs PROPERTIES TIMEOUT 900)
