@@ -5,6 +5,7 @@ add_library(subgrade_io STATIC
   vtk_writer.cpp
   vtk_xml.cpp
   checkpoint.cpp
+  csv_reader.cpp
 )
 target_link_libraries(subgrade_io PUBLIC subgrade_core subgrade_rheology PRIVATE assimp::assimp)
 subgrade_warnings(subgrade_io)

@@ -2,6 +2,7 @@
 /// The plate load test of paper §2.3: a granular layer in a 1 m x 1 m funnel of frictionless
 /// walls on 40 x 40 bottom tiles (fixed, or held by Burgers supports from t_ref on), a faceted
 /// steel plate loaded to F_max. Used by the plate-load executable and the tests.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -133,11 +134,14 @@ struct PlateLoadRunInfo {
     double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
     double settlement_at_F_max = 0.0;       ///< plate settlement when F_max is first reached [m]
     double creep_end_of_hold = 0.0;         ///< plate settlement over the last 0.5 s of the hold [m]
-    bool stopped_early = false;             ///< --stop-at reached: resumable
+    bool stopped_early = false;             ///< --stop-at reached or interrupted: resumable
   };
   std::vector<Scenario> scenarios;
   /// The settled.ckpt whose specimen was reused (this folder's or --specimen); empty: settled here.
   std::filesystem::path specimen_from;
+  bool interrupted = false;        ///< PlateLoadRunOptions::interrupt was raised: stopped with a checkpoint
+  double interrupted_at = 0.0;     ///< simulated time of that checkpoint [s]
+  std::filesystem::path checkpoint;  ///< the checkpoint written when interrupted
 };
 
 struct PlateLoadRunOptions {
@@ -150,6 +154,10 @@ struct PlateLoadRunOptions {
   /// A settled.ckpt to start from (it must hold the same specimen); empty = out_dir's or settle.
   std::filesystem::path specimen;
   std::FILE* progress = stderr;
+  /// Raised (e.g. by a SIGINT/SIGTERM handler) to stop after the current step with a checkpoint
+  /// that --resume continues from; nullptr = never.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
+  bool check_only = false;  ///< validate everything (config, mesh, scene) and return without writing
 };
 
 /// Settles (or reuses a settled.ckpt of the same specimen: out_dir's or opt.specimen), runs each

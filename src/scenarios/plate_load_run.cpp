@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "io/csv_reader.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/output_file.hpp"
 #include "io/vtk_xml.hpp"
@@ -214,16 +215,19 @@ std::string formatDuration(double s) {
 /// Steps a simulation to a target step count, reporting progress and stopping on bad health.
 class Stepper {
  public:
-  Stepper(PlateLoadSimulation& sim, const PlateLoadConfig& cfg, std::FILE* progress, std::string label)
-      : m_sim(sim), m_cfg(cfg), m_progress(progress), m_label(std::move(label)) {}
+  Stepper(PlateLoadSimulation& sim, const PlateLoadConfig& cfg, std::FILE* progress, std::string label,
+          const volatile std::sig_atomic_t* interrupt)
+      : m_sim(sim), m_cfg(cfg), m_progress(progress), m_label(std::move(label)), m_interrupt(interrupt) {}
 
-  /// Runs until world step count == target, calling on_step after each step.
+  /// Runs until world step count == target, calling on_step after each step. Returns false if
+  /// the interrupt flag stopped it earlier (after a complete step and its on_step).
   template <class OnStep>
-  void runTo(long target, const char* phase, OnStep&& on_step) {
+  bool runTo(long target, const char* phase, OnStep&& on_step) {
     const auto t0 = Clock::now();
     auto last = t0;
     const long start = m_sim.world().stepCount();
     for (long s = start; s < target; ++s) {
+      if (m_interrupt && *m_interrupt) return false;
       const world::StepReport r = m_sim.step();
       if (!r.ok())
         throw std::runtime_error("[" + m_label + "] " + phase + ": the run became unhealthy at t = " +
@@ -252,6 +256,7 @@ class Stepper {
                    static_cast<double>(target - start) * m_sim.particleCount() / el,
                    m_sim.world().activeContactCount());
     }
+    return true;
   }
   long steps() const { return m_steps; }
 
@@ -260,10 +265,15 @@ class Stepper {
   const PlateLoadConfig& m_cfg;
   std::FILE* m_progress;
   std::string m_label;
+  const volatile std::sig_atomic_t* m_interrupt;
   long m_steps = 0;
 };
 
 long stepIndex(double t, double dt) { return std::lround(t / dt); }
+
+/// At most this many steps in a run: ~1e6 particle-steps/s make 1e9 steps of a few hundred
+/// particles last days, and step indices stay far inside a long.
+constexpr double kMaxSteps = 1e9;
 
 void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& rows, bool exact) {
   io::OutputFile f(file);
@@ -276,46 +286,45 @@ void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& row
   f.commit();
 }
 
+/// Reads the exact rows of a checkpoint (written by writeTimeSeries with exact = true).
 std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw IoError("cannot read " + file.string());
-  std::vector<TimeSeriesRow> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    TimeSeriesRow r;
-    char* p = line.data();
+  static const std::vector<std::string> kColumns = {"t", "F", "plate_settlement", "tiles_force_z", "tiles_mean_uz",
+                                                    "tiles_max_uz", "kinetic_energy", "unbalanced_force"};
+  Problems pr;
+  auto cols = io::readNumericCsv(file, kColumns, pr, {.allow_non_finite = true, .allow_empty = true});
+  pr.throwIfAny();
+  std::vector<TimeSeriesRow> rows(cols["t"].size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    TimeSeriesRow& r = rows[k];
     double* fields[] = {&r.t, &r.F, &r.plate_settlement, &r.tiles_force_z, &r.tiles_mean_uz, &r.tiles_max_uz,
                         &r.kinetic_energy, &r.unbalanced_force};
-    for (double* f : fields) {
-      char* end = nullptr;
-      *f = std::strtod(p, &end);
-      if (end == p) throw InputError({file.string() + ": malformed line '" + line + "'"});
-      p = (*end == ',') ? end + 1 : end;
-    }
-    rows.push_back(r);
+    for (std::size_t c = 0; c < kColumns.size(); ++c) *fields[c] = cols[kColumns[c]][k];
   }
   return rows;
 }
 
-/// The layer statistics stored with a settled specimen (at t_plate); measured anew from the
-/// restored state (at t_ref, plate on) if the checkpoint predates them.
-LayerInfo settledLayer(const io::Checkpoint& settled, const PlateLoadSimulation& sim) {
-  LayerInfo l = sim.measureLayer();
-  const auto th = io::findScalar(settled, "layer_thickness"), po = io::findScalar(settled, "layer_porosity"),
-             co = io::findScalar(settled, "layer_coordination");
-  if (th && po && co) {
-    l.thickness = *th;
-    l.porosity = *po;
-    l.coordination = *co;
-  }
-  return l;
+fs::path previousOf(const fs::path& file) {
+  fs::path p = file;
+  p += ".prev";
+  return p;
 }
 
+/// Reads `file` if it exists and belongs to this configuration and phase. A damaged file (bad
+/// checksum, truncated) is reported and treated as absent.
 bool readMatchingCheckpoint(const fs::path& file, const std::string& fp, const std::string& label,
                             io::Checkpoint& out, std::FILE* progress) {
   if (!fs::exists(file)) return false;
-  io::Checkpoint c = io::readCheckpoint(file);
+  io::Checkpoint c;
+  try {
+    c = io::readCheckpoint(file);
+  } catch (const InputError& e) {
+    if (progress) {
+      std::string why;
+      for (const auto& p : e.problems()) why += (why.empty() ? "" : "; ") + p;
+      std::fprintf(progress, "plate-load: %s is damaged and not used (%s)\n", file.c_str(), why.c_str());
+    }
+    return false;
+  }
   if (c.config_fingerprint != fp || c.label != label) {
     if (progress)
       std::fprintf(progress, "plate-load: %s belongs to another configuration; not reused\n", file.c_str());
@@ -323,6 +332,58 @@ bool readMatchingCheckpoint(const fs::path& file, const std::string& fp, const s
   }
   out = std::move(c);
   return true;
+}
+
+/// The newest usable checkpoint of a phase: `file`, else the one it replaced (`file`.prev), with
+/// a message saying which was used.
+bool readResumable(const fs::path& file, const std::string& fp, const std::string& label, io::Checkpoint& out,
+                   std::FILE* progress) {
+  if (readMatchingCheckpoint(file, fp, label, out, progress)) return true;
+  const fs::path prev = previousOf(file);
+  if (!readMatchingCheckpoint(prev, fp, label, out, progress)) return false;
+  if (progress)
+    std::fprintf(progress, "plate-load: using the previous checkpoint %s (t = %.6g s) instead of %s\n", prev.c_str(),
+                 out.world.time, file.c_str());
+  return true;
+}
+
+/// Writes a checkpoint and keeps the one it replaces as `file`.prev: killed at any moment, one of
+/// the two is whole (each is renamed into place only once written; the checksum catches a file
+/// damaged later), and readResumable falls back to the older one.
+void writeRotatedCheckpoint(const fs::path& file, const io::Checkpoint& c) {
+  std::error_code ec;
+  if (fs::exists(file)) {
+    fs::rename(file, previousOf(file), ec);
+    if (ec) throw IoError("cannot rename " + file.string() + " to " + previousOf(file).string() + ": " + ec.message());
+  }
+  io::writeCheckpoint(file, c);
+}
+
+void removeCheckpoint(const fs::path& file) {
+  std::error_code ec;
+  fs::remove(file, ec);
+  fs::remove(previousOf(file), ec);
+}
+
+/// The settling phase's checkpoint: the world plus the layer measured before the plate was placed.
+io::Checkpoint captureSettling(const PlateLoadSimulation& sim, const std::string& fp, const LayerInfo& layer) {
+  io::Checkpoint c = sim.capture("settling", fp);
+  c.scalars.emplace_back("layer_particles", layer.particles);
+  c.scalars.emplace_back("layer_thickness", layer.thickness);
+  c.scalars.emplace_back("layer_porosity", layer.porosity);
+  c.scalars.emplace_back("layer_coordination", layer.coordination);
+  return c;
+}
+
+LayerInfo layerOf(const io::Checkpoint& c, LayerInfo fallback) {
+  const auto n = io::findScalar(c, "layer_particles"), t = io::findScalar(c, "layer_thickness"),
+             p = io::findScalar(c, "layer_porosity");
+  if (!n || !t || !p) return fallback;
+  fallback.particles = static_cast<int>(*n);
+  fallback.thickness = *t;
+  fallback.porosity = *p;
+  if (const auto z = io::findScalar(c, "layer_coordination")) fallback.coordination = *z;
+  return fallback;
 }
 
 }  // namespace
@@ -411,7 +472,22 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
   }
   // Everything that can fail on input is checked before anything is written.
   const TriangleMesh mesh = io::loadMesh(cfg.plate_mesh);
-  { PlateLoadSimulation probe(cfg, mesh); }
+  {
+    PlateLoadSimulation probe(cfg, mesh);
+    // The step count must stay countable and finite in time.
+    const double steps = cfg.t_end / probe.dt();
+    if (!(steps <= kMaxSteps))
+      throw InputError({"loading.t_end / dt = " + formatValue(cfg.t_end) + " s / " + formatValue(probe.dt()) +
+                        " s = " + formatValue(steps) + " steps is invalid: allowed at most " + formatValue(kMaxSteps) +
+                        " (weeks of wall time; raise time.dt or time.dt_fraction)"});
+    if (opt.check_only) {
+      PlateLoadRunInfo checked;
+      checked.layer.particles = probe.particleCount();
+      checked.dt = probe.dt();
+      checked.dt_rayleigh = probe.rayleighTimeStep();
+      return checked;
+    }
+  }
 
   const std::string fp = trajectoryFingerprint(cfg);
   const std::string specimen_fp = specimenFingerprint(cfg);
@@ -462,6 +538,12 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     f.printf("%s", toToml(cfg).c_str());
     f.commit();
   }
+  auto interrupted = [&](const PlateLoadSimulation& sim, const fs::path& written) {
+    info.interrupted = true;
+    info.interrupted_at = sim.time();
+    info.checkpoint = written;
+  };
+  const fs::path settling_file = opt.out_dir / "settling.ckpt";
   if (!info.specimen_from.empty()) {
     if (opt.progress)
       std::fprintf(opt.progress,
@@ -472,7 +554,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     if (!fs::equivalent(info.specimen_from, settled_file, ec)) io::writeCheckpoint(settled_file, settled);
     PlateLoadSimulation sim(cfg, mesh);
     sim.restore(settled);
-    info.layer = settledLayer(settled, sim);
+    info.layer = layerOf(settled, sim.measureLayer());
     info.dt = sim.dt();
     info.dt_rayleigh = sim.rayleighTimeStep();
   } else {
@@ -487,23 +569,46 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
                    sim.particleCount(), cfg.r_min, cfg.r_max, sim.dt(), sim.dt() / sim.rayleighTimeStep(),
                    sim.rayleighTimeStep(), cfg.threads);
     FrameSeries series(opt.out_dir / "settling", cfg.vtk_interval, sim.dt(), 0);
-    series.reset();
-    Stepper st(sim, cfg, opt.progress, "settling");
-    st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", [&] { series.onStep(sim); });
-    info.layer = sim.measureLayer();
-    if (opt.progress)
-      std::fprintf(opt.progress,
-                   "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number %.2f; switching to "
-                   "the materials' friction and rolling law (%s), placing the plate\n",
-                   info.layer.thickness, info.layer.porosity, info.layer.coordination, cfg.rolling_model.c_str());
-    sim.placePlate();
-    st.runTo(stepIndex(cfg.t_ref, sim.dt()), "plate settling", [&] { series.onStep(sim); });
-    settled = sim.capture("settled", specimen_fp);
-    // The layer as deposited (at t_plate), kept with the specimen so that a reuse reports it.
-    settled.scalars.emplace_back("layer_thickness", info.layer.thickness);
-    settled.scalars.emplace_back("layer_porosity", info.layer.porosity);
-    settled.scalars.emplace_back("layer_coordination", info.layer.coordination);
+    io::Checkpoint part;
+    if (opt.resume && readResumable(settling_file, specimen_fp, "settling", part, opt.progress)) {
+      sim.restore(part);
+      info.layer = layerOf(part, info.layer);
+      series.resumeBefore(sim.time(), sim.dt());
+      if (opt.progress)
+        std::fprintf(opt.progress, "plate-load: [settling] resuming from t = %.4f s\n", sim.time());
+    } else {
+      series.reset();
+    }
+    const long ref_step = stepIndex(cfg.t_ref, sim.dt());
+    const long every_ckpt = cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, sim.dt())) : 0;
+    auto on_step = [&] {
+      series.onStep(sim);
+      const long n = sim.world().stepCount();
+      if (every_ckpt > 0 && n % every_ckpt == 0 && n < ref_step)
+        writeRotatedCheckpoint(settling_file, captureSettling(sim, specimen_fp, info.layer));
+    };
+    Stepper st(sim, cfg, opt.progress, "settling", opt.interrupt);
+    bool done = st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", on_step);
+    if (done && !sim.hasPlate()) {
+      info.layer = sim.measureLayer();
+      if (opt.progress)
+        std::fprintf(opt.progress,
+                     "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number %.2f; switching to "
+                     "the materials' friction and rolling law (%s), placing the plate\n",
+                     info.layer.thickness, info.layer.porosity, info.layer.coordination, cfg.rolling_model.c_str());
+      sim.placePlate();
+    }
+    done = done && st.runTo(ref_step, "plate settling", on_step);
+    if (!done) {
+      writeRotatedCheckpoint(settling_file, captureSettling(sim, specimen_fp, info.layer));
+      interrupted(sim, settling_file);
+      return info;
+    }
+    // The layer as deposited (at t_plate) is kept with the specimen so that a reuse reports it.
+    settled = captureSettling(sim, specimen_fp, info.layer);
+    settled.label = "settled";
     io::writeCheckpoint(settled_file, settled);
+    removeCheckpoint(settling_file);
     info.settle_wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
@@ -516,50 +621,73 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     sim.beginScenario(s);
     std::vector<TimeSeriesRow> rows;
     const fs::path ck_file = dir / "checkpoint.ckpt", ck_rows = dir / "checkpoint_timeseries.csv";
-    io::Checkpoint ck;
     const double dt = sim.dt();
     const long ref_step = settled.world.steps;
     FrameSeries series(dir, cfg.vtk_interval, dt, ref_step);
-    if (opt.resume && readMatchingCheckpoint(ck_file, fp, name, ck, opt.progress) && fs::exists(ck_rows)) {
-      sim.restore(ck);
-      rows = readTimeSeries(ck_rows);
-      series.resumeBefore(sim.time(), dt);
-      if (opt.progress)
-        std::fprintf(opt.progress, "plate-load: [%s] resuming from t = %.4f s\n", name.c_str(), sim.time());
-    } else {
-      series.reset();
-    }
     const long every_sample = std::max(1L, stepIndex(cfg.sample_interval, dt));
     const long every_ckpt = cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, dt)) : 0;
     const long end_step = ref_step + stepIndex(cfg.t_end - cfg.t_ref, dt);
     const long stop_step = opt.stop_at > 0.0 ? std::min(end_step, stepIndex(opt.stop_at, dt)) : end_step;
+    io::Checkpoint ck;
+    bool resumed = false;
+    if (opt.resume && fs::exists(ck_rows) && readResumable(ck_file, fp, name, ck, opt.progress)) {
+      // The rows are written before each checkpoint, so they reach at least its step: keep
+      // those sampled up to it (samples at steps ref_step + 1 + k every_sample).
+      std::vector<TimeSeriesRow> saved;
+      try {
+        saved = readTimeSeries(ck_rows);
+      } catch (const InputError& e) {
+        if (opt.progress)
+          std::fprintf(opt.progress, "plate-load: %s is damaged and not used (%s)\n", ck_rows.c_str(),
+                       e.problems().empty() ? "" : e.problems().front().c_str());
+      }
+      const long after = ck.world.steps - ref_step;  // steps done since t_ref
+      const std::size_t want = after > 0 ? static_cast<std::size_t>((after - 1) / every_sample + 1) : 0;
+      if (after > 0 && saved.size() >= want) {
+        saved.resize(want);
+        rows = std::move(saved);
+        sim.restore(ck);
+        resumed = true;
+        if (opt.progress)
+          std::fprintf(opt.progress, "plate-load: [%s] resuming from t = %.4f s\n", name.c_str(), sim.time());
+      } else if (after > 0 && opt.progress) {
+        std::fprintf(opt.progress, "plate-load: [%s] %s does not reach the checkpoint; starting from t_ref\n",
+                     name.c_str(), ck_rows.c_str());
+      }
+    }
+    if (resumed) series.resumeBefore(sim.time(), dt);
+    else series.reset();
+    auto write_checkpoint = [&] {
+      writeTimeSeries(ck_rows, rows, true);  // first: the rows never lag the checkpoint
+      writeRotatedCheckpoint(ck_file, sim.capture(name, fp));
+    };
     const auto t0 = Clock::now();
-    Stepper st(sim, cfg, opt.progress, name);
+    Stepper st(sim, cfg, opt.progress, name, opt.interrupt);
     // Samples at t_ref + k * sample_interval: the sample of a step is taken at its force time.
     auto on_step = [&] {
       const long n = sim.world().stepCount() - 1 - ref_step;
       if (n % every_sample == 0) rows.push_back(sim.sample());
       series.onStep(sim);
       const long done = sim.world().stepCount() - ref_step;
-      if (every_ckpt > 0 && done % every_ckpt == 0 && sim.world().stepCount() < end_step) {
-        writeTimeSeries(ck_rows, rows, true);
-        io::writeCheckpoint(ck_file, sim.capture(name, fp));
-      }
+      if (every_ckpt > 0 && done % every_ckpt == 0 && sim.world().stepCount() < end_step) write_checkpoint();
     };
-    st.runTo(stop_step + (stop_step == end_step ? 1 : 0), "loading", on_step);
+    const bool completed = st.runTo(stop_step + (stop_step == end_step ? 1 : 0), "loading", on_step);
     PlateLoadRunInfo::Scenario si;
     si.name = name;
     si.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     si.steps = st.steps();
     si.particle_steps_per_second = static_cast<double>(si.steps) * sim.particleCount() / si.wall_seconds;
-    if (stop_step < end_step) {
-      writeTimeSeries(ck_rows, rows, true);
-      io::writeCheckpoint(ck_file, sim.capture(name, fp));
+    if (!completed || stop_step < end_step) {
+      write_checkpoint();
       si.stopped_early = true;
+      info.scenarios.push_back(si);
+      if (!completed) {
+        interrupted(sim, ck_file);
+        return info;
+      }
       if (opt.progress)
         std::fprintf(opt.progress, "plate-load: [%s] stopped at t = %.4f s; continue with --resume\n", name.c_str(),
                      sim.time());
-      info.scenarios.push_back(si);
       continue;
     }
     series.finish(sim);
@@ -599,7 +727,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
         {"scenario", name},
         {"parameters_toml", toToml(cfg)},
         {"config_fingerprint", fp},
-        {"specimen", {{"fingerprint", specimen_fp}, {"reused_from", info.specimen_from.string()}}},
+        {"specimen", {{"fingerprint", specimen_fp}}},
         {"counts", {{"particles", sim.particleCount()}, {"tiles", cfg.tiles_nx * cfg.tiles_ny},
                     {"bodies", sim.world().bodyCount()}, {"contacts_at_end", sim.world().activeContactCount()}}},
         {"layer", {{"thickness_m", info.layer.thickness}, {"porosity", info.layer.porosity},
@@ -623,13 +751,15 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
                    {"settlement_over_layer_thickness", fr.plate_settlement / info.layer.thickness}}},
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
                          {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},
-                         {"settle_wall_seconds", info.settle_wall_seconds}}}};
+                         {"settle_wall_seconds", info.settle_wall_seconds},
+                         // How this run got its specimen (a resumed or repeated run reuses its own).
+                         {"specimen_reused_from", info.specimen_from.string()}}}};
     io::OutputFile f(dir / "summary.json");
     f.printf("%s\n", summary.dump(2).c_str());
     f.commit();
     std::error_code ec;
     fs::remove(ck_rows, ec);
-    fs::remove(ck_file, ec);
+    removeCheckpoint(ck_file);
     info.scenarios.push_back(si);
   }
   return info;

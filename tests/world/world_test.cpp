@@ -85,18 +85,30 @@ TEST(DemWorld, ElasticBounceConservesEnergyOver20Bounces) {
   int bounces = 0;
   bool touching = false;
   double max_rel = 0.0;
+  // Apex of each flight (highest centre between two contacts) [m].
+  std::vector<double> apex;
+  double z_max = -kInf;
   while (bounces < 20) {
     stepOk(w, 1);
     const bool now = w.activeContactCount() > 0;
-    if (now && !touching) ++bounces;
+    if (now && !touching) {
+      ++bounces;
+      if (bounces > 1) apex.push_back(z_max);
+      z_max = -kInf;
+    }
     touching = now;
+    if (!now) z_max = std::max(z_max, w.positionAtForces(b).z());
     max_rel = std::max(max_rel, std::abs(energy() / e0 - 1.0));
     ASSERT_LT(w.time(), 20.0) << "the ball stopped bouncing";
   }
   // Issue 2: within 0.1 % over 20 bounces. Leapfrog's energy error is bounded, O((omega dt)^2).
   EXPECT_LT(max_rel, 1e-3);
-  // And the ball still rebounds to its initial height (elastic): apex checked loosely.
-  RecordProperty("max_relative_energy_error", std::to_string(max_rel));
+  // And the ball rebounds to its initial height after every bounce (elastic contact, no
+  // damping). Measured: within 7e-7 m (the leapfrog's bounded energy error, sampled at dt: the
+  // sampling adds at most g dt^2 / 2 = 5e-10 m). 1e-5 m leaves room for round-off and is still
+  // tight: a restitution of 0.9999 would lose 4e-5 m at the first bounce, 8e-4 m after 19.
+  ASSERT_EQ(apex.size(), 19u);
+  for (size_t k = 0; k < apex.size(); ++k) EXPECT_NEAR(apex[k], r + h0, 1e-5) << "after bounce " << k + 1;
 }
 
 TEST(DemWorld, FirstStepForceUsesTheCurrentOverlap) {
@@ -379,4 +391,82 @@ TEST(DemWorld, SphereOnAMeshEdgeIsPushedAlongTheEdgeNormal) {
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_NEAR(cs[0].overlap, 1e-3, 1e-12);
   EXPECT_TRUE(cs[0].normal.isApprox(dir, 1e-12));
+}
+
+TEST(DemWorld, BodiesAddedAfterTheFirstStepGetTheirContacts) {
+  // The broadphase is sized at the first step (2 N handles, at least 1024). Bodies added later,
+  // beyond that capacity and outside the domain it was given, must still find their contacts:
+  // 700 pairs of spheres, each pair overlapping by 1 mm, added after one step of a single ball.
+  DemWorld w(settings(1e-6, 0.0));
+  const double kn = 1e5, r = 0.01, overlap = 1e-3;
+  w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = kn}));
+  addBall(w, Vec3(0, 0, 0), r);
+  stepOk(w, 1);
+  constexpr int kPairs = 700;  // 1401 bodies: beyond the 1024 handles of the first broadphase
+  std::vector<BodyId> left;
+  for (int k = 0; k < kPairs; ++k) {
+    const Vec3 c(5.0 + 0.1 * (k % 30), 0.1 * (k / 30), 3.0);  // far outside the first domain
+    left.push_back(addBall(w, c, r));
+    addBall(w, c + Vec3(2 * r - overlap, 0, 0), r);
+  }
+  stepOk(w, 1);
+  EXPECT_EQ(w.activeContactCount(), kPairs);
+  for (const BodyId a : left) ASSERT_NEAR(w.contactForce(a).x(), -kn * overlap, 1e-9 * kn * overlap) << a;
+}
+
+TEST(DemWorld, ABodyReleasedNextToAnImmovableOneGetsItsContactAtOnce) {
+  // Pairs of two immovable bodies are dropped from the candidates. A ball held fixed while it
+  // overlaps the fixed floor by 1 mm, then released: its very next step must see the floor
+  // (kn * overlap upward), not wait until something moves half a skin.
+  DemWorld w(settings(1e-6, 0.0));
+  const double kn = 2e4, r = 0.05, overlap = 1e-3;
+  w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = kn}));
+  addFloor(w);
+  SphereDef s;
+  s.position = Vec3(0, 0, r - overlap);
+  s.radius = r;
+  s.density = 1000.0;
+  s.material = kBall;
+  s.dofs = DofMask::fixed();
+  const BodyId b = w.addSphere(s);
+  stepOk(w, 3);
+  EXPECT_EQ(w.activeContactCount(), 0);  // two immovable bodies: no contact computed
+  w.setDofs(b, DofMask::free());
+  stepOk(w, 1);
+  EXPECT_EQ(w.activeContactCount(), 1);
+  EXPECT_NEAR(w.contactForce(b).z(), kn * overlap, 1e-9 * kn * overlap);
+}
+
+TEST(DemWorld, ARestoredStateContinuesBitwiseLikeTheOriginal) {
+  // Checkpoint/resume rests on this: a world restored from a captured state, in a scene built
+  // the same way, continues exactly as the original (every double equal). Spinning balls with
+  // friction on a floor and on a free box, so that rotations and inertia tensors matter.
+  auto build = [](DemWorld& w) {
+    const rheology::LinearContactParams p{.kn = 1e5, .cn = 5.0, .kt = 5e4, .mu = 0.5};
+    w.setContactModel(kWall, kBall, ContactModel::makeLinear(p));
+    w.setContactModel(kBall, kBall, ContactModel::makeLinear(p));
+    addFloor(w);
+    BoxDef box;
+    box.position = Vec3(0.3, 0, 0.05);
+    box.half_extents = Vec3(0.04, 0.03, 0.05);
+    box.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3(0, 0, 1)));
+    box.mass = 0.5;
+    box.material = kBall;
+    box.dofs = DofMask{Vec3(1, 1, 0), Vec3::Ones()};  // no box-floor contact: it slides on z = 0.05
+    w.addBox(box);
+    for (int k = 0; k < 4; ++k) addBall(w, Vec3(0.1 * k, 0.02 * k, 0.06 + 0.03 * k), 0.03 + 0.005 * k);
+  };
+  DemWorld a(settings(1e-5)), b(settings(1e-5));
+  build(a);
+  build(b);
+  for (BodyId i = 2; i < a.bodyCount(); ++i) a.setVelocity(i, Vec3(1.0, -0.2 * i, 0));
+  stepOk(a, 3000);
+  b.restoreState(a.captureState());
+  stepOk(a, 3000);
+  stepOk(b, 3000);
+  for (int i = 0; i < a.bodyCount(); ++i) {
+    EXPECT_EQ(a.position(i), b.position(i)) << "body " << i;
+    EXPECT_EQ(a.orientation(i).coeffs(), b.orientation(i).coeffs()) << "body " << i;
+    EXPECT_EQ(a.angularVelocity(i), b.angularVelocity(i)) << "body " << i;
+  }
 }
