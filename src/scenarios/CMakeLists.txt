@@ -1,3 +1,8 @@
+# DIN 18134 load schedule and Ev evaluation: pure (core and Eigen only).
+add_library(subgrade_din18134 STATIC din18134.cpp)
+target_link_libraries(subgrade_din18134 PUBLIC subgrade_core)
+subgrade_warnings(subgrade_din18134)
+
 # Scenario builders shared by the apps and the tests.
 add_library(subgrade_scenarios STATIC
   packing.cpp
