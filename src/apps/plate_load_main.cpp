@@ -45,6 +45,15 @@ std::vector<fs::path> renderAll(const fs::path& plate_results, const fs::path& s
   return written;
 }
 
+/// The DIN 18134 result of one scenario: Ev in MN/m^2 as the standard's report gives it.
+void printDinResult(const std::string& name, const scenarios::DinResult& d) {
+  if (d.complete)
+    std::printf("  %-13s DIN 18134: Ev1 = %.4g MN/m^2, Ev2 = %.4g MN/m^2, Ev2/Ev1 = %.3f, settlement after "
+                "unloading %.3f mm (load_settlement.csv, ev.json)\n",
+                name.c_str(), d.ev.first.Ev / 1e6, d.ev.reload.Ev / 1e6, d.ev.ratio, d.ev.permanent_settlement * 1e3);
+  if (!d.failure.empty()) std::printf("  %-13s DIN 18134: %s\n", name.c_str(), d.failure.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -155,6 +164,7 @@ int main(int argc, char** argv) {
                   s.name.c_str(), s.final_row.plate_settlement * 1e3, expected, s.final_row.tiles_mean_uz * 1e3,
                   s.final_row.tiles_max_uz * 1e3, s.tiles_force_cv_footprint, s.particle_steps_per_second,
                   s.wall_seconds);
+      if (s.din) printDinResult(s.name, s.din_result);
     }
     std::printf("  outputs in %s\n", out_dir.c_str());
     if (complete && !no_render) {

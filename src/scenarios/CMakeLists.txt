@@ -12,8 +12,9 @@ add_library(subgrade_scenarios STATIC
   bench.cpp
   plate_load.cpp
   plate_load_run.cpp
+  plate_load_din.cpp
 )
 target_link_libraries(subgrade_scenarios
-  PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io
+  PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io subgrade_din18134
   PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 subgrade_warnings(subgrade_scenarios)

@@ -141,11 +141,32 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
     for (BodyId t : m_tiles) w.setDofs(t, world::DofMask::verticalOnly());
     m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg), world::kVerticalAxis);
   }
+  if (m_cfg.protocol == "din18134") {
+    m_schedule = din18134::schedule(dinProtocol(m_cfg));
+    // The settlement is read at the end of each hold: the first step whose force time reaches it
+    // (within half a step: the reading times are not multiples of dt).
+    w.addObserver([this](const world::DemWorld& wd) {
+      if (m_readings.size() >= m_schedule.size() || !hasPlate()) return;
+      const din18134::Step& st = m_schedule[m_readings.size()];
+      const double t = wd.forceTime();
+      if (t < m_cfg.t_ref + st.t_read - 0.5 * wd.timeStep()) return;
+      const double settlement = m_reference[m_plate].z() - wd.positionAtForces(m_plate).z();
+      m_readings.push_back({st.cycle, st.branch, st.sigma, settlement, t});
+    });
+  }
 }
 
 double PlateLoadSimulation::plateLoad(double t) const {
   if (!m_started_scenario || t < m_cfg.t_ref) return 0.0;
+  if (!m_schedule.empty()) return din18134::stressAt(m_schedule, t - m_cfg.t_ref) * plateArea(m_cfg);
   return m_cfg.F_max * std::min(1.0, (t - m_cfg.t_ref) / m_cfg.ramp_time);
+}
+
+std::vector<din18134::Reading> PlateLoadSimulation::dinReadings() const {
+  std::vector<din18134::Reading> out = m_readings;
+  const double zero = out.empty() ? 0.0 : out.front().settlement;  // the preload reading
+  for (auto& r : out) r.settlement -= zero;
+  return out;
 }
 
 void PlateLoadSimulation::applyLoad(world::DemWorld& w) {
@@ -223,6 +244,12 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
     c.support_states = m_support->states();
   }
   c.scalars.emplace_back("has_plate", hasPlate() ? 1.0 : 0.0);
+  // din18134: the readings taken so far (settlement since t_ref and time of each).
+  if (!m_schedule.empty()) c.scalars.emplace_back("din_readings", static_cast<double>(m_readings.size()));
+  for (size_t k = 0; k < m_readings.size(); ++k) {
+    c.scalars.emplace_back("din_reading_" + std::to_string(k) + "_settlement", m_readings[k].settlement);
+    c.scalars.emplace_back("din_reading_" + std::to_string(k) + "_t", m_readings[k].t);
+  }
   return c;
 }
 
@@ -235,6 +262,19 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
       throw InputError({"checkpoint '" + c.label + "' has no foundation state for " +
                         std::to_string(m_support->size()) + " tiles"});
     m_support->restore(c.support_reference, c.support_states);
+  }
+  m_readings.clear();
+  const auto n = io::findScalar(c, "din_readings");
+  if (n && !m_schedule.empty()) {
+    if (*n > static_cast<double>(m_schedule.size()))
+      throw InputError({"checkpoint '" + c.label + "' has more DIN 18134 readings than the schedule has steps"});
+    for (size_t k = 0; k < static_cast<size_t>(*n); ++k) {
+      const auto s = io::findScalar(c, "din_reading_" + std::to_string(k) + "_settlement");
+      const auto t = io::findScalar(c, "din_reading_" + std::to_string(k) + "_t");
+      if (!s || !t) throw InputError({"checkpoint '" + c.label + "' lacks DIN 18134 reading " + std::to_string(k)});
+      const din18134::Step& st = m_schedule[k];
+      m_readings.push_back({st.cycle, st.branch, st.sigma, *s, *t});
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/mesh.hpp"
 #include "io/checkpoint.hpp"
+#include "scenarios/din18134.hpp"
 #include "scenarios/plate_load_config.hpp"
 #include "world/burgers_support.hpp"
 #include "world/dem_world.hpp"
@@ -63,8 +64,12 @@ class PlateLoadSimulation {
   const world::DemWorld& world() const { return *m_world; }
   int particleCount() const { return m_n_particles; }
 
-  /// The load on the plate at time t [N].
+  /// The load on the plate at time t [N]: 0 before t_ref; ramp: linear to F_max in ramp_time,
+  /// then F_max; din18134: the schedule's nominal stress at t - t_ref times plateArea().
   double plateLoad(double t) const;
+  /// din18134: the settlements read so far at the ends of the holds, zeroed at the preload
+  /// reading (empty for the ramp protocol or before the preload reading).
+  std::vector<din18134::Reading> dinReadings() const;
   TimeSeriesRow sample() const;
   LayerInfo measureLayer() const;
 
@@ -102,7 +107,35 @@ class PlateLoadSimulation {
   PlateScenario m_scenario = PlateScenario::Fixed;
   bool m_started_scenario = false;
   std::vector<Vec3> m_reference;  // every body at t_ref (empty before)
+  std::vector<din18134::Step> m_schedule;      // din18134 only
+  std::vector<din18134::Reading> m_readings;   // settlement since t_ref, in schedule order
 };
+
+/// The DIN 18134 parameters of the [loading] keys, plate radius aside.
+din18134::Protocol dinProtocol(const PlateLoadConfig& c);
+/// Nominal contact area of the plate pi (plate.diameter / 2)^2 [m^2] (DIN's sigma_0 = F / area).
+double plateArea(const PlateLoadConfig& c);
+/// End of the loading [s]: ramp: t_end; din18134: t_ref plus the schedule's duration.
+double loadingEndTime(const PlateLoadConfig& c);
+/// Load held at the end of the loading [N]: ramp: F_max; din18134: the last reloading step's.
+double finalPlateLoad(const PlateLoadConfig& c);
+/// Start of the last constant-load stretch [s]: ramp: t_ref + ramp_time; din18134: the last hold.
+double finalHoldStart(const PlateLoadConfig& c);
+
+/// The DIN 18134 result of one scenario (load_settlement.csv, ev.json).
+struct DinResult {
+  std::vector<din18134::Reading> readings;  ///< in schedule order, settlement since the preload
+  din18134::Evaluation ev;                  ///< fits, Ev1, Ev2, Ev2/Ev1
+  bool complete = false;                    ///< every reading of the schedule was taken
+  bool failed = false;                      ///< the layer failed before din_sigma_max
+  std::string failure;                      ///< what failed, in words (empty if not)
+  std::string ev_json;                      ///< the text of ev.json
+};
+
+/// Evaluates the readings of a din18134 run and writes dir/load_settlement.csv and dir/ev.json;
+/// returns the result (also for summary.json and the console).
+DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::Reading>& readings,
+                          const std::filesystem::path& dir);
 
 /// What a whole run did, for summary.json.
 struct PlateLoadRunInfo {
@@ -119,6 +152,8 @@ struct PlateLoadRunInfo {
     double hold_mean_tiles_force = 0.0;     ///< tiles_force_z averaged over the second half of the hold [N]
     double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
     bool stopped_early = false;             ///< --stop-at reached: resumable
+    bool din = false;                       ///< protocol din18134: `din` holds its result
+    DinResult din_result;
   };
   std::vector<Scenario> scenarios;
 };

@@ -15,6 +15,7 @@
 #include <variant>
 
 #include "core/error.hpp"
+#include "scenarios/din18134.hpp"
 
 namespace subgrade::scenarios {
 
@@ -144,11 +145,31 @@ std::vector<Binding> makeBindings() {
       "bedding damping, c2 = cb2 x tile top area; negative = off, nan = unset (implied 2e7)",
       &C::cb2);
 
-  add("loading.F_max", "[N]", "final vertical plate load (paper: 17715 = 250 kPa on 0.3 m)",
+  add("loading.protocol", "[-]",
+      "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2)", &C::protocol);
+  add("loading.F_max", "[N]", "ramp: final vertical plate load (paper: 17715 = 250 kPa on 0.3 m)",
       &C::F_max);
-  add("loading.ramp_time", "[s]", "from the start of loading (t_ref) to F_max (paper: 1.78)",
+  add("loading.ramp_time", "[s]", "ramp: from the start of loading (t_ref) to F_max (paper: 1.78)",
       &C::ramp_time);
-  add("loading.t_end", "[s]", "end of the hold at F_max", &C::t_end);
+  add("loading.t_end", "[s]", "ramp: end of the hold at F_max (din18134: set by the schedule)",
+      &C::t_end);
+  add("loading.din_preload", "[Pa]",
+      "din18134: preload stress on the plate, settlement zeroed there (DIN: 0.01 MN/m^2)",
+      &C::din_preload);
+  add("loading.din_sigma_max", "[Pa]",
+      "din18134: top stress of the first loading (paper: 250 kPa; DIN 18134: 0.5 MN/m^2)",
+      &C::din_sigma_max);
+  add("loading.din_steps", "[-]",
+      "din18134: equal load steps of the first loading, >= 3 (DIN 18134: at least 6)",
+      &C::din_steps);
+  add("loading.din_change_time", "[s]", "din18134: linear change of the load to each step",
+      &C::din_change_time);
+  add("loading.din_hold", "[s]",
+      "din18134: hold of each step; the settlement is read at its end (on site: minutes)",
+      &C::din_hold);
+  add("loading.din_failure_settlement", "[m]",
+      "din18134: settlement since the preload that counts as the layer failing (10 % of 0.3 m)",
+      &C::din_failure_settlement);
 
   add("time.gravity", "[m/s^2]", "gravitational acceleration, downward (paper: 10)", &C::gravity);
   add("time.t_plate", "[s]", "the plate is placed on the layer", &C::t_plate);
@@ -552,6 +573,32 @@ bool bedding(Checker& ck, const std::string& key, double v, bool dashpot) {
 
 constexpr long long kMaxTiles = 1'000'000;
 
+// The DIN 18134 keys, one line per problem: a stress check that depends on another key is made
+// only when that key is valid, and the preload comparisons only when sigma_max exceeds it.
+void validateDin(Checker& ck, const PlateLoadConfig& c) {
+  const bool steps_ok = c.din_steps >= din18134::kMinSteps && c.din_steps <= 10000;
+  if (!steps_ok) {
+    ck.fail("loading.din_steps", std::to_string(c.din_steps),
+            "an integer in [" + std::to_string(din18134::kMinSteps) +
+                ", 10000] (the reloading, to the last-but-one step, needs its start and two steps for "
+                "its parabola; DIN 18134 asks for at least 6)");
+  }
+  ck.positive("loading.din_change_time", c.din_change_time);
+  ck.positive("loading.din_hold", c.din_hold);
+  ck.positive("loading.din_failure_settlement", c.din_failure_settlement);
+  const bool pre_ok = ck.positive("loading.din_preload", c.din_preload);
+  if (!ck.positive("loading.din_sigma_max", c.din_sigma_max) || !pre_ok) return;
+  if (!(c.din_sigma_max > c.din_preload)) {
+    ck.fail("loading.din_sigma_max", c.din_sigma_max,
+            "> loading.din_preload = " + formatValue(c.din_preload) + " (the test loads above its preload)");
+  } else if (steps_ok && !(c.din_sigma_max / c.din_steps > c.din_preload && c.din_sigma_max / 4.0 > c.din_preload)) {
+    const double need = std::max(c.din_steps, 4) * c.din_preload;
+    ck.fail("loading.din_sigma_max", c.din_sigma_max,
+            "> max(loading.din_steps, 4) x loading.din_preload = " + formatValue(need) +
+                " (the first load step and the unloading to 25 % must lie above the preload)");
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -725,12 +772,17 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   }
 
   // [loading], [time]
+  const bool ramp = c.protocol == "ramp";
+  const bool din = c.protocol == "din18134";
+  if (!ramp && !din) ck.fail("loading.protocol", "\"" + c.protocol + "\"", "ramp or din18134");
   ck.nonNegative("loading.F_max", c.F_max);
   const bool ramp_ok = ck.positive("loading.ramp_time", c.ramp_time);
+  if (din) validateDin(ck, c);
   ck.positive("time.gravity", c.gravity);
   const bool tp_ok = ck.positive("time.t_plate", c.t_plate);
   const bool tr_ok = ck.finite("time.t_ref", c.t_ref);
-  const bool te_ok = ck.finite("loading.t_end", c.t_end);
+  // din18134 ends where its schedule ends: t_end is the ramp protocol's only.
+  const bool te_ok = !din && ck.finite("loading.t_end", c.t_end);
   const std::string order = " (times must be ordered 0 < t_plate < t_ref < t_end)";
   if (tp_ok && tr_ok && !(c.t_ref > c.t_plate)) {
     ck.fail("time.t_ref", c.t_ref, "> time.t_plate = " + formatValue(c.t_plate) + order);

@@ -12,7 +12,9 @@
 ///   [materials.walls]  young poisson friction rolling_friction (no density: the walls are fixed)
 ///   [plate]      mesh mass diameter               (fields plate_mesh, plate_mass, plate_diameter)
 ///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2
-///   [loading]    F_max ramp_time t_end
+///   [loading]    protocol F_max ramp_time t_end (protocol "ramp")
+///                din_preload din_sigma_max din_steps din_change_time din_hold
+///                din_failure_settlement (protocol "din18134", scenarios/din18134.hpp)
 ///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
 ///   [output]     sample_interval checkpoint_interval progress_interval threads
 /// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
@@ -87,9 +89,22 @@ struct PlateLoadConfig {
   double cb2 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
 
   // [loading]
-  double F_max = 17715.0;   ///< final plate load (250 kPa on 0.3 m) [N]
-  double ramp_time = 1.78;  ///< time from the start of loading to F_max [s]
-  double t_end = 5.0;       ///< end of the hold [s]
+  /// "ramp" (the paper's: linear to F_max in ramp_time, held to t_end) or "din18134" (load
+  /// cycles of DIN 18134 on the nominal stress F / (pi (diameter/2)^2); the schedule sets the end
+  /// of the run, F_max, ramp_time and t_end are not used).
+  std::string protocol = "ramp";
+  double F_max = 17715.0;   ///< ramp: final plate load (250 kPa on 0.3 m) [N]
+  double ramp_time = 1.78;  ///< ramp: time from the start of loading to F_max [s]
+  double t_end = 5.0;       ///< ramp: end of the hold [s]
+  double din_preload = 1.0e4;     ///< din18134: preload, settlement zeroed there [Pa] (DIN: 0.01 MN/m^2)
+  double din_sigma_max = 2.5e5;   ///< din18134: top of the first loading [Pa] (paper: 250 kPa; DIN: 0.5 MN/m^2)
+  int din_steps = 6;              ///< din18134: equal steps of the first loading [-] (DIN: >= 6)
+  double din_change_time = 0.1;   ///< din18134: linear change to each step [s]
+  double din_hold = 0.2;          ///< din18134: hold of each step, settlement read at its end [s]
+  /// din18134: a settlement since the preload above this during the first loading is reported as
+  /// the layer failing before din_sigma_max [m] (10 % of the 0.3 m plate: the usual bearing-failure
+  /// settlement of plate and footing tests)
+  double din_failure_settlement = 0.03;
 
   // [time]
   double gravity = 10.0;  ///< [m/s^2]
@@ -115,7 +130,10 @@ struct PlateLoadConfig {
 /// rolling_friction >= 0, restitution in [0.01, 1] (Hertz-Mindlin damping needs e >= 0.01),
 /// bedding moduli NaN (unset) or finite (kb1, kb2 > 0; cb1, cb2 > 0 or negative = off), the
 /// per-tile Burgers parameters of tileBurgersParams() by rheology::validate (prefix
-/// "foundation."), 0 < t_plate < t_ref < t_end, t_end >= t_ref + ramp_time (F_max is reached),
+/// "foundation."), 0 < t_plate < t_ref; protocol "ramp" or "din18134"; ramp: t_ref < t_end,
+/// t_end >= t_ref + ramp_time (F_max is reached); din18134 (scenarios/din18134.hpp): din_steps
+/// >= 3, din_hold, din_change_time, din_preload, din_failure_settlement > 0, din_sigma_max >
+/// din_preload and each of its steps (din_sigma_max / din_steps, / 4) above the preload;
 /// 0 < dt_fraction <= 1, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
 /// plate.mesh non-empty. Does not open the mesh file (the scene builder does).
 std::vector<std::string> validate(const PlateLoadConfig& c);

@@ -220,7 +220,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     const long ref_step = settled.world.steps;
     const long every_sample = std::max(1L, stepIndex(cfg.sample_interval, dt));
     const long every_ckpt = cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, dt)) : 0;
-    const long end_step = ref_step + stepIndex(cfg.t_end - cfg.t_ref, dt);
+    const long end_step = ref_step + stepIndex(loadingEndTime(cfg) - cfg.t_ref, dt);
     const long stop_step = opt.stop_at > 0.0 ? std::min(end_step, stepIndex(opt.stop_at, dt)) : end_step;
     const auto t0 = Clock::now();
     Stepper st(sim, cfg, opt.progress, name);
@@ -256,12 +256,12 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
     // Smoothness of the reaction map: coefficient of variation of the tile forces under the plate.
     si.tiles_force_cv_footprint = footprintForceCv(sim.tileForces(), sim.tileCentres(),
                                                    Vec3(0.5 * cfg.box_size, 0.5 * cfg.box_size, 0), 0.5 * cfg.plate_diameter);
-    const double expected = sim.particleWeight() + cfg.plate_mass * cfg.gravity + cfg.F_max;
+    const double expected = sim.particleWeight() + cfg.plate_mass * cfg.gravity + finalPlateLoad(cfg);
     si.expected_tiles_force = expected;
     {
       // Quasi-static balance, averaged over the second half of the hold (the ringing of a stiff
       // granular column averages out; a single sample does not).
-      const double t_from = 0.5 * (cfg.t_ref + cfg.ramp_time + cfg.t_end);
+      const double t_from = 0.5 * (finalHoldStart(cfg) + loadingEndTime(cfg));
       double sum = 0.0;
       int n = 0;
       for (const auto& r : rows)
@@ -271,8 +271,13 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
         }
       si.hold_mean_tiles_force = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
     }
+    // din18134: the load-settlement readings, their evaluation (load_settlement.csv, ev.json).
+    if (cfg.protocol == "din18134") {
+      si.din = true;
+      si.din_result = writeDinResults(cfg, sim.dinReadings(), dir);
+    }
     const TimeSeriesRow& fr = si.final_row;
-    const nlohmann::json summary = {
+    nlohmann::json summary = {
         {"scenario", name},
         {"parameters_toml", toToml(cfg)},
         {"config_fingerprint", fp},
@@ -292,6 +297,8 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
                          {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},
                          {"settle_wall_seconds", info.settle_wall_seconds}}}};
+    summary["loading_protocol"] = cfg.protocol;
+    if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);
     io::OutputFile f(dir / "summary.json");
     f.printf("%s\n", summary.dump(2).c_str());
     f.commit();

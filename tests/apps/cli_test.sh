@@ -29,6 +29,25 @@ expect 2 "tiles_nx" -- "$pl" --preset tiny --set geometry.tiles_nx=0 --out "$tmp
 expect 2 "nonexistent" -- "$pl" --preset tiny --set plate.mesh=/nonexistent/plate.obj --out "$tmp/out"
 expect 2 "unknown: allowed paper, quick, tiny" -- "$pl" --preset nosuch --out "$tmp/out"
 expect 2 "--scenario" -- "$pl" --preset tiny --scenario rubber --out "$tmp/out"
+# The DIN 18134 protocol's parameters: exactly one line each.
+expect1() {  # expect1 PATTERN -- command...: status 2, one line on stderr matching PATTERN, nothing written
+  local pattern=$1; shift 2
+  local err
+  err=$("$@" 2>&1 >/dev/null); local got=$?
+  if [ "$got" -ne 2 ] || [ "$(grep -c . <<<"$err")" -ne 1 ] || ! grep -qE -- "$pattern" <<<"$err" || [ -e "$tmp/out" ]; then
+    echo "FAIL: $* -> status $got (want 2, one line), stderr: $err"; fails=$((fails + 1))
+  else
+    passes=$((passes + 1))
+  fi
+  rm -rf "$tmp/out"
+}
+din="--set loading.protocol=din18134"
+expect1 "loading.protocol \[-\] = \"astm\" is invalid: allowed ramp or din18134" -- "$pl" --preset tiny --set loading.protocol=astm --out "$tmp/out"
+expect1 "loading.din_steps \[-\] = 2 is invalid" -- "$pl" --preset tiny $din --set loading.din_steps=2 --out "$tmp/out"
+expect1 "loading.din_steps \[-\] = 1 is invalid" -- "$pl" --preset tiny $din --set loading.din_steps=1 --out "$tmp/out"
+expect1 "loading.din_hold \[s\] = 0 is invalid" -- "$pl" --preset tiny $din --set loading.din_hold=0 --out "$tmp/out"
+expect1 "loading.din_hold \[s\] = -1 is invalid" -- "$pl" --preset tiny $din --set loading.din_hold=-1 --out "$tmp/out"
+expect1 "loading.din_sigma_max \[Pa\] = 5000 is invalid: allowed > loading.din_preload" -- "$pl" --preset tiny $din --set loading.din_sigma_max=5000 --out "$tmp/out"
 # A plate mesh with a hole (one triangle missing).
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n' > "$tmp/open.obj"
 expect 2 "open.obj" -- "$pl" --preset tiny --set plate.mesh="$tmp/open.obj" --out "$tmp/out"

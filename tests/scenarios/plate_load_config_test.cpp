@@ -459,3 +459,41 @@ TEST(PlateLoadConfig, FingerprintIsStableAndChangesWithAnyValue) {
 }
 
 }  // namespace
+
+TEST(PlateLoadConfig, DinProtocolBadInputGivesOneLineEach) {
+  PlateLoadConfig din;
+  din.protocol = "din18134";
+  EXPECT_TRUE(sc::validate(din).empty()) << joined(sc::validate(din));
+  // din18134 ends with its schedule: the ramp's t_end is not checked (here it lies before t_ref).
+  din.t_end = 1.0;
+  EXPECT_TRUE(sc::validate(din).empty()) << joined(sc::validate(din));
+
+  struct Case {
+    void (*set)(PlateLoadConfig&);
+    const char* expected;
+  };
+  const Case cases[] = {
+      {[](PlateLoadConfig& c) { c.protocol = "astm"; }, "loading.protocol [-] = \"astm\" is invalid: allowed ramp or din18134"},
+      {[](PlateLoadConfig& c) { c.din_steps = 2; }, "loading.din_steps [-] = 2 is invalid: allowed an integer in [3, 10000]"},
+      {[](PlateLoadConfig& c) { c.din_hold = 0.0; }, "loading.din_hold [s] = 0 is invalid: allowed finite > 0"},
+      {[](PlateLoadConfig& c) { c.din_change_time = -0.1; }, "loading.din_change_time [s] = -0.1 is invalid"},
+      {[](PlateLoadConfig& c) { c.din_sigma_max = 5000.0; },
+       "loading.din_sigma_max [Pa] = 5000 is invalid: allowed > loading.din_preload = 10000"},
+      {[](PlateLoadConfig& c) { c.din_sigma_max = 5.0e4; },  // the first of 6 steps: 8.3 kPa < 10 kPa
+       "loading.din_sigma_max [Pa] = 50000 is invalid: allowed > max(loading.din_steps, 4) x loading.din_preload = 60000"},
+      {[](PlateLoadConfig& c) { c.din_failure_settlement = 0.0; }, "loading.din_failure_settlement [m] = 0"},
+  };
+  for (const auto& k : cases) {
+    PlateLoadConfig c;
+    c.protocol = "din18134";
+    k.set(c);
+    const auto problems = sc::validate(c);
+    EXPECT_EQ(problems.size(), 1u) << joined(problems);
+    EXPECT_TRUE(anyContains(problems, k.expected)) << joined(problems);
+  }
+  // The ramp protocol (the default) still checks its t_end.
+  PlateLoadConfig ramp;
+  EXPECT_EQ(ramp.protocol, "ramp");
+  ramp.t_end = 1.0;
+  EXPECT_TRUE(anyContains(sc::validate(ramp), "loading.t_end [s] = 1"));
+}

@@ -68,6 +68,29 @@ const PlateLoadRunInfo& sharedRun(fs::path* dir_out = nullptr) {
   return info;
 }
 
+/// The tiny preset under the DIN 18134 protocol with short steps (0.02 s change, 0.05 s hold:
+/// 15 steps, 1.05 s of loading), fixed tiles only.
+PlateLoadConfig tinyDinConfig() {
+  PlateLoadConfig c = tinyConfig();
+  c.protocol = "din18134";
+  c.din_change_time = 0.02;
+  c.din_hold = 0.05;
+  return c;
+}
+
+const PlateLoadRunInfo& sharedDinRun(fs::path* dir_out = nullptr) {
+  static const fs::path dir = freshDir("din");
+  static const PlateLoadRunInfo info = [] {
+    PlateLoadRunOptions opt;
+    opt.out_dir = dir;
+    opt.progress = nullptr;
+    opt.scenarios = {PlateScenario::Fixed};
+    return runPlateLoad(tinyDinConfig(), opt);
+  }();
+  if (dir_out) *dir_out = dir;
+  return info;
+}
+
 }  // namespace
 
 TEST(PlateLoad, FixedTilesStayAndViscoelasticTilesSettleUnderThePlate) {
@@ -163,4 +186,74 @@ TEST(PlateLoad, BadInputWritesNothing) {
   cfg.plate_diameter = 0.2;  // the mesh is 0.3 m
   EXPECT_THROW(runPlateLoad(cfg, opt), InputError);
   EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(PlateLoad, DinProtocolReadsEveryStepOfTheScheduleAndEvaluatesEv) {
+  fs::path dir;
+  const auto& info = sharedDinRun(&dir);
+  const PlateLoadConfig cfg = tinyDinConfig();
+  ASSERT_EQ(info.scenarios.size(), 1u);
+  const auto& s = info.scenarios[0];
+  ASSERT_TRUE(s.din);
+  const DinResult& d = s.din_result;
+  ASSERT_TRUE(d.complete) << d.failure;
+  const auto steps = din18134::schedule(dinProtocol(cfg));
+  ASSERT_EQ(d.readings.size(), 15u);
+  for (size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_EQ(d.readings[k].cycle, steps[k].cycle) << k;
+    EXPECT_EQ(d.readings[k].branch, steps[k].branch) << k;
+    EXPECT_EQ(d.readings[k].sigma, steps[k].sigma) << k;
+    // Read at the step whose force time is the end of the hold (within half a step).
+    EXPECT_NEAR(d.readings[k].t, cfg.t_ref + steps[k].t_read, 0.5 * info.dt) << k;
+  }
+  EXPECT_EQ(d.readings[0].settlement, 0.0);  // zeroed at the preload
+  // The run ends with the schedule, holding the last reloading step (the last sample of the time
+  // series lies within one sample interval of the end).
+  EXPECT_NEAR(d.readings.back().t, cfg.t_ref + 15 * 0.07, 0.5 * info.dt);
+  EXPECT_GT(s.final_row.t, cfg.t_ref + 15 * 0.07 - cfg.sample_interval);
+  EXPECT_NEAR(s.final_row.F, 2.5e5 * 5.0 / 6.0 * plateArea(cfg), 1e-9);
+  EXPECT_NEAR(s.expected_tiles_force - s.final_row.F, 100.0 + 600.0, 60.0);  // plate and particles
+  // As in every real test: the plate does not come back up (settlement left after unloading),
+  // the loading moduli are positive, the reloading is stiffer than the first loading.
+  EXPECT_GT(d.ev.permanent_settlement, 0.0);
+  EXPECT_GT(d.ev.first.Ev, 0.0);
+  EXPECT_GT(d.ev.reload.Ev, d.ev.first.Ev);
+  EXPECT_DOUBLE_EQ(d.ev.ratio, d.ev.reload.Ev / d.ev.first.Ev);
+  EXPECT_EQ(d.ev.first.points, 7);
+  EXPECT_EQ(d.ev.reload.points, 6);
+  // The files: 15 readings, ev.json, and the result in summary.json.
+  std::ifstream csv(dir / "fixed/load_settlement.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "cycle,branch,sigma,settlement,t");
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 15);
+  const std::string ev = slurp(dir / "fixed/ev.json");
+  for (const char* key : {"\"Ev1\"", "\"Ev2\"", "\"Ev2_Ev1\"", "\"first_loading\"", "\"reloading\"",
+                          "\"protocol\": \"din18134\""})
+    EXPECT_NE(ev.find(key), std::string::npos) << key;
+  const std::string summary = slurp(dir / "fixed/summary.json");
+  EXPECT_NE(summary.find("\"loading_protocol\": \"din18134\""), std::string::npos);
+  EXPECT_NE(summary.find("\"Ev2_Ev1\""), std::string::npos);
+}
+
+TEST(PlateLoad, DinReadingsSurviveAStopAndResume) {
+  fs::path dir_full;
+  sharedDinRun(&dir_full);
+  const fs::path dir = freshDir("din_resume");
+  PlateLoadConfig cfg = tinyDinConfig();
+  cfg.checkpoint_interval = 0.1;
+  PlateLoadRunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = nullptr;
+  opt.scenarios = {PlateScenario::Fixed};
+  opt.stop_at = 1.2;  // mid first loading: 8 readings taken
+  ASSERT_TRUE(runPlateLoad(cfg, opt).scenarios.at(0).stopped_early);
+  EXPECT_FALSE(fs::exists(dir / "fixed/load_settlement.csv"));
+  opt.stop_at = 0.0;
+  opt.resume = true;
+  ASSERT_FALSE(runPlateLoad(cfg, opt).scenarios.at(0).stopped_early);
+  EXPECT_EQ(slurp(dir / "fixed/load_settlement.csv"), slurp(dir_full / "fixed/load_settlement.csv"));
+  EXPECT_EQ(slurp(dir / "fixed/ev.json"), slurp(dir_full / "fixed/ev.json"));
 }

@@ -1,0 +1,118 @@
+// The plate load test's DIN 18134 protocol: its parameters from the config, the end of the
+// loading, and the outputs of one scenario (load_settlement.csv, ev.json).
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "io/output_file.hpp"
+#include "scenarios/plate_load.hpp"
+
+namespace subgrade::scenarios {
+
+namespace {
+bool isDin(const PlateLoadConfig& c) { return c.protocol == "din18134"; }
+
+std::string kPa(double sigma) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g kPa", sigma / 1e3);
+  return buf;
+}
+std::string mm(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g mm", s * 1e3);
+  return buf;
+}
+
+nlohmann::json fitJson(const din18134::BranchFit& f) {
+  return {{"a0", f.a0}, {"a1", f.a1}, {"a2", f.a2}, {"sigma_max", f.sigma_max}, {"Ev", f.Ev}, {"points", f.points}};
+}
+}  // namespace
+
+din18134::Protocol dinProtocol(const PlateLoadConfig& c) {
+  din18134::Protocol p;
+  p.sigma_pre = c.din_preload;
+  p.sigma_max = c.din_sigma_max;
+  p.steps = c.din_steps;
+  p.change_time = c.din_change_time;
+  p.hold = c.din_hold;
+  return p;
+}
+
+double plateArea(const PlateLoadConfig& c) {
+  const double r = 0.5 * c.plate_diameter;
+  return std::numbers::pi * r * r;
+}
+
+double loadingEndTime(const PlateLoadConfig& c) {
+  if (!isDin(c)) return c.t_end;
+  return c.t_ref + din18134::duration(din18134::schedule(dinProtocol(c)));
+}
+
+double finalPlateLoad(const PlateLoadConfig& c) {
+  if (!isDin(c)) return c.F_max;
+  return din18134::schedule(dinProtocol(c)).back().sigma * plateArea(c);
+}
+
+double finalHoldStart(const PlateLoadConfig& c) {
+  if (!isDin(c)) return c.t_ref + c.ramp_time;
+  return c.t_ref + din18134::schedule(dinProtocol(c)).back().t_hold;
+}
+
+DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::Reading>& readings,
+                          const std::filesystem::path& dir) {
+  DinResult res;
+  res.readings = readings;
+  const auto steps = din18134::schedule(dinProtocol(c));
+  res.complete = readings.size() == steps.size();
+  const double r = 0.5 * c.plate_diameter;
+  if (res.complete) res.ev = din18134::evaluate(readings, r);
+  // The layer fails when the plate sinks past the failure settlement during the first loading:
+  // the rest of the schedule still runs and is written, but its Ev values describe a failed layer.
+  for (size_t k = 1; k < readings.size(); ++k) {
+    const auto& q = readings[k];
+    if (q.cycle != 1 || q.branch != 0 || !(q.settlement > c.din_failure_settlement)) continue;
+    res.failed = true;
+    res.failure = "the layer failed before loading.din_sigma_max = " + kPa(c.din_sigma_max) + ": settlement " +
+                  mm(q.settlement) + " > loading.din_failure_settlement = " + mm(c.din_failure_settlement) +
+                  " at sigma = " + kPa(q.sigma) + " (first loading, step " + std::to_string(k) + " of " +
+                  std::to_string(c.din_steps) + ")";
+    break;
+  }
+  if (!res.complete) res.failure = "incomplete: " + std::to_string(readings.size()) + " of " +
+                                   std::to_string(steps.size()) + " readings";
+
+  io::makeDirectories(dir);
+  {
+    io::OutputFile f(dir / "load_settlement.csv");
+    f.printf("cycle,branch,sigma,settlement,t\n");
+    for (const auto& q : readings) f.printf("%d,%d,%.9g,%.9g,%.9g\n", q.cycle, q.branch, q.sigma, q.settlement, q.t);
+    f.commit();
+  }
+  nlohmann::json j = {
+      {"protocol", "din18134"},
+      {"units", {{"Ev1", "Pa"}, {"Ev2", "Pa"}, {"a0", "m"}, {"a1", "m/Pa"}, {"a2", "m/Pa^2"}, {"sigma_max", "Pa"},
+                 {"permanent_settlement", "m"}}},
+      {"plate_radius", r},
+      {"schedule", {{"sigma_preload", c.din_preload}, {"sigma_max", c.din_sigma_max}, {"steps", c.din_steps},
+                    {"change_time", c.din_change_time}, {"hold", c.din_hold}, {"readings", steps.size()}}},
+      {"complete", res.complete},
+      {"failed", res.failed},
+      {"failure", res.failure}};
+  if (res.complete) {
+    j["Ev1"] = res.ev.first.Ev;
+    j["Ev2"] = res.ev.reload.Ev;
+    j["Ev2_Ev1"] = res.ev.ratio;
+    j["first_loading"] = fitJson(res.ev.first);
+    j["reloading"] = fitJson(res.ev.reload);
+    j["permanent_settlement"] = res.ev.permanent_settlement;
+  }
+  res.ev_json = j.dump(2);
+  io::OutputFile f(dir / "ev.json");
+  f.printf("%s\n", res.ev_json.c_str());
+  f.commit();
+  return res;
+}
+
+}  // namespace subgrade::scenarios
