@@ -17,6 +17,9 @@ struct RenderedFigure {
   Image image;         ///< the figure
   PixelRect plot;      ///< data area: for the tile map, x in [0, box] left to right, y in [0, box] bottom to top
   PixelRect colorbar;  ///< colour bar: bottom pixel row viridis(0), top row viridis(1)
+  /// Data values at the plot's left, right, bottom and top edges (Fig. 8: stress [kPa] left to
+  /// right, settlement [mm] growing downward: y_bottom > y_top).
+  double x_left = 0.0, x_right = 1.0, y_bottom = 0.0, y_top = 1.0;
 };
 
 /// Vertical extent shared by the cross-sections of several scenarios [m].
@@ -42,6 +45,14 @@ RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scal
                              const std::string& title);
 /// Fig. 7: the tiles from above, each filled with scale(Fz) exactly, the plate's outline, a colour bar.
 RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& scale_n, const std::string& title);
+/// Fig. 8: the load-settlement curves of the scenarios with load_settlement.csv (DIN 18134
+/// protocol): readings at the ends of the holds joined in test order (filled squares loading,
+/// open diamonds unloading), the fitted parabolas of the first loading and the reloading
+/// (dashed), settlement downward as in the standard's report, Ev1, Ev2 and Ev2/Ev1 per scenario
+/// (1700 x 1150 px). Asserts at least one such scenario.
+RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all);
+/// Line colour of a scenario in Fig. 8 ("fixed" blue, otherwise orange).
+Rgb loadSettlementColor(const std::string& scenario);
 /// Overview: perspective, lit, walls cut away: spheres, tiles and the polygonal plate (1600 x 1200 px).
 Image renderOverview(const PlateLoadScenario& sc);
 
@@ -49,7 +60,8 @@ Image renderOverview(const PlateLoadScenario& sc);
 /// Throws InputError (nothing written) for a missing or malformed CSV.
 std::filesystem::path renderSoftContactFigure(const std::filesystem::path& csv, const std::filesystem::path& out_dir);
 
-/// Figs. 6, 7 and the overview from a plate-load results folder holding fixed/ and/or viscoelastic/;
+/// Figs. 6, 7, the overview and, when a scenario holds load_settlement.csv, Fig. 8
+/// (fig8_load_settlement.png) from a plate-load results folder holding fixed/ and/or viscoelastic/;
 /// returns written paths. Throws InputError (nothing written) for a missing or malformed folder.
 std::vector<std::filesystem::path> renderPlateLoadFigures(const std::filesystem::path& results_dir,
                                                           const std::filesystem::path& out_dir);

@@ -231,6 +231,69 @@ SceneInfo readScene(const fs::path& path, Problems& problems) {
 
 }  // namespace
 
+namespace {
+
+void readLoadSettlement(const fs::path& dir, LoadSettlementResult& out, Problems& problems) {
+  const fs::path csv = dir / "load_settlement.csv";
+  auto c = readNumericCsv(csv, {"cycle", "branch", "sigma", "settlement", "t"}, problems);
+  if (!c.empty()) {
+    for (std::size_t k = 0; k < c["cycle"].size(); ++k) {
+      const double cy = c["cycle"][k], br = c["branch"][k];
+      if (!(cy == 1.0 || cy == 2.0) || !(br == 0.0 || br == 1.0)) {
+        problems.add(csv.string() + ": line " + std::to_string(k + 2) + ": cycle " + formatValue(cy) + ", branch " +
+                     formatValue(br) + " (allowed cycle 1 or 2, branch 0 or 1)");
+        break;
+      }
+      out.readings.push_back({static_cast<int>(cy), static_cast<int>(br), c["sigma"][k], c["settlement"][k],
+                              c["t"][k]});
+    }
+  }
+  const fs::path ev = dir / "ev.json";
+  const std::string name = ev.string();
+  if (!fs::is_regular_file(ev)) {
+    problems.add(name + ": file not found (it belongs to load_settlement.csv)");
+    return;
+  }
+  nlohmann::json j;
+  try {
+    std::ifstream f(ev);
+    j = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    problems.add(name + ": not valid JSON (" + e.what() + ")");
+    return;
+  }
+  if (!j.is_object() || !j.contains("complete") || !j["complete"].is_boolean()) {
+    problems.add(name + ": expected an object with the boolean 'complete'");
+    return;
+  }
+  out.complete = j["complete"].get<bool>();
+  out.failed = j.value("failed", false);
+  if (!out.complete) return;
+  const auto number = [&](const nlohmann::json& o, const std::string& key, const std::string& shown, double& v) {
+    if (!o.contains(key) || !o[key].is_number() || !std::isfinite(o[key].get<double>())) {
+      problems.add(name + ": '" + shown + "' must be a finite number");
+      return;
+    }
+    v = o[key].get<double>();
+  };
+  for (const auto& [key, rec] : {std::pair<const char*, BranchFitRecord*>{"first_loading", &out.first},
+                                 std::pair<const char*, BranchFitRecord*>{"reloading", &out.reload}}) {
+    const std::string k = key;
+    if (!j.contains(k) || !j[k].is_object()) {
+      problems.add(name + ": missing object '" + k + "'");
+      continue;
+    }
+    number(j[k], "a0", k + ".a0", rec->a0);
+    number(j[k], "a1", k + ".a1", rec->a1);
+    number(j[k], "a2", k + ".a2", rec->a2);
+    number(j[k], "sigma_max", k + ".sigma_max", rec->sigma_max);
+    number(j[k], "Ev", k + ".Ev", rec->Ev);
+  }
+  number(j, "Ev2_Ev1", "Ev2_Ev1", out.ratio);
+}
+
+}  // namespace
+
 PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems) {
   PlateLoadScenario out;
   out.dir = dir;
@@ -292,6 +355,10 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
       problems.add(tcsv.string() + ": has " + std::to_string(out.tiles.size()) + " tiles, scene.json says " +
                    std::to_string(out.scene.tiles_nx) + " x " + std::to_string(out.scene.tiles_ny));
     }
+  }
+  if (fs::exists(dir / "load_settlement.csv")) {
+    out.has_load_settlement = true;
+    readLoadSettlement(dir, out.load_settlement, problems);
   }
   return out;
 }

@@ -58,18 +58,49 @@ struct SceneInfo {
   double mean_diameter = 0.0;            ///< mean particle diameter [m]
 };
 
+/// One settlement reading of load_settlement.csv (DIN 18134 protocol).
+struct LoadSettlementRecord {
+  int cycle = 1;            ///< 1 = first loading and its unloading, 2 = reloading
+  int branch = 0;           ///< 0 = loading, 1 = unloading
+  double sigma = 0.0;       ///< nominal stress under the plate [Pa]
+  double settlement = 0.0;  ///< since the preload, positive down [m]
+  double t = 0.0;           ///< end of the hold [s]
+};
+
+/// The parabola s = a0 + a1 sigma + a2 sigma^2 of one loading branch in ev.json.
+struct BranchFitRecord {
+  double a0 = 0.0;         ///< [m]
+  double a1 = 0.0;         ///< [m/Pa]
+  double a2 = 0.0;         ///< [m/Pa^2]
+  double sigma_max = 0.0;  ///< [Pa]
+  double Ev = 0.0;         ///< [Pa]
+};
+
+/// load_settlement.csv and ev.json of a scenario run with loading.protocol = din18134.
+struct LoadSettlementResult {
+  std::vector<LoadSettlementRecord> readings;  ///< in schedule order
+  bool complete = false;                       ///< ev.json "complete": the fits below exist
+  BranchFitRecord first;                       ///< first loading (Ev1)
+  BranchFitRecord reload;                      ///< reloading (Ev2)
+  double ratio = 0.0;                          ///< Ev2 / Ev1 [-]
+  bool failed = false;                         ///< the layer failed before sigma_max
+};
+
 /// The files of one plate-load scenario folder.
 struct PlateLoadScenario {
   std::filesystem::path dir;              ///< folder it was read from
   SceneInfo scene;                        ///< scene.json
   std::vector<ParticleRecord> particles;  ///< particles.csv
   std::vector<TileRecord> tiles;          ///< tiles.csv
+  bool has_load_settlement = false;       ///< load_settlement.csv is present (then ev.json must be)
+  LoadSettlementResult load_settlement;   ///< load_settlement.csv, ev.json
 };
 
 /// Reads a soft-contact CSV (header t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref); throws InputError.
 SoftContactSeries readSoftContactCsv(const std::filesystem::path& csv);
 
-/// Reads one scenario folder (particles.csv, tiles.csv, scene.json), adding every problem to `problems`.
+/// Reads one scenario folder (particles.csv, tiles.csv, scene.json, and load_settlement.csv with ev.json
+/// when load_settlement.csv exists), adding every problem to `problems`.
 PlateLoadScenario readPlateLoadScenario(const std::filesystem::path& dir, Problems& problems);
 
 /// Reads results_dir/fixed and/or results_dir/viscoelastic (at least one must exist); throws InputError.

@@ -60,6 +60,30 @@ void writeScenario(const fs::path& dir, const std::string& scenario, double forc
   writeFile(dir / "tiles.csv", t);
 }
 
+// load_settlement.csv and ev.json of a DIN 18134 run: the first loading and reloading follow
+// s = scale (a1 sigma + a2 sigma^2) [m] exactly, the unloading lies above.
+void writeLoadSettlement(const fs::path& dir, double scale) {
+  const double a1 = 4e-8 * scale, a2 = -4e-14 * scale;
+  const auto s = [&](double sigma) { return a1 * sigma + a2 * sigma * sigma; };
+  std::string csv = "cycle,branch,sigma,settlement,t\n";
+  double t = 0.0;
+  const auto row = [&](int cycle, int branch, double sigma, double settlement) {
+    csv += std::to_string(cycle) + "," + std::to_string(branch) + "," + std::to_string(sigma) + "," +
+           std::to_string(settlement) + "," + std::to_string(t += 0.3) + "\n";
+  };
+  for (double sigma : {0.0, 5e4, 1e5, 1.5e5, 2e5, 2.5e5}) row(1, 0, sigma, s(sigma));
+  const double top = s(2.5e5);
+  for (double sigma : {1.25e5, 6.25e4, 0.0}) row(1, 1, sigma, top - 0.2 * (s(2.5e5) - s(sigma)));
+  writeFile(dir / "load_settlement.csv", csv);
+  const double ev = 1.5 * 0.15 / (a1 + a2 * 2.5e5);
+  writeFile(dir / "ev.json", R"({"protocol": "din18134", "complete": true, "failed": false, "Ev1": )" +
+                                 std::to_string(ev) + R"(, "Ev2": )" + std::to_string(3 * ev) +
+                                 R"(, "Ev2_Ev1": 3.0, "first_loading": {"a0": 0, "a1": )" + std::to_string(a1) +
+                                 R"(, "a2": )" + std::to_string(a2) + R"(, "sigma_max": 250000, "Ev": )" +
+                                 std::to_string(ev) + R"(}, "reloading": {"a0": 0.001, "a1": 1e-8, "a2": 0,
+                                 "sigma_max": 200000, "Ev": )" + std::to_string(3 * ev) + "}}");
+}
+
 std::vector<std::uint8_t> readBytes(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
@@ -225,4 +249,45 @@ TEST(SoftContactFigure, RendersTheFigureAndRejectsBadCsv) {
   expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
                    "line 3, column 'R_dem': 'x'");
   EXPECT_FALSE(fs::exists(out2));
+}
+
+TEST(LoadSettlementFigure, ReadingsSitAtTheirStressAndSettlementWithSettlementDownward) {
+  TempDir tmp("din");
+  writeScenario(tmp.path() / "fixed", "fixed", 1.0);
+  writeScenario(tmp.path() / "viscoelastic", "viscoelastic", 2.0);
+  writeLoadSettlement(tmp.path() / "fixed", 1.0);
+  writeLoadSettlement(tmp.path() / "viscoelastic", 2.0);
+  const auto all = readPlateLoadResults(tmp.path());
+  ASSERT_EQ(all.size(), 2u);
+  ASSERT_TRUE(all[0].has_load_settlement);
+  ASSERT_EQ(all[0].load_settlement.readings.size(), 9u);
+  EXPECT_TRUE(all[0].load_settlement.complete);
+  EXPECT_DOUBLE_EQ(all[0].load_settlement.ratio, 3.0);
+  const auto fig = renderLoadSettlement(all);
+  EXPECT_EQ(fig.image.width(), 1700);
+  EXPECT_EQ(fig.image.height(), 1150);
+  EXPECT_GT(fig.y_bottom, fig.y_top);  // settlement grows downward, as in the standard's report
+  const auto& P = fig.plot;
+  // The largest settlement (viscoelastic, 2 x 7.5 mm) fits, with the padding below it.
+  EXPECT_GT(fig.y_bottom, 15.0);
+  // A loading reading is a 14 px square of its scenario's colour: its centre pixel is exact.
+  for (const auto& sc : all) {
+    const Rgb c = loadSettlementColor(sc.scene.scenario);
+    for (const auto& q : sc.load_settlement.readings) {
+      if (q.branch != 0 || q.sigma == 0.0) continue;  // the preload points of both coincide
+      const double x = q.sigma / 1e3, y = q.settlement * 1e3;
+      const int px = static_cast<int>(P.left + (x - fig.x_left) / (fig.x_right - fig.x_left) * P.width());
+      const int py = static_cast<int>(P.bottom - (y - fig.y_bottom) / (fig.y_top - fig.y_bottom) * P.height());
+      EXPECT_EQ(fig.image.at(px, py), c) << sc.scene.scenario << " sigma " << q.sigma;
+    }
+  }
+  EXPECT_NE(loadSettlementColor("fixed"), loadSettlementColor("viscoelastic"));
+
+  // renderPlateLoadFigures adds fig8 when the readings exist; a missing ev.json is an error.
+  const auto written = renderPlateLoadFigures(tmp.path(), tmp.path() / "out");
+  ASSERT_EQ(written.size(), 6u);
+  EXPECT_TRUE(fs::exists(tmp.path() / "out" / "fig8_load_settlement.png"));
+  fs::remove(tmp.path() / "viscoelastic" / "ev.json");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path(), tmp.path() / "out2"); }, "ev.json", "file not found");
+  EXPECT_FALSE(fs::exists(tmp.path() / "out2"));
 }
