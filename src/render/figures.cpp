@@ -486,13 +486,15 @@ RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all) {
     cv.text(sc->scene.scenario, lx + 58, y, st.label_font, kInk, HAlign::Left, VAlign::Middle);
     y += 50;
     if (ls.complete) {
-      cv.text("E_{v1} = " + fmt("%.4g", ls.first.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font, kInk,
+      const auto value = [](const char* f, double v) { return std::isfinite(v) ? fmt(f, v) : std::string("n/a"); };
+      cv.text("E_{v1} = " + value("%.4g", ls.first.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font, kInk,
               HAlign::Left, VAlign::Middle);
       y += 40;
-      cv.text("E_{v2} = " + fmt("%.4g", ls.reload.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font, kInk,
+      cv.text("E_{v2} = " + value("%.4g", ls.reload.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font, kInk,
               HAlign::Left, VAlign::Middle);
       y += 40;
-      cv.text("E_{v2}/E_{v1} = " + fmt("%.3g", ls.ratio), lx, y, st.tick_font, kInk, HAlign::Left, VAlign::Middle);
+      cv.text("E_{v2}/E_{v1} = " + value("%.3g", ls.ratio), lx, y, st.tick_font, kInk, HAlign::Left,
+              VAlign::Middle);
       y += 40;
     } else {
       cv.text("incomplete: no E_{v}", lx, y, st.tick_font, kInk, HAlign::Left, VAlign::Middle);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -269,7 +270,13 @@ void readLoadSettlement(const fs::path& dir, LoadSettlementResult& out, Problems
   out.complete = j["complete"].get<bool>();
   out.failed = j.value("failed", false);
   if (!out.complete) return;
+  // A modulus may be null (JSON's NaN or infinity: a branch whose parabola does not rise).
   const auto number = [&](const nlohmann::json& o, const std::string& key, const std::string& shown, double& v) {
+    const bool modulus = key == "Ev" || key == "Ev2_Ev1";
+    if (modulus && o.contains(key) && o[key].is_null()) {
+      v = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
     if (!o.contains(key) || !o[key].is_number() || !std::isfinite(o[key].get<double>())) {
       problems.add(name + ": '" + shown + "' must be a finite number");
       return;

@@ -82,6 +82,12 @@ DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::
   }
   if (!res.complete) res.failure = "incomplete: " + std::to_string(readings.size()) + " of " +
                                    std::to_string(steps.size()) + " readings";
+  // A parabola that does not rise at the branch's maximum gives no modulus (JSON null).
+  for (const auto* f : {&res.ev.first, &res.ev.reload}) {
+    if (!res.complete || (std::isfinite(f->Ev) && f->Ev > 0.0)) continue;
+    res.failure += std::string(res.failure.empty() ? "" : "; ") + (f == &res.ev.first ? "Ev1" : "Ev2") +
+                   " is not a positive number: the fitted settlement does not grow at the branch's sigma_max";
+  }
 
   io::makeDirectories(dir);
   {

@@ -282,6 +282,18 @@ TEST(LoadSettlementFigure, ReadingsSitAtTheirStressAndSettlementWithSettlementDo
     }
   }
   EXPECT_NE(loadSettlementColor("fixed"), loadSettlementColor("viscoelastic"));
+  {
+    // A modulus without a value (null: the parabola did not rise) reads as NaN, not as an error.
+    TempDir t2("din_null");
+    writeScenario(t2.path() / "fixed", "fixed", 1.0);
+    writeLoadSettlement(t2.path() / "fixed", 1.0);
+    std::ifstream in(t2.path() / "fixed" / "ev.json");
+    std::string ev((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ev.replace(ev.find("\"Ev2_Ev1\": 3.0"), 14, "\"Ev2_Ev1\": null");
+    writeFile(t2.path() / "fixed" / "ev.json", ev);
+    const auto r = readPlateLoadResults(t2.path());
+    EXPECT_TRUE(std::isnan(r.at(0).load_settlement.ratio));
+  }
 
   // renderPlateLoadFigures adds fig8 when the readings exist; a missing ev.json is an error.
   const auto written = renderPlateLoadFigures(tmp.path(), tmp.path() / "out");
