@@ -7,6 +7,8 @@
 #include <random>
 #include <string>
 
+#include <unistd.h>
+
 #include "core/error.hpp"
 #include "render/figures.hpp"
 
@@ -15,10 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh temporary folder per test, removed afterwards (kept if SUBGRADE_KEEP_TEST_FILES is set).
+// A fresh temporary folder per test and process (several builds may run the suite at once),
+// removed afterwards (kept if SUBGRADE_KEEP_TEST_FILES is set).
 class TempDir {
  public:
-  explicit TempDir(const std::string& name) : m_path(fs::temp_directory_path() / ("subgrade_render_" + name)) {
+  explicit TempDir(const std::string& name)
+      : m_path(fs::temp_directory_path() / ("subgrade_render_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(m_path);
     fs::create_directories(m_path);
   }
