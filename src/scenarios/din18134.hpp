@@ -16,7 +16,6 @@
 /// (the preload reading for the first loading, the last unloading reading for the reloading), and
 /// Ev = 1.5 r / (a1 + a2 sigma_max) with r the plate radius and sigma_max the largest stress of
 /// that branch.
-#include <string>
 #include <vector>
 
 namespace subgrade::scenarios::din18134 {
@@ -24,7 +23,7 @@ namespace subgrade::scenarios::din18134 {
 /// Parameters of the load schedule.
 struct Protocol {
   double sigma_pre = 0.01e6;    ///< preload, nominal stress on the plate [Pa] (DIN: 0.01 MN/m^2)
-  double sigma_max = 0.25e6;    ///< largest stress of the first loading [Pa] (DIN: 0.5 MN/m^2)
+  double sigma_max = 0.25e6;    ///< largest stress of the first loading [Pa] (paper: 250 kPa; DIN: 0.5 MN/m^2)
   int steps = 6;                ///< equal load steps of the first loading [-] (DIN: at least 6)
   double change_time = 0.1;     ///< duration of the linear change to each step [s]
   double hold = 0.2;            ///< duration each step is held before the reading [s]
