@@ -191,24 +191,6 @@ HertzMindlinPair makeHertzMindlinPair(const HertzMaterial& a, const HertzMateria
   return p;
 }
 
-double effectiveRadius(double r_a, double r_b) {
-  if (std::isinf(r_a)) return r_b;
-  if (std::isinf(r_b)) return r_a;
-  return r_a * r_b / (r_a + r_b);
-}
-
-double meanRadius(double r_a, double r_b) {
-  if (std::isinf(r_a)) return r_b;
-  if (std::isinf(r_b)) return r_a;
-  return 0.5 * (r_a + r_b);
-}
-
-double effectiveMass(double m_a, double m_b) {
-  if (std::isinf(m_a)) return m_b;
-  if (std::isinf(m_b)) return m_a;
-  return m_a * m_b / (m_a + m_b);
-}
-
 ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double R_bar, double m_star,
                          const ContactKinematics& k, ContactHistory& h) {
   ContactLoad load;

@@ -126,13 +126,26 @@ double dampingFactorForRestitution(double e);
 double restitutionForDampingFactor(double alpha);
 
 /// Effective radius: R_a R_b / (R_a + R_b); pass kInf for a flat face (gives the other radius) [m].
-double effectiveRadius(double r_a, double r_b);
+/// Inline: called per contact per step.
+inline double effectiveRadius(double r_a, double r_b) {
+  if (std::isinf(r_a)) return r_b;
+  if (std::isinf(r_b)) return r_a;
+  return r_a * r_b / (r_a + r_b);
+}
 /// Effective mass: m_a m_b / (m_a + m_b); pass kInf for an immovable body [kg].
-double effectiveMass(double m_a, double m_b);
+inline double effectiveMass(double m_a, double m_b) {
+  if (std::isinf(m_a)) return m_b;
+  if (std::isinf(m_b)) return m_a;
+  return m_a * m_b / (m_a + m_b);
+}
 
 /// Mean radius of the rolling cap (Yade's Rbar): (R_a + R_b)/2; pass kInf for a flat face (gives
 /// the other radius) [m].
-double meanRadius(double r_a, double r_b);
+inline double meanRadius(double r_a, double r_b) {
+  if (std::isinf(r_a)) return r_b;
+  if (std::isinf(r_b)) return r_a;
+  return 0.5 * (r_a + r_b);
+}
 
 /// The contact law. R_star: effectiveRadius [m]; R_bar: meanRadius [m] (YadeMindlin rolling);
 /// m_star [kg]. Updates the pair history (rotated into the current tangent plane). Returns zero

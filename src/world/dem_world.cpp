@@ -84,6 +84,7 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
   m_inertia_body.push_back(Mat3::Zero());
   m_inv_inertia_body.push_back(Mat3::Zero());
   m_inv_inertia_free.push_back(Mat3::Zero());
+  m_inv_inertia_sphere.push_back(0.0);
   m_dofs.push_back(d);
   m_pos_at_rebuild.push_back(x);
   m_rot_at_rebuild.push_back(q.normalized());
@@ -117,6 +118,7 @@ BodyId DemWorld::addSphere(const SphereDef& def) {
   m_inertia_body[id] = Mat3::Identity() * I;
   m_inv_inertia_free[id] = Mat3::Identity() / I;
   m_inv_inertia_body[id] = def.dofs.angular.isZero() ? Mat3::Zero() : m_inv_inertia_free[id];
+  m_inv_inertia_sphere[id] = m_inv_inertia_body[id](0, 0);
   m_vel_half[id] = def.velocity.cwiseProduct(def.dofs.linear);
   m_angvel_half[id] = def.angular_velocity.cwiseProduct(def.dofs.angular);
   return id;
@@ -229,6 +231,7 @@ void DemWorld::setDofs(BodyId i, const DofMask& d) {
   // The inverse computed when the body was added: recomputing it (a cofactor inverse) could differ
   // in the last bit, and a run restored from a checkpoint would drift from the original.
   m_inv_inertia_body[i] = d.angular.isZero() ? Mat3::Zero() : m_inv_inertia_free[i];
+  if (m_kind[i] == ShapeKind::Sphere) m_inv_inertia_sphere[i] = m_inv_inertia_body[i](0, 0);
   m_vel_half[i] = m_vel_half[i].cwiseProduct(d.linear);
   m_acc[i] = m_acc[i].cwiseProduct(d.linear);
   m_angvel_half[i] = m_angvel_half[i].cwiseProduct(d.angular);
@@ -241,22 +244,13 @@ void DemWorld::setDofs(BodyId i, const DofMask& d) {
 // The step. Phases in the paper's order (§2.1, a-e), then observers.
 // ----------------------------------------------------------------------------------------
 StepReport DemWorld::step() {
-  resetForces();          // (a) gravity and persistent forces only
-  detectContacts();       // (b) candidate pairs (Bullet) and exact geometry at the current positions
-  computeContactForces(); // (c, d) contact laws per pair, gathered per body
+  // (a) gravity and persistent forces are set in the gather (d), which overwrites the forces.
+  computePairLoads();     // (b, c) candidate pairs (Bullet), exact geometry and the contact laws per pair
+  gatherForces();         // (a, d) per body: gravity + persistent + its pairs' loads, in a fixed order
   runCallbacks();         // pre-integration callbacks: Burgers supports, prescribed loads
-  integrate();            // (e) velocity Verlet with blocked degrees of freedom
+  integrate();            // (e) velocity Verlet with blocked degrees of freedom; health and skin flags
   runObservers();         // outputs see positions at time() and forces at forceTime()
   return checkHealth();
-}
-
-void DemWorld::resetForces() {
-  const int n = bodyCount();
-  const Vec3 g = m_settings.gravity;
-  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-    m_force[i] = m_mass[i] * g + m_persistent_force[i];
-    m_torque[i].setZero();
-  });
 }
 
 void DemWorld::ensureBroadphase() {
@@ -286,23 +280,8 @@ void DemWorld::ensureBroadphase() {
 }
 
 bool DemWorld::needsRebuild() const {
-  if (m_pairs_need_rebuild) return true;
-  const int n = bodyCount();
-  const double half_skin = 0.5 * m_settings.verlet_distance;
-  const double lim2 = half_skin * half_skin;
-  const int exceeded = parallelReduce(
-      n, m_settings.threads, m_settings.parallel_threshold, 0,
-      [&](int i) {
-        double d = (m_pos[i] - m_pos_at_rebuild[i]).squaredNorm();
-        if (m_kind[i] != ShapeKind::Sphere) {
-          // A turning box or mesh sweeps its surface by up to angle * bounding radius.
-          const double s = std::sqrt(d) + angleBetween(m_rot[i], m_rot_at_rebuild[i]) * m_bound_radius[i];
-          d = s * s;
-        }
-        return d > lim2 ? 1 : 0;
-      },
-      [](int x, int y) { return x | y; });
-  return exceeded != 0;
+  // The half-skin test runs inside integrate (one pass over the bodies instead of two).
+  return m_pairs_need_rebuild || m_skin_exceeded;
 }
 
 void DemWorld::rebuildCandidates() {
@@ -323,9 +302,11 @@ void DemWorld::rebuildCandidates() {
   std::sort(m_candidates.begin(), m_candidates.end(), [](const auto& p, const auto& q) {
     return pairKey(p.first, p.second) < pairKey(q.first, q.second);
   });
-  // Carry the history of pairs that stay candidates (both lists sorted by key).
+  // Carry the history and the touch flag of pairs that stay candidates (both lists sorted by key).
   std::swap(m_pairs, m_pairs_old);
+  std::swap(m_touch, m_touch_old);
   m_pairs.resize(m_candidates.size());
+  m_touch.resize(m_candidates.size());
   size_t j = 0;
   for (size_t k = 0; k < m_candidates.size(); ++k) {
     const auto [a, b] = m_candidates[k];
@@ -333,17 +314,17 @@ void DemWorld::rebuildCandidates() {
     while (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) < key) ++j;
     m_pairs[k].a = a;
     m_pairs[k].b = b;
-    m_pairs[k].history = (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key)
-                             ? m_pairs_old[j].history
-                             : ContactHistory{};
+    const bool kept = j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key;
+    m_pairs[k].history = kept ? m_pairs_old[j].history : ContactHistory{};
+    m_touch[k] = kept ? m_touch_old[j] : 0;
   }
   const size_t np = m_pairs.size();
-  m_kin.resize(np);
+  m_normal.resize(np);
+  m_overlap.resize(np);
   m_point.resize(np);
-  m_touch.assign(np, 0);
-  m_pair_force.assign(np, Vec3::Zero());
-  m_pair_torque_a.assign(np, Vec3::Zero());
-  m_pair_torque_b.assign(np, Vec3::Zero());
+  m_pair_force.resize(np);
+  m_pair_torque_a.resize(np);
+  m_pair_torque_b.resize(np);
   // Incidence lists (CSR) so each body gathers its own pair forces: no atomics, and the sums
   // are in a fixed order, hence bitwise reproducible for any thread count.
   m_inc_start.assign(static_cast<size_t>(n) + 1, 0);
@@ -366,25 +347,18 @@ void DemWorld::rebuildCandidates() {
   m_pos_at_rebuild = m_pos;
   m_rot_at_rebuild = m_rot;
   m_pairs_need_rebuild = false;
+  m_skin_exceeded = false;
 }
 
-void DemWorld::detectContacts() {
+void DemWorld::computePairLoads() {
   ensureBroadphase();
   if (needsRebuild()) rebuildCandidates();
   const int np = static_cast<int>(m_pairs.size());
+  const int nm = m_n_materials;
   const double dt = m_settings.dt;
-  auto kinematics = [&](int k, const Vec3& point, const Vec3& normal, double overlap) {
-    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
-    ContactKinematics& kin = m_kin[k];
-    kin.normal = normal;
-    kin.overlap = overlap;
-    kin.dt = dt;
-    const Vec3 wa = m_angvel_half[a] + 0.5 * dt * m_angacc[a];
-    const Vec3 wb = m_angvel_half[b] + 0.5 * dt * m_angacc[b];
-    kin.rel_velocity = (velocity(b) + wb.cross(point - m_pos[b])) - (velocity(a) + wa.cross(point - m_pos[a]));
-    kin.rel_angular_velocity = wb - wa;
-    m_point[k] = point;
-  };
+  // One pass per pair: geometry at the current positions, kinematics, the contact law, the loads.
+  // A pair that does not touch costs its geometry test only (its history is reset once, when it
+  // separates; its loads are not read by the gather).
   struct Acc {
     double max_frac;
     int active;
@@ -392,66 +366,69 @@ void DemWorld::detectContacts() {
   const Acc acc = parallelReduce(
       np, m_settings.threads, m_settings.parallel_threshold, Acc{0.0, 0},
       [&](int k) {
-        const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+        Pair& pair = m_pairs[k];
+        const BodyId a = pair.a, b = pair.b;
         ContactGeometry g;
         switch (m_kind[a]) {
           case ShapeKind::Sphere: g = sphereSphere(m_pos[a], m_radius[a], m_pos[b], m_radius[b]); break;
           case ShapeKind::Box: g = boxSphere(m_pos[a], m_rot[a], m_half[a], m_pos[b], m_radius[b]); break;
           case ShapeKind::Mesh: g = m_collision->meshContact(a, m_pos[a], m_rot[a], m_pos[b], m_radius[b]); break;
         }
-        m_touch[k] = g.touching ? 1 : 0;
         if (!g.touching) {
-          m_pairs[k].history = ContactHistory{};
+          if (m_touch[k]) {
+            pair.history = ContactHistory{};
+            m_touch[k] = 0;
+          }
           return Acc{0.0, 0};
         }
-        const double rmin = m_kind[a] == ShapeKind::Sphere ? std::min(m_radius[a], m_radius[b]) : m_radius[b];
-        kinematics(k, g.point, g.normal, g.overlap);
+        m_touch[k] = 1;
+        ContactKinematics kin;
+        kin.normal = g.normal;
+        kin.overlap = g.overlap;
+        kin.dt = dt;
+        const Vec3 wa = m_angvel_half[a] + 0.5 * dt * m_angacc[a];
+        const Vec3 wb = m_angvel_half[b] + 0.5 * dt * m_angacc[b];
+        kin.rel_velocity =
+            (velocity(b) + wb.cross(g.point - m_pos[b])) - (velocity(a) + wa.cross(g.point - m_pos[a]));
+        kin.rel_angular_velocity = wb - wa;
+        const bool sphere_a = m_kind[a] == ShapeKind::Sphere;
+        const ContactModel& model = m_models[m_material[a] * nm + m_material[b]];
+        ContactLoad load;
+        switch (model.kind) {
+          case ContactModel::Kind::Linear: load = rheology::linearContact(model.linear, kin, pair.history); break;
+          case ContactModel::Kind::HertzMindlin: {
+            const double ra = sphere_a ? m_radius[a] : kInf;
+            const double ma = m_inv_mass[a] > 0.0 ? m_mass[a] : kInf;
+            const double mb = m_inv_mass[b] > 0.0 ? m_mass[b] : kInf;
+            load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, m_radius[b]),
+                                          rheology::meanRadius(ra, m_radius[b]), rheology::effectiveMass(ma, mb),
+                                          kin, pair.history);
+            break;
+          }
+          case ContactModel::Kind::None: break;
+        }
+        m_normal[k] = g.normal;
+        m_overlap[k] = g.overlap;
+        m_point[k] = g.point;
+        m_pair_force[k] = load.force;
+        m_pair_torque_b[k] = (g.point - m_pos[b]).cross(load.force) + load.moment;
+        m_pair_torque_a[k] = (g.point - m_pos[a]).cross(-load.force) - load.moment;
+        const double rmin = sphere_a ? std::min(m_radius[a], m_radius[b]) : m_radius[b];
         return Acc{g.overlap / rmin, 1};
       },
       [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; });
-  double max_frac = acc.max_frac;
-  int active = acc.active;
-  m_active_contacts = active;
-  m_max_overlap_fraction = max_frac;
+  m_active_contacts = acc.active;
+  m_max_overlap_fraction = acc.max_frac;
 }
 
-void DemWorld::computeContactForces() {
-  const int np = static_cast<int>(m_pairs.size());
-  const int nm = m_n_materials;
-  parallelFor(np, m_settings.threads, m_settings.parallel_threshold, [&](int k) {
-    if (!m_touch[k]) {
-      m_pair_force[k].setZero();
-      m_pair_torque_a[k].setZero();
-      m_pair_torque_b[k].setZero();
-      return;
-    }
-    const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
-    const ContactModel& model = m_models[m_material[a] * nm + m_material[b]];
-    ContactLoad load;
-    switch (model.kind) {
-      case ContactModel::Kind::Linear:
-        load = rheology::linearContact(model.linear, m_kin[k], m_pairs[k].history);
-        break;
-      case ContactModel::Kind::HertzMindlin: {
-        const double ra = m_kind[a] == ShapeKind::Sphere ? m_radius[a] : kInf;
-        const double ma = m_inv_mass[a] > 0.0 ? m_mass[a] : kInf;
-        const double mb = m_inv_mass[b] > 0.0 ? m_mass[b] : kInf;
-        load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, m_radius[b]),
-                                      rheology::meanRadius(ra, m_radius[b]), rheology::effectiveMass(ma, mb),
-                                      m_kin[k], m_pairs[k].history);
-        break;
-      }
-      case ContactModel::Kind::None: break;
-    }
-    m_pair_force[k] = load.force;
-    m_pair_torque_b[k] = (m_point[k] - m_pos[b]).cross(load.force) + load.moment;
-    m_pair_torque_a[k] = (m_point[k] - m_pos[a]).cross(-load.force) - load.moment;
-  });
+void DemWorld::gatherForces() {
   const int n = bodyCount();
+  const Vec3 g = m_settings.gravity;
   parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
       const int k = m_inc[e];
+      if (!m_touch[k]) continue;
       if (m_inc_is_b[e]) {
         f += m_pair_force[k];
         t += m_pair_torque_b[k];
@@ -462,8 +439,8 @@ void DemWorld::computeContactForces() {
     }
     m_contact_force[i] = f;
     m_contact_torque[i] = t;
-    m_force[i] += f;
-    m_torque[i] += t;
+    m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + f;
+    m_torque[i] = t;
   });
 }
 
@@ -475,39 +452,55 @@ void DemWorld::integrate() {
   const int n = bodyCount();
   const double dt = m_settings.dt;
   const bool first = !m_started;
+  const double half_skin = 0.5 * m_settings.verlet_distance;
+  const double lim2 = half_skin * half_skin;
   // Velocity Verlet as kick-drift: v(n+1/2) = v(n-1/2) + a(n) dt (first step: v(0) + a(0) dt/2),
   // x(n+1) = x(n) + v(n+1/2) dt. Second order in positions; velocities at t(n) and predicted at
-  // t(n+1) are v(n+1/2) -/+ a(n) dt/2.
-  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-    m_pos_prev[i] = m_pos[i];
-    const DofMask& d = m_dofs[i];
-    if (m_inv_mass[i] > 0.0) {
-      const Vec3 a = (m_force[i] * m_inv_mass[i]).cwiseProduct(d.linear);
-      m_vel_half[i] += (first ? 0.5 * dt : dt) * a;
-      m_acc[i] = a;
-      m_pos[i] += m_vel_half[i] * dt;
-    }
-    if (!m_inv_inertia_body[i].isZero()) {
-      Vec3 alpha;
-      if (m_kind[i] == ShapeKind::Sphere) {
-        alpha = m_inv_inertia_body[i](0, 0) * m_torque[i];
-      } else {
-        const Mat3 R = m_rot[i].toRotationMatrix();
-        const Mat3 I_w = R * m_inertia_body[i] * R.transpose();
-        const Mat3 Iinv_w = R * m_inv_inertia_body[i] * R.transpose();
-        const Vec3& w = m_angvel_half[i];
-        alpha = Iinv_w * (m_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
-      }
-      alpha = alpha.cwiseProduct(d.angular);
-      m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
-      m_angacc[i] = alpha;
-      const Vec3 dphi = m_angvel_half[i] * dt;
-      const double ang = dphi.norm();
-      if (ang > 0.0) {
-        m_rot[i] = (Quat(Eigen::AngleAxisd(ang, dphi / ang)) * m_rot[i]).normalized();
-      }
-    }
-  });
+  // t(n+1) are v(n+1/2) -/+ a(n) dt/2. The same pass checks finiteness and the half-skin motion
+  // (bit 1: not finite, bit 2: moved half a skin since the last rebuild).
+  const int flags = parallelReduce(
+      n, m_settings.threads, m_settings.parallel_threshold, 0,
+      [&](int i) {
+        m_pos_prev[i] = m_pos[i];
+        const DofMask& d = m_dofs[i];
+        if (m_inv_mass[i] > 0.0) {
+          const Vec3 a = (m_force[i] * m_inv_mass[i]).cwiseProduct(d.linear);
+          m_vel_half[i] += (first ? 0.5 * dt : dt) * a;
+          m_acc[i] = a;
+          m_pos[i] += m_vel_half[i] * dt;
+        }
+        double moved2 = (m_pos[i] - m_pos_at_rebuild[i]).squaredNorm();
+        if (m_kind[i] == ShapeKind::Sphere) {
+          // A sphere's orientation enters no force: only its angular velocity is integrated.
+          if (m_inv_inertia_sphere[i] > 0.0) {
+            const Vec3 alpha = (m_inv_inertia_sphere[i] * m_torque[i]).cwiseProduct(d.angular);
+            m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
+            m_angacc[i] = alpha;
+          }
+        } else {
+          if (!m_inv_inertia_body[i].isZero()) {
+            const Mat3 R = m_rot[i].toRotationMatrix();
+            const Mat3 I_w = R * m_inertia_body[i] * R.transpose();
+            const Mat3 Iinv_w = R * m_inv_inertia_body[i] * R.transpose();
+            const Vec3& w = m_angvel_half[i];
+            Vec3 alpha = Iinv_w * (m_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
+            alpha = alpha.cwiseProduct(d.angular);
+            m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
+            m_angacc[i] = alpha;
+            const Vec3 dphi = m_angvel_half[i] * dt;
+            const double ang = dphi.norm();
+            if (ang > 0.0) m_rot[i] = (Quat(Eigen::AngleAxisd(ang, dphi / ang)) * m_rot[i]).normalized();
+          }
+          // A turning box or mesh sweeps its surface by up to angle * bounding radius.
+          const double sweep = std::sqrt(moved2) + angleBetween(m_rot[i], m_rot_at_rebuild[i]) * m_bound_radius[i];
+          moved2 = sweep * sweep;
+        }
+        const bool finite = finiteVec(m_pos[i]) && finiteVec(m_vel_half[i]) && finiteVec(m_angvel_half[i]);
+        return (finite ? 0 : 1) | (moved2 > lim2 ? 2 : 0);
+      },
+      [](int x, int y) { return x | y; });
+  m_nonfinite = (flags & 1) != 0;
+  m_skin_exceeded = (flags & 2) != 0;
   m_started = true;
   m_force_time = m_time;
   m_time += dt;
@@ -537,7 +530,7 @@ double DemWorld::estimateCriticalTimeStep(BodyId& worst) const {
     } else if (model.kind == ContactModel::Kind::HertzMindlin) {
       const double ra = m_kind[a] == ShapeKind::Sphere ? m_radius[a] : kInf;
       const double Rs = rheology::effectiveRadius(ra, m_radius[b]);
-      kn = rheology::hertzNormalStiffness(model.hertz, Rs, m_kin[k].overlap);
+      kn = rheology::hertzNormalStiffness(model.hertz, Rs, m_overlap[k]);
       kt = kn * 4.0 * model.hertz.G_star / model.hertz.E_star;  // 8 G* sqrt(R d) / (2 E* sqrt(R d))
     }
     const double kc = std::max(kn, 3.5 * kt);
@@ -565,11 +558,8 @@ double DemWorld::estimateCriticalTimeStep(BodyId& worst) const {
 StepReport DemWorld::checkHealth() {
   StepReport r;
   const int n = bodyCount();
-  const int bad = parallelReduce(
-      n, m_settings.threads, m_settings.parallel_threshold, 0,
-      [&](int i) { return (finiteVec(m_pos[i]) && finiteVec(m_vel_half[i]) && finiteVec(m_angvel_half[i])) ? 0 : 1; },
-      [](int x, int y) { return x | y; });
-  if (bad) {
+  if (m_nonfinite) {  // flagged by integrate; find the first such body
+
     for (int i = 0; i < n; ++i) {
       if (!(finiteVec(m_pos[i]) && finiteVec(m_vel_half[i]) && finiteVec(m_angvel_half[i]))) {
         r.status = StepReport::Status::NonFinite;
@@ -612,7 +602,7 @@ std::vector<ContactInfo> DemWorld::contacts() const {
   std::vector<ContactInfo> out;
   for (size_t k = 0; k < m_pairs.size(); ++k) {
     if (!m_touch[k]) continue;
-    out.push_back({m_pairs[k].a, m_pairs[k].b, m_point[k], m_kin[k].normal, m_kin[k].overlap, m_pair_force[k]});
+    out.push_back({m_pairs[k].a, m_pairs[k].b, m_point[k], m_normal[k], m_overlap[k], m_pair_force[k]});
   }
   return out;
 }
@@ -709,11 +699,15 @@ void DemWorld::restoreState(const WorldState& s) {
   ensureBroadphase();
   rebuildCandidates();
   size_t j = 0;
-  for (auto& p : m_pairs) {
+  for (size_t k = 0; k < m_pairs.size(); ++k) {
+    Pair& p = m_pairs[k];
     const std::uint64_t key = pairKey(p.a, p.b);
     while (j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) < key) ++j;
-    p.history = (j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) == key) ? s.pairs[j].history
-                                                                                  : ContactHistory{};
+    const bool captured = j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) == key;
+    p.history = captured ? s.pairs[j].history : ContactHistory{};
+    // Captured pairs are those that touched: the flag lets the first step reset a history whose
+    // pair no longer touches, as the uninterrupted run does.
+    m_touch[k] = captured ? 1 : 0;
   }
 }
 

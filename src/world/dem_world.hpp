@@ -191,6 +191,8 @@ class DemWorld {
   int bodyCount() const { return static_cast<int>(m_kind.size()); }
   ShapeKind kind(BodyId i) const { return m_kind[i]; }
   const Vec3& position(BodyId i) const { return m_pos[i]; }        ///< at time() [m]
+  /// Body to world. A sphere's stays the identity: no force depends on it, so it is not
+  /// integrated (its angular velocity is).
   const Quat& orientation(BodyId i) const { return m_rot[i]; }
   /// Velocity at time() predicted from the last acceleration (what contact laws use) [m/s].
   Vec3 velocity(BodyId i) const { return m_vel_half[i] + 0.5 * m_settings.dt * m_acc[i]; }
@@ -234,9 +236,8 @@ class DemWorld {
     BodyId a, b;
     rheology::ContactHistory history;
   };
-  void resetForces();
-  void detectContacts();
-  void computeContactForces();
+  void computePairLoads();
+  void gatherForces();
   void runCallbacks();
   void integrate();
   void runObservers();
@@ -262,6 +263,7 @@ class DemWorld {
   std::vector<Vec3> m_half;
   std::vector<Mat3> m_inertia_body, m_inv_inertia_body;
   std::vector<Mat3> m_inv_inertia_free;  // inverse inertia with every rotation free, fixed at creation
+  std::vector<double> m_inv_inertia_sphere;  // spheres: the scalar 1/I, 0 if no rotation is free
   std::vector<DofMask> m_dofs;
   std::vector<Vec3> m_pos_at_rebuild;
   std::vector<Quat> m_rot_at_rebuild;
@@ -269,9 +271,13 @@ class DemWorld {
   // Contacts: candidate pairs sorted by (a, b), their history, and the last evaluation.
   std::vector<Pair> m_pairs, m_pairs_old;
   std::vector<std::pair<BodyId, BodyId>> m_candidates;
-  std::vector<rheology::ContactKinematics> m_kin;  // per pair, valid if m_touch
+  // Per pair, written only while it touches (m_touch): normal, overlap, point and the loads.
+  std::vector<Vec3> m_normal;
+  std::vector<double> m_overlap;
   std::vector<Vec3> m_point;                       // contact point per pair
-  std::vector<std::uint8_t> m_touch;
+  // 1 if the pair touched at the last evaluation; carried over rebuilds with the history, so a
+  // pair's history is reset once, when it separates, and untouched pairs cost no writes.
+  std::vector<std::uint8_t> m_touch, m_touch_old;
   std::vector<Vec3> m_pair_force;                  // on b [N]
   std::vector<Vec3> m_pair_torque_a, m_pair_torque_b;  // about each body's centre [N m]
   bool m_pairs_need_rebuild = true;
@@ -280,6 +286,8 @@ class DemWorld {
   std::vector<std::uint8_t> m_inc_is_b;
   std::vector<int> m_inc_fill;  // scratch for building the incidence lists
   mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
+  bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
+  bool m_nonfinite = false;      // set by integrate: a position or velocity is not finite
   int m_active_contacts = 0;
   double m_max_overlap_fraction = 0.0;
   int m_max_overlap_pair = -1;
