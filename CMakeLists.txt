@@ -32,6 +32,7 @@ find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)                    # the two plate-load scenarios side by side
 
 # Warnings for our own targets only (dependency headers come in as SYSTEM through imported targets).
 function(subgrade_warnings tgt)

@@ -16,5 +16,5 @@ add_library(subgrade_scenarios STATIC
 )
 target_link_libraries(subgrade_scenarios
   PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io subgrade_din18134
-  PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json Threads::Threads)
 subgrade_warnings(subgrade_scenarios)

@@ -1,6 +1,7 @@
 // The plate-load driver: settle once, run each scenario from the same settled state, checkpoints,
 // progress with ETA, outputs.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
@@ -216,8 +219,9 @@ std::string formatDuration(double s) {
 class Stepper {
  public:
   Stepper(PlateLoadSimulation& sim, const PlateLoadConfig& cfg, std::FILE* progress, std::string label,
-          const volatile std::sig_atomic_t* interrupt)
-      : m_sim(sim), m_cfg(cfg), m_progress(progress), m_label(std::move(label)), m_interrupt(interrupt) {}
+          const volatile std::sig_atomic_t* interrupt, const std::atomic<bool>* abort = nullptr)
+      : m_sim(sim), m_cfg(cfg), m_progress(progress), m_label(std::move(label)), m_interrupt(interrupt),
+        m_abort(abort) {}
 
   /// Runs until world step count == target, calling on_step after each step. Returns false if
   /// the interrupt flag stopped it earlier (after a complete step and its on_step).
@@ -227,7 +231,7 @@ class Stepper {
     auto last = t0;
     const long start = m_sim.world().stepCount();
     for (long s = start; s < target; ++s) {
-      if (m_interrupt && *m_interrupt) return false;
+      if ((m_interrupt && *m_interrupt) || (m_abort && m_abort->load(std::memory_order_relaxed))) return false;
       const world::StepReport r = m_sim.step();
       if (!r.ok())
         throw std::runtime_error("[" + m_label + "] " + phase + ": the run became unhealthy at t = " +
@@ -266,6 +270,7 @@ class Stepper {
   std::FILE* m_progress;
   std::string m_label;
   const volatile std::sig_atomic_t* m_interrupt;
+  const std::atomic<bool>* m_abort;  // set when a scenario running beside this one failed
   long m_steps = 0;
 };
 
@@ -612,11 +617,23 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     info.settle_wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
-  for (const PlateScenario s : opt.scenarios) {
+  // One scenario from the settled specimen. Returns what the run info needs; never touches info.
+  struct Outcome {
+    PlateLoadRunInfo::Scenario si;
+    bool recorded = false;     // si belongs in info.scenarios
+    bool interrupted = false;  // stopped by a signal or by the other scenario's failure
+    double interrupted_at = 0.0;
+    fs::path checkpoint;
+  };
+  std::atomic<bool> abort_all{false};
+  auto run_scenario = [&](const PlateScenario s, const int threads) -> Outcome {
+    Outcome out;
     const std::string name = scenarioName(s);
     const fs::path dir = opt.out_dir / name;
     io::makeDirectories(dir);
-    PlateLoadSimulation sim(cfg, mesh);
+    PlateLoadConfig cfg_s = cfg;  // the same physics; only the threads of this scenario's world differ
+    cfg_s.threads = threads;
+    PlateLoadSimulation sim(cfg_s, mesh);
     sim.restore(settled);
     sim.beginScenario(s);
     std::vector<TimeSeriesRow> rows;
@@ -662,7 +679,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
       writeRotatedCheckpoint(ck_file, sim.capture(name, fp));
     };
     const auto t0 = Clock::now();
-    Stepper st(sim, cfg, opt.progress, name, opt.interrupt);
+    Stepper st(sim, cfg, opt.progress, name, opt.interrupt, &abort_all);
     // Samples at t_ref + k * sample_interval: the sample of a step is taken at its force time.
     auto on_step = [&] {
       const long n = sim.world().stepCount() - 1 - ref_step;
@@ -680,15 +697,18 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     if (!completed || stop_step < end_step) {
       write_checkpoint();
       si.stopped_early = true;
-      info.scenarios.push_back(si);
+      out.si = si;
+      out.recorded = true;
       if (!completed) {
-        interrupted(sim, ck_file);
-        return info;
+        out.interrupted = true;
+        out.interrupted_at = sim.time();
+        out.checkpoint = ck_file;
+        return out;
       }
       if (opt.progress)
         std::fprintf(opt.progress, "plate-load: [%s] stopped at t = %.4f s; continue with --resume\n", name.c_str(),
                      sim.time());
-      continue;
+      return out;
     }
     series.finish(sim);
     si.final_row = rows.empty() ? sim.sample() : rows.back();
@@ -756,6 +776,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
                    {"settlement_over_layer_thickness", fr.plate_settlement / info.layer.thickness}}},
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
                          {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},
+                         {"scenario_threads", threads},
                          {"settle_wall_seconds", info.settle_wall_seconds},
                          // How this run got its specimen (a resumed or repeated run reuses its own).
                          {"specimen_reused_from", info.specimen_from.string()}}}};
@@ -767,7 +788,48 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     std::error_code ec;
     fs::remove(ck_rows, ec);
     removeCheckpoint(ck_file);
-    info.scenarios.push_back(si);
+    out.si = si;
+    out.recorded = true;
+    return out;
+  };
+
+  // Both scenarios start from the same specimen and share nothing mutable: with two or more
+  // threads they run side by side, each on threads / 2 (task parallelism scales better than the
+  // pair loops of one world: measured in the README). Each world is bitwise independent of its
+  // thread count, so the results are the same either way.
+  const int n_scen = static_cast<int>(opt.scenarios.size());
+  std::vector<Outcome> outcomes(static_cast<size_t>(n_scen));
+  if (n_scen >= 2 && cfg.threads >= 2) {
+    const int per = std::max(1, cfg.threads / n_scen);
+    if (opt.progress)
+      std::fprintf(opt.progress, "plate-load: running %d scenarios side by side, %d thread(s) each\n", n_scen, per);
+    std::vector<std::exception_ptr> errors(static_cast<size_t>(n_scen));
+    std::vector<std::thread> workers;
+    for (int i = 0; i < n_scen; ++i)
+      workers.emplace_back([&, i] {
+        try {
+          outcomes[i] = run_scenario(opt.scenarios[i], per);
+        } catch (...) {
+          errors[i] = std::current_exception();
+          abort_all = true;  // the other scenario stops at its next step and writes a checkpoint
+        }
+      });
+    for (auto& w : workers) w.join();
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  } else {
+    for (int i = 0; i < n_scen; ++i) {
+      outcomes[i] = run_scenario(opt.scenarios[i], cfg.threads);
+      if (outcomes[i].interrupted) break;
+    }
+  }
+  for (const Outcome& o : outcomes) {
+    if (o.recorded) info.scenarios.push_back(o.si);
+    if (o.interrupted && !info.interrupted) {
+      info.interrupted = true;
+      info.interrupted_at = o.interrupted_at;
+      info.checkpoint = o.checkpoint;
+    }
   }
   return info;
 }
