@@ -6,7 +6,9 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/checkpoint.hpp"
 #include "scenarios/packing.hpp"
+#include "world/dem_world.hpp"
 
 namespace sc = subgrade::scenarios;
 
@@ -39,6 +41,10 @@ int main(int argc, char** argv) {
                  "centre displacement as a fraction of the free room in the cell, [0, 1] [-]")
       ->capture_default_str();
   app.add_option("--out", out, "packing file to write")->required();
+  std::string from_checkpoint;
+  app.add_option("--from-checkpoint", from_checkpoint,
+                 "instead of a loose lattice, write the spheres of a plate-load checkpoint (e.g. "
+                 "OUT/settled.ckpt: the settled bed, floor at z = 0, walls at 0 and L) for `plate-load bench`");
   app.footer(
       "Exit status: 0 written, 2 bad input (nothing written), 1 the file could not be written.");
   try {
@@ -48,6 +54,26 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "make-packing: %s\n", e.what());
     return 2;
+  }
+
+  if (!from_checkpoint.empty()) {
+    std::vector<sc::Sphere> spheres;
+    try {
+      const subgrade::io::Checkpoint ck = subgrade::io::readCheckpoint(from_checkpoint);
+      for (const auto& b : ck.world.bodies)
+        if (b.kind == static_cast<std::uint8_t>(subgrade::world::ShapeKind::Sphere))
+          spheres.push_back({b.position, b.radius});
+      if (spheres.empty()) throw subgrade::InputError({from_checkpoint + ": the checkpoint holds no spheres"});
+      sc::writePackingFile(out, spheres);
+    } catch (const subgrade::InputError& e) {
+      for (const auto& msg : e.problems()) std::fprintf(stderr, "make-packing: %s\n", msg.c_str());
+      return 2;
+    } catch (const subgrade::IoError& e) {
+      std::fprintf(stderr, "make-packing: %s\n", e.what());
+      return 1;
+    }
+    std::printf("wrote %s: %zu spheres of the checkpoint %s\n", out.c_str(), spheres.size(), from_checkpoint.c_str());
+    return 0;
   }
 
   p.count = count;

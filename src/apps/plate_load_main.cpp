@@ -167,6 +167,11 @@ int main(int argc, char** argv) {
                   "in the timed steps, warm-up %.1f s\n",
                   r.particle_steps_per_second, r.timed_seconds, r.contacts_per_particle, r.broadphase_runs_timed,
                   r.warmup_seconds);
+      const world::StepTimes& ph = r.timed_phases;
+      const double per = 1e3 / static_cast<double>(std::max(1L, ph.steps));
+      std::printf("bench: per timed step [ms]: rebuild %.3f (%ld rebuilds), pairs %.3f, gather %.3f, integrate %.3f, "
+                  "health %.3f\n",
+                  ph.rebuild * per, ph.rebuilds, ph.pairs * per, ph.gather * per, ph.integrate * per, ph.health * per);
       return 0;
     }
     if (*render_cmd) {

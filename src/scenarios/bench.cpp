@@ -29,13 +29,19 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   pr.throwIfAny();
   const std::vector<Sphere> spheres = readPackingFile(c.packing);
   double r_min = kInf, z_top = 0.0;
+  // A settled bed touches the floor and the walls: a sphere may cross them by up to the health
+  // check's overlap limit (a fraction of its radius), as it may overlap its neighbours (the first
+  // step's health check reports those).
+  const double allowed = world::WorldSettings{}.max_overlap_fraction;
   for (size_t i = 0; i < spheres.size(); ++i) {
     const Sphere& s = spheres[i];
-    if (s.center.x() - s.radius < 0.0 || s.center.y() - s.radius < 0.0 || s.center.x() + s.radius > c.box ||
-        s.center.y() + s.radius > c.box || s.center.z() - s.radius < 0.0) {
+    const double r = s.radius * (1.0 - allowed);
+    if (s.center.x() - r < 0.0 || s.center.y() - r < 0.0 || s.center.x() + r > c.box ||
+        s.center.y() + r > c.box || s.center.z() - r < 0.0) {
       pr.add(c.packing.string() + ": sphere " + std::to_string(i + 1) + " at (" + formatValue(s.center.x()) + ", " +
              formatValue(s.center.y()) + ", " + formatValue(s.center.z()) + ") r = " + formatValue(s.radius) +
-             " does not fit in the box [0, " + formatValue(c.box) + "]^2 above z = 0");
+             " does not fit in the box [0, " + formatValue(c.box) + "]^2 above z = 0 (allowed: crossing the floor "
+             "or a wall by at most " + formatValue(allowed * 100) + " % of the radius)");
       if (pr.items().size() >= 10) break;
     }
     r_min = std::min(r_min, s.radius);
@@ -91,7 +97,18 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   };
   r.warmup_seconds = run(c.warmup, "warm-up");
   const long runs0 = w.broadphaseRuns();
+  const world::StepTimes before = w.stepTimes();
   r.timed_seconds = run(c.steps, "timed");
+  const world::StepTimes& after = w.stepTimes();
+  r.timed_phases.rebuild = after.rebuild - before.rebuild;
+  r.timed_phases.pairs = after.pairs - before.pairs;
+  r.timed_phases.gather = after.gather - before.gather;
+  r.timed_phases.callbacks = after.callbacks - before.callbacks;
+  r.timed_phases.integrate = after.integrate - before.integrate;
+  r.timed_phases.observers = after.observers - before.observers;
+  r.timed_phases.health = after.health - before.health;
+  r.timed_phases.steps = after.steps - before.steps;
+  r.timed_phases.rebuilds = after.rebuilds - before.rebuilds;
   r.broadphase_runs_timed = w.broadphaseRuns() - runs0;
   r.particle_steps_per_second = r.particles * static_cast<double>(c.steps) / r.timed_seconds;
   r.contacts_per_particle = 2.0 * w.activeContactCount() / r.particles;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "world/dem_world.hpp"
+
 namespace subgrade::scenarios {
 
 struct BenchConfig {
@@ -27,6 +29,7 @@ struct BenchResult {
   double particle_steps_per_second = 0.0;  ///< N T / timed_seconds
   double contacts_per_particle = 0.0;      ///< 2 * contacts / N at the end
   long broadphase_runs_timed = 0;     ///< broadphase rebuilds during the timed steps
+  world::StepTimes timed_phases;      ///< wall time per phase of the timed steps [s]
 };
 
 /// Runs the benchmark; progress lines go to `progress` if not null.

@@ -156,9 +156,11 @@ struct PlateLoadRunInfo {
   LayerInfo layer;
   double dt = 0.0, dt_rayleigh = 0.0;  ///< [s]
   double settle_wall_seconds = 0.0;
+  world::StepTimes settle_phases;  ///< wall time per step phase of the settling (zero if reused)
   struct Scenario {
     std::string name;
     double wall_seconds = 0.0;
+    world::StepTimes phases;  ///< wall time per step phase of the loading
     long steps = 0;
     double particle_steps_per_second = 0.0;
     TimeSeriesRow final_row;

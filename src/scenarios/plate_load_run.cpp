@@ -205,6 +205,13 @@ std::string g4(double v) {
   return buf;
 }
 
+/// Wall time per step phase, for summary.json's performance block [s].
+nlohmann::json phaseJson(const world::StepTimes& t) {
+  return {{"rebuild", t.rebuild}, {"pairs", t.pairs},         {"gather", t.gather},
+          {"callbacks", t.callbacks}, {"integrate", t.integrate}, {"observers", t.observers},
+          {"health", t.health},   {"steps", t.steps},         {"rebuilds", t.rebuilds}};
+}
+
 std::string formatDuration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   char buf[64];
@@ -615,6 +622,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     io::writeCheckpoint(settled_file, settled);
     removeCheckpoint(settling_file);
     info.settle_wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    info.settle_phases = sim.world().stepTimes();
   }
 
   // One scenario from the settled specimen. Returns what the run info needs; never touches info.
@@ -694,6 +702,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     si.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     si.steps = st.steps();
     si.particle_steps_per_second = static_cast<double>(si.steps) * sim.particleCount() / si.wall_seconds;
+    si.phases = sim.world().stepTimes();
     if (!completed || stop_step < end_step) {
       write_checkpoint();
       si.stopped_early = true;
@@ -777,6 +786,8 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
                          {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},
                          {"scenario_threads", threads},
+                         {"phase_seconds", phaseJson(si.phases)},
+                         {"settle_phase_seconds", phaseJson(info.settle_phases)},
                          {"settle_wall_seconds", info.settle_wall_seconds},
                          // How this run got its specimen (a resumed or repeated run reuses its own).
                          {"specimen_reused_from", info.specimen_from.string()}}}};

@@ -1,6 +1,7 @@
 #include "world/dem_world.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -244,13 +245,41 @@ void DemWorld::setDofs(BodyId i, const DofMask& d) {
 // The step. Phases in the paper's order (§2.1, a-e), then observers.
 // ----------------------------------------------------------------------------------------
 StepReport DemWorld::step() {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   // (a) gravity and persistent forces are set in the gather (d), which overwrites the forces.
-  computePairLoads();     // (b, c) candidate pairs (Bullet), exact geometry and the contact laws per pair
+  const auto t0 = Clock::now();
+  prepareCandidates();    // (b) candidate pairs from Bullet's broadphase, when some body moved half a skin
+  const auto t1 = Clock::now();
+  computePairLoads();     // (b, c) exact geometry and the contact laws per candidate pair
+  const auto t2 = Clock::now();
   gatherForces();         // (a, d) per body: gravity + persistent + its pairs' loads, in a fixed order
+  const auto t3 = Clock::now();
   runCallbacks();         // pre-integration callbacks: Burgers supports, prescribed loads
+  const auto t4 = Clock::now();
   integrate();            // (e) velocity Verlet with blocked degrees of freedom; health and skin flags
+  const auto t5 = Clock::now();
   runObservers();         // outputs see positions at time() and forces at forceTime()
-  return checkHealth();
+  const auto t6 = Clock::now();
+  StepReport report = checkHealth();
+  const auto t7 = Clock::now();
+  m_times.rebuild += seconds(t0, t1);
+  m_times.pairs += seconds(t1, t2);
+  m_times.gather += seconds(t2, t3);
+  m_times.callbacks += seconds(t3, t4);
+  m_times.integrate += seconds(t4, t5);
+  m_times.observers += seconds(t5, t6);
+  m_times.health += seconds(t6, t7);
+  ++m_times.steps;
+  return report;
+}
+
+void DemWorld::prepareCandidates() {
+  ensureBroadphase();
+  if (needsRebuild()) {
+    rebuildCandidates();
+    ++m_times.rebuilds;
+  }
 }
 
 void DemWorld::ensureBroadphase() {
@@ -351,8 +380,6 @@ void DemWorld::rebuildCandidates() {
 }
 
 void DemWorld::computePairLoads() {
-  ensureBroadphase();
-  if (needsRebuild()) rebuildCandidates();
   const int np = static_cast<int>(m_pairs.size());
   const int nm = m_n_materials;
   const double dt = m_settings.dt;
@@ -363,9 +390,7 @@ void DemWorld::computePairLoads() {
     double max_frac;
     int active;
   };
-  const Acc acc = parallelReduce(
-      np, m_settings.threads, m_settings.parallel_threshold, Acc{0.0, 0},
-      [&](int k) {
+  auto evaluate = [&](int k) {
         Pair& pair = m_pairs[k];
         const BodyId a = pair.a, b = pair.b;
         ContactGeometry g;
@@ -415,8 +440,31 @@ void DemWorld::computePairLoads() {
         m_pair_torque_a[k] = (g.point - m_pos[a]).cross(-load.force) - load.moment;
         const double rmin = sphere_a ? std::min(m_radius[a], m_radius[b]) : m_radius[b];
         return Acc{g.overlap / rmin, 1};
-      },
-      [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; });
+  };
+  const auto combine = [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; };
+  Acc acc{0.0, 0};
+  m_scattered = m_settings.threads <= 1 || np < m_settings.parallel_threshold;
+  if (m_scattered) {
+    // Serial: each pair's loads go straight onto its two bodies, pairs in ascending order, which
+    // is the order in which the parallel gather sums a body's pairs (its incidence list is sorted
+    // by pair): the sums are bitwise the same, without the gather's random reads.
+    const int n = bodyCount();
+    for (int i = 0; i < n; ++i) {
+      m_contact_force[i].setZero();
+      m_contact_torque[i].setZero();
+    }
+    for (int k = 0; k < np; ++k) {
+      acc = combine(acc, evaluate(k));
+      if (!m_touch[k]) continue;
+      const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
+      m_contact_force[b] += m_pair_force[k];
+      m_contact_torque[b] += m_pair_torque_b[k];
+      m_contact_force[a] -= m_pair_force[k];
+      m_contact_torque[a] += m_pair_torque_a[k];
+    }
+  } else {
+    acc = parallelReduce(np, m_settings.threads, m_settings.parallel_threshold, Acc{0.0, 0}, evaluate, combine);
+  }
   m_active_contacts = acc.active;
   m_max_overlap_fraction = acc.max_frac;
 }
@@ -424,6 +472,13 @@ void DemWorld::computePairLoads() {
 void DemWorld::gatherForces() {
   const int n = bodyCount();
   const Vec3 g = m_settings.gravity;
+  if (m_scattered) {  // the pair loop has summed each body's contact loads
+    parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
+      m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
+      m_torque[i] = m_contact_torque[i];
+    });
+    return;
+  }
   parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {

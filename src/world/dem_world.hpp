@@ -122,6 +122,20 @@ struct StepReport {
 
 class DemWorld;
 
+/// Wall time spent in each phase of step(), summed since the world was made [s]: a profile that
+/// costs a few clock reads per step (the README's performance section and `plate-load bench`).
+struct StepTimes {
+  double rebuild = 0.0;    ///< broadphase (Bullet sweep and prune) and candidate-pair rebuilds
+  double pairs = 0.0;      ///< geometry, kinematics and contact law of every candidate pair
+  double gather = 0.0;     ///< per body: gravity, persistent forces and its pairs' loads
+  double callbacks = 0.0;  ///< pre-integration callbacks (Burgers supports, loads)
+  double integrate = 0.0;  ///< velocity Verlet, finiteness and half-skin checks
+  double observers = 0.0;  ///< observers (outputs)
+  double health = 0.0;     ///< overlap and critical time step checks
+  long steps = 0;
+  long rebuilds = 0;
+};
+
 /// A client that adds forces after the contact forces and before integration (paper §2.1:
 /// between steps (d) and (e)).
 class PreIntegrationCallback {
@@ -221,6 +235,8 @@ class DemWorld {
   /// Sum of the contact force magnitudes of the last force evaluation (no allocation) [N].
   double contactForceMagnitudeSum() const;
   long broadphaseRuns() const;
+  /// Wall time per phase since the world was made.
+  const StepTimes& stepTimes() const { return m_times; }
   /// Kinetic energy at forceTime(): translation and rotation [J].
   double kineticEnergy() const;
 
@@ -236,6 +252,7 @@ class DemWorld {
     BodyId a, b;
     rheology::ContactHistory history;
   };
+  void prepareCandidates();
   void computePairLoads();
   void gatherForces();
   void runCallbacks();
@@ -286,6 +303,8 @@ class DemWorld {
   std::vector<std::uint8_t> m_inc_is_b;
   std::vector<int> m_inc_fill;  // scratch for building the incidence lists
   mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
+  StepTimes m_times;
+  bool m_scattered = false;  // the last pair loop summed the loads per body itself (serial)
   bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
   bool m_nonfinite = false;      // set by integrate: a position or velocity is not finite
   int m_active_contacts = 0;

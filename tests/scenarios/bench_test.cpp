@@ -1,0 +1,56 @@
+// The peer benchmark accepts a settled bed (spheres touching the floor, the walls and each other,
+// overlaps up to the health threshold) and rejects a sphere that crosses the floor or a wall by more.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "scenarios/bench.hpp"
+
+using namespace subgrade;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path writePacking(const std::string& name, const std::string& lines) {
+  const fs::path p = fs::temp_directory_path() / ("subgrade_bench_test_" + name + ".txt");
+  std::ofstream(p) << "# test packing\n" << lines;
+  return p;
+}
+
+scenarios::BenchConfig shortBench(const fs::path& packing) {
+  scenarios::BenchConfig c;
+  c.packing = packing;
+  c.box = 0.1;
+  c.warmup = 0;
+  c.steps = 2;  // the overlaps push the spheres apart within a millisecond: look at the first steps
+  c.threads = 1;
+  return c;
+}
+}  // namespace
+
+TEST(Bench, AcceptsASettledBedTouchingTheFloorWallsAndEachOther) {
+  // r = 0.01: one sphere 5 % into the floor and 5 % into the wall x = 0, its neighbour overlapping
+  // it by 3.5 % of r and resting 1 % into the floor.
+  const fs::path p = writePacking("settled",
+                                  "0.0095 0.05 0.0095 0.01\n"
+                                  "0.0288 0.05 0.0099 0.01\n");
+  const scenarios::BenchResult r = scenarios::runBench(shortBench(p));
+  EXPECT_EQ(r.particles, 2);
+  // Both touch the floor and each other from the first step; the first also touches a wall.
+  EXPECT_DOUBLE_EQ(r.contacts_per_particle, 2.0 * 4 / 2);
+  fs::remove(p);
+}
+
+TEST(Bench, RejectsASphereCrossingTheFloorByMoreThanTheHealthThreshold) {
+  const fs::path p = writePacking("sunk", "0.05 0.05 0.0075 0.01\n");  // 25 % of r below z = 0
+  try {
+    (void)scenarios::runBench(shortBench(p));
+    FAIL() << "a sphere 25 % into the floor was accepted";
+  } catch (const InputError& e) {
+    ASSERT_FALSE(e.problems().empty());
+    EXPECT_NE(e.problems().front().find("sphere 1"), std::string::npos) << e.problems().front();
+    EXPECT_NE(e.problems().front().find("20 %"), std::string::npos) << e.problems().front();
+  }
+  fs::remove(p);
+}
