@@ -744,9 +744,12 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
     // Settlement when F_max is first reached, and the creep over the last 0.5 s of the hold (a
     // plate still sinking there is failing slowly, not indenting).
     double s_at_fmax = std::numeric_limits<double>::quiet_NaN(), s_before_end = s_at_fmax;
-    const double t_creep = std::max(cfg.t_ref + cfg.ramp_time, cfg.t_end - 0.5);
+    // The final load is reached at finalHoldStart: t_ref + ramp_time for the ramp, the start of
+    // the last hold for din18134 (whose final load is its last step's, not F_max).
+    const double t_final_load = finalHoldStart(cfg);
+    const double t_creep = std::max(t_final_load, loadingEndTime(cfg) - 0.5);
     for (const auto& r : rows) {
-      if (std::isnan(s_at_fmax) && r.t >= cfg.t_ref + cfg.ramp_time - 0.5 * dt) s_at_fmax = r.plate_settlement;
+      if (std::isnan(s_at_fmax) && r.t >= t_final_load - 0.5 * dt) s_at_fmax = r.plate_settlement;
       if (std::isnan(s_before_end) && r.t >= t_creep - 0.5 * dt) s_before_end = r.plate_settlement;
     }
     // din18134: the load-settlement readings, their evaluation (load_settlement.csv, ev.json).
@@ -780,7 +783,8 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
                      {"hold_mean_tiles_force_z_N", si.hold_mean_tiles_force},
                      {"hold_mean_relative_error", si.hold_mean_tiles_force / expected - 1.0}}},
         {"tiles_force_cv_under_plate", si.tiles_force_cv_footprint},
-        {"plate", {{"settlement_at_F_max_m", s_at_fmax}, {"settlement_end_m", fr.plate_settlement},
+        {"plate", {{"settlement_at_F_max_m", s_at_fmax}, {"final_load_N", finalPlateLoad(cfg)},
+                   {"final_load_reached_at_s", t_final_load}, {"settlement_end_m", fr.plate_settlement},
                    {"creep_window_s", fr.t - t_creep}, {"creep_m", si.creep_end_of_hold},
                    {"settlement_over_layer_thickness", fr.plate_settlement / info.layer.thickness}}},
         {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},

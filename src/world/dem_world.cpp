@@ -90,12 +90,9 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
   m_pos_at_rebuild.push_back(x);
   m_rot_at_rebuild.push_back(q.normalized());
   m_mesh_index.push_back(-1);
-  // Force a broadphase rebuild so the new body gets candidate pairs. The sweep and prune was
-  // sized (handles, domain) for the bodies it was built with: one added later is beyond both, and
-  // Bullet only asserts on overflow. So it is rebuilt for all bodies at the next step (contact
-  // histories survive: they are keyed by body pair).
-  if (m_collision) m_broadphase_runs_before += m_collision->broadphaseRuns();
-  m_collision.reset();
+  // The broadphase registers the new body at the next step (ensureBroadphase): alone if the sweep
+  // and prune has room for it inside its domain, else it is built anew for all bodies (Bullet only
+  // asserts on overflow). Contact histories survive either way: they are keyed by body pair.
   m_candidates.clear();
   m_pairs_need_rebuild = true;
   return id;
@@ -282,8 +279,33 @@ void DemWorld::prepareCandidates() {
   }
 }
 
+void DemWorld::registerWithBroadphase(BodyId i) {
+  switch (m_kind[i]) {
+    case ShapeKind::Sphere: m_collision->addSphere(i, m_radius[i], m_pos[i]); break;
+    case ShapeKind::Box: m_collision->addBox(i, m_half[i], m_pos[i], m_rot[i]); break;
+    case ShapeKind::Mesh: m_collision->addMesh(i, *m_meshes[m_mesh_index[i]], m_pos[i], m_rot[i]); break;
+  }
+}
+
 void DemWorld::ensureBroadphase() {
-  if (m_collision) return;
+  if (m_collision && m_collision->bodyCount() == bodyCount()) return;
+  if (m_collision) {
+    // Bodies added since the broadphase was built (the plate, placed on a settled layer).
+    const int first = m_collision->bodyCount();
+    Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+    const Vec3 pad = Vec3::Constant(m_settings.verlet_distance);
+    for (int i = first; i < bodyCount(); ++i) {
+      lo = lo.cwiseMin(m_pos[i] - Vec3::Constant(m_bound_radius[i]) - pad);
+      hi = hi.cwiseMax(m_pos[i] + Vec3::Constant(m_bound_radius[i]) + pad);
+    }
+    if (m_collision->canAdd(bodyCount() - first, lo, hi)) {
+      for (int i = first; i < bodyCount(); ++i) registerWithBroadphase(i);
+      m_pairs_need_rebuild = true;
+      return;
+    }
+    m_broadphase_runs_before += m_collision->broadphaseRuns();
+    m_collision.reset();
+  }
   Vec3 lo = m_settings.domain_min, hi = m_settings.domain_max;
   if ((lo.array() > hi.array()).any()) {
     lo = Vec3::Constant(kInf);
@@ -298,13 +320,7 @@ void DemWorld::ensureBroadphase() {
     hi += pad;
   }
   m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, std::max(bodyCount() * 2, 1024));
-  for (int i = 0; i < bodyCount(); ++i) {
-    switch (m_kind[i]) {
-      case ShapeKind::Sphere: m_collision->addSphere(i, m_radius[i], m_pos[i]); break;
-      case ShapeKind::Box: m_collision->addBox(i, m_half[i], m_pos[i], m_rot[i]); break;
-      case ShapeKind::Mesh: m_collision->addMesh(i, *m_meshes[m_mesh_index[i]], m_pos[i], m_rot[i]); break;
-    }
-  }
+  for (int i = 0; i < bodyCount(); ++i) registerWithBroadphase(i);
   m_pairs_need_rebuild = true;
 }
 

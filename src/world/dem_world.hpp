@@ -260,6 +260,7 @@ class DemWorld {
   void runObservers();
   StepReport checkHealth();
   void ensureBroadphase();
+  void registerWithBroadphase(BodyId i);
   void rebuildCandidates();
   bool needsRebuild() const;
   double estimateCriticalTimeStep(BodyId& worst) const;

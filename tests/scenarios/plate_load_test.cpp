@@ -12,33 +12,15 @@
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
 #include "scenarios/plate_load.hpp"
+#include "plate_load_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;
 using namespace subgrade::scenarios;
 
+using namespace subgrade::scenarios::testing;
+
 namespace {
-
-PlateLoadConfig tinyConfig() {
-  PlateLoadConfig c = loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
-  c.plate_mesh = (fs::path(SUBGRADE_SOURCE_DIR) / "assets/plate.obj").string();
-  c.threads = 2;
-  return c;
-}
-
-fs::path freshDir(const std::string& name) {
-  // ctest runs each test in its own process, two at a time: one folder per process.
-  const fs::path d = fs::temp_directory_path() / ("subgrade_plate_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct TileRow {
   double x, y, Fz, uz;

@@ -9,19 +9,15 @@
 
 #include "io/mesh_loader.hpp"
 #include "scenarios/plate_load.hpp"
+#include "plate_load_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;
 using namespace subgrade::scenarios;
 
-namespace {
+using namespace subgrade::scenarios::testing;
 
-PlateLoadConfig tinyConfig() {
-  PlateLoadConfig c = loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
-  c.plate_mesh = (fs::path(SUBGRADE_SOURCE_DIR) / "assets/plate.obj").string();
-  c.threads = 1;
-  return c;
-}
+namespace {
 
 void stepTo(PlateLoadSimulation& sim, double t) {
   while (sim.time() < t - 0.5 * sim.dt()) {
@@ -45,7 +41,7 @@ double maxTangentialRatio(const PlateLoadSimulation& sim) {
 }  // namespace
 
 TEST(Specimen, DepositionIsFrictionlessAndTheMaterialsFrictionStartsAtThePlate) {
-  const PlateLoadConfig cfg = tinyConfig();
+  const PlateLoadConfig cfg = tinyConfig(1);
   ASSERT_EQ(cfg.deposition_friction, 0.0);  // the presets' preparation
   const TriangleMesh mesh = io::loadMesh(cfg.plate_mesh);
   PlateLoadSimulation sim(cfg, mesh);
@@ -62,7 +58,7 @@ TEST(Specimen, DepositionIsFrictionlessAndTheMaterialsFrictionStartsAtThePlate) 
 }
 
 TEST(Specimen, DepositionFrictionIsTheKeysValue) {
-  PlateLoadConfig cfg = tinyConfig();
+  PlateLoadConfig cfg = tinyConfig(1);
   cfg.deposition_friction = 0.2;
   cfg.t_plate = 0.2;  // contacts form by then; shorter run
   const TriangleMesh mesh = io::loadMesh(cfg.plate_mesh);
@@ -74,7 +70,7 @@ TEST(Specimen, DepositionFrictionIsTheKeysValue) {
 }
 
 TEST(Specimen, LayerStatisticsMatchAnIndependentCountFromTheGeometry) {
-  const PlateLoadConfig cfg = tinyConfig();
+  const PlateLoadConfig cfg = tinyConfig(1);
   const TriangleMesh mesh = io::loadMesh(cfg.plate_mesh);
   PlateLoadSimulation sim(cfg, mesh);
   stepTo(sim, cfg.t_plate);

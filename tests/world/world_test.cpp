@@ -414,6 +414,27 @@ TEST(DemWorld, BodiesAddedAfterTheFirstStepGetTheirContacts) {
   for (const BodyId a : left) ASSERT_NEAR(w.contactForce(a).x(), -kn * overlap, 1e-9 * kn * overlap) << a;
 }
 
+TEST(DemWorld, ABodyAddedLateInsideTheDomainIsRegisteredAloneAndGetsItsContacts) {
+  // The plate's case: a body added to a running world, inside the broadphase's domain and
+  // capacity, is registered alone (no O(N^2) rebuild of the sweep and prune) and must see its
+  // contacts at once, as must every body that was there before.
+  DemWorld w(settings(1e-6, 0.0));
+  const double kn = 1e5, r = 0.01, overlap = 1e-3;
+  w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = kn}));
+  std::vector<BodyId> first;
+  for (int k = 0; k < 20; ++k) first.push_back(addBall(w, Vec3(0.1 * k, 0, 0), r));
+  stepOk(w, 1);
+  EXPECT_EQ(w.activeContactCount(), 0);
+  std::vector<BodyId> late;
+  for (int k = 0; k < 20; ++k) late.push_back(addBall(w, Vec3(0.1 * k + 2 * r - overlap, 0, 0), r));
+  stepOk(w, 1);
+  EXPECT_EQ(w.activeContactCount(), 20);
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_NEAR(w.contactForce(first[k]).x(), -kn * overlap, 1e-9 * kn * overlap) << k;
+    ASSERT_NEAR(w.contactForce(late[k]).x(), kn * overlap, 1e-9 * kn * overlap) << k;
+  }
+}
+
 TEST(DemWorld, ABodyReleasedNextToAnImmovableOneGetsItsContactAtOnce) {
   // Pairs of two immovable bodies are dropped from the candidates. A ball held fixed while it
   // overlaps the fixed floor by 1 mm, then released: its very next step must see the floor

@@ -38,9 +38,14 @@ struct CollisionAdapter::Impl {
   std::vector<Vec3> positions;
   std::vector<Quat> rotations;
   long runs = 0;
+  Vec3 domain_lo, domain_hi;
+  int capacity;
   Impl(const Vec3& lo, const Vec3& hi, int max_bodies)
       : broadphase(toBt(lo), toBt(hi), static_cast<unsigned>(std::max(max_bodies, 16)), nullptr,
-                   /*disableRaycastAccelerator=*/true) {}
+                   /*disableRaycastAccelerator=*/true),
+        domain_lo(lo),
+        domain_hi(hi),
+        capacity(std::max(max_bodies, 16)) {}
 
   ~Impl() {
     // Removing objects one by one is O(N) each in sweep and prune (O(N^2) for 57k bodies: minutes
@@ -166,5 +171,13 @@ ContactGeometry CollisionAdapter::meshContact(BodyId mesh, const Vec3& mesh_pos,
 }
 
 long CollisionAdapter::broadphaseRuns() const { return m_impl->runs; }
+
+int CollisionAdapter::bodyCount() const { return static_cast<int>(m_impl->objects.size()); }
+
+bool CollisionAdapter::canAdd(int more, const Vec3& lo, const Vec3& hi) const {
+  // Bullet keeps one handle as a sentinel; stay well clear of the limit.
+  return bodyCount() + more < m_impl->capacity - 1 && (lo.array() >= m_impl->domain_lo.array()).all() &&
+         (hi.array() <= m_impl->domain_hi.array()).all();
+}
 
 }  // namespace subgrade::world::bullet

@@ -47,6 +47,13 @@ class CollisionAdapter {
 
   /// Number of broadphase runs so far.
   long broadphaseRuns() const;
+  /// Bodies registered so far.
+  int bodyCount() const;
+  /// Whether `more` further bodies with AABBs inside [lo, hi] can still be registered: the sweep
+  /// and prune has room for its handles and quantises them inside its domain. Adding one costs a
+  /// sort of its edges into the axes (O(N)); building the broadphase anew costs O(N^2) swaps
+  /// (about 2 minutes of CPU for 57,000 bodies), so a body added late is registered alone.
+  bool canAdd(int more, const Vec3& lo, const Vec3& hi) const;
 
  private:
   struct Impl;
