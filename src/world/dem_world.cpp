@@ -406,14 +406,31 @@ void DemWorld::computePairLoads() {
     double max_frac;
     int active;
   };
+  // What a pair reads of its two bodies, packed per body (one pass over the bodies): the pair
+  // loop then touches two records instead of a dozen arrays at random places. The values are the
+  // same expressions as velocity() and the predicted angular velocity: bitwise the same loads.
+  const int n_bodies = bodyCount();
+  m_hot.resize(static_cast<size_t>(n_bodies));
+  parallelFor(n_bodies, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
+    HotBody& h = m_hot[i];
+    h.pos = m_pos[i];
+    h.radius = m_radius[i];
+    h.vel = velocity(i);
+    h.mass = m_inv_mass[i] > 0.0 ? m_mass[i] : kInf;
+    h.angvel = m_angvel_half[i] + 0.5 * dt * m_angacc[i];
+    h.material = m_material[i];
+    h.kind = m_kind[i];
+  });
   auto evaluate = [&](int k) {
         Pair& pair = m_pairs[k];
-        const BodyId a = pair.a, b = pair.b;
+        const HotBody& A = m_hot[pair.a];
+        const HotBody& B = m_hot[pair.b];
+        const BodyId a = pair.a;
         ContactGeometry g;
-        switch (m_kind[a]) {
-          case ShapeKind::Sphere: g = sphereSphere(m_pos[a], m_radius[a], m_pos[b], m_radius[b]); break;
-          case ShapeKind::Box: g = boxSphere(m_pos[a], m_rot[a], m_half[a], m_pos[b], m_radius[b]); break;
-          case ShapeKind::Mesh: g = m_collision->meshContact(a, m_pos[a], m_rot[a], m_pos[b], m_radius[b]); break;
+        switch (A.kind) {
+          case ShapeKind::Sphere: g = sphereSphere(A.pos, A.radius, B.pos, B.radius); break;
+          case ShapeKind::Box: g = boxSphere(A.pos, m_rot[a], m_half[a], B.pos, B.radius); break;
+          case ShapeKind::Mesh: g = m_collision->meshContact(a, A.pos, m_rot[a], B.pos, B.radius); break;
         }
         if (!g.touching) {
           if (m_touch[k]) {
@@ -427,22 +444,17 @@ void DemWorld::computePairLoads() {
         kin.normal = g.normal;
         kin.overlap = g.overlap;
         kin.dt = dt;
-        const Vec3 wa = m_angvel_half[a] + 0.5 * dt * m_angacc[a];
-        const Vec3 wb = m_angvel_half[b] + 0.5 * dt * m_angacc[b];
-        kin.rel_velocity =
-            (velocity(b) + wb.cross(g.point - m_pos[b])) - (velocity(a) + wa.cross(g.point - m_pos[a]));
-        kin.rel_angular_velocity = wb - wa;
-        const bool sphere_a = m_kind[a] == ShapeKind::Sphere;
-        const ContactModel& model = m_models[m_material[a] * nm + m_material[b]];
+        kin.rel_velocity = (B.vel + B.angvel.cross(g.point - B.pos)) - (A.vel + A.angvel.cross(g.point - A.pos));
+        kin.rel_angular_velocity = B.angvel - A.angvel;
+        const bool sphere_a = A.kind == ShapeKind::Sphere;
+        const ContactModel& model = m_models[A.material * nm + B.material];
         ContactLoad load;
         switch (model.kind) {
           case ContactModel::Kind::Linear: load = rheology::linearContact(model.linear, kin, pair.history); break;
           case ContactModel::Kind::HertzMindlin: {
-            const double ra = sphere_a ? m_radius[a] : kInf;
-            const double ma = m_inv_mass[a] > 0.0 ? m_mass[a] : kInf;
-            const double mb = m_inv_mass[b] > 0.0 ? m_mass[b] : kInf;
-            load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, m_radius[b]),
-                                          rheology::meanRadius(ra, m_radius[b]), rheology::effectiveMass(ma, mb),
+            const double ra = sphere_a ? A.radius : kInf;
+            load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, B.radius),
+                                          rheology::meanRadius(ra, B.radius), rheology::effectiveMass(A.mass, B.mass),
                                           kin, pair.history);
             break;
           }
@@ -452,9 +464,9 @@ void DemWorld::computePairLoads() {
         m_overlap[k] = g.overlap;
         m_point[k] = g.point;
         m_pair_force[k] = load.force;
-        m_pair_torque_b[k] = (g.point - m_pos[b]).cross(load.force) + load.moment;
-        m_pair_torque_a[k] = (g.point - m_pos[a]).cross(-load.force) - load.moment;
-        const double rmin = sphere_a ? std::min(m_radius[a], m_radius[b]) : m_radius[b];
+        m_pair_torque_b[k] = (g.point - B.pos).cross(load.force) + load.moment;
+        m_pair_torque_a[k] = (g.point - A.pos).cross(-load.force) - load.moment;
+        const double rmin = sphere_a ? std::min(A.radius, B.radius) : B.radius;
         return Acc{g.overlap / rmin, 1};
   };
   const auto combine = [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; };

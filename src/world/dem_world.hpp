@@ -289,6 +289,17 @@ class DemWorld {
   // Contacts: candidate pairs sorted by (a, b), their history, and the last evaluation.
   std::vector<Pair> m_pairs, m_pairs_old;
   std::vector<std::pair<BodyId, BodyId>> m_candidates;
+  // Per body, what the pair loop reads, packed (refreshed at the start of every pair loop).
+  struct HotBody {
+    Vec3 pos;        // [m]
+    double radius;   // [m], 0 for non-spheres
+    Vec3 vel;        // predicted at the force time [m/s]
+    double mass;     // [kg], kInf if immovable
+    Vec3 angvel;     // predicted at the force time [rad/s]
+    MaterialId material;
+    ShapeKind kind;
+  };
+  std::vector<HotBody> m_hot;
   // Per pair, written only while it touches (m_touch): normal, overlap, point and the loads.
   std::vector<Vec3> m_normal;
   std::vector<double> m_overlap;
