@@ -132,4 +132,34 @@ static void BM_WorldRebuild(benchmark::State& state) {
 }
 BENCHMARK(BM_WorldRebuild)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
 
+/// Building Bullet's sweep and prune for N resting spheres (the first step of a world, or of a
+/// world restored from a checkpoint): the insertion sorts each new handle's edges into three
+/// axes, O(N^2) swaps in all. Timed: the first step of a fresh world.
+static void BM_BroadphaseBuild(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    state.PauseTiming();
+    world::WorldSettings ws;
+    ws.gravity = Vec3(0, 0, -10);
+    ws.dt = 1e-5;
+    ws.verlet_distance = 2e-3;
+    auto w = std::make_unique<world::DemWorld>(ws);
+    const rheology::HertzMaterial m;
+    w->setContactModel(0, 0, world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
+    const int side = static_cast<int>(std::ceil(std::sqrt(n / 10.0)));
+    for (int i = 0; i < n; ++i) {
+      world::SphereDef s;
+      s.radius = 0.0099;
+      s.position = Vec3(0.02 * (i % side), 0.02 * ((i / side) % side), 0.0099 + 0.0198 * (i / (side * side)));
+      w->addSphere(s);
+    }
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(w->step());
+    state.PauseTiming();
+    w.reset();
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_BroadphaseBuild)->Arg(5000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 BENCHMARK_MAIN();

@@ -212,6 +212,10 @@ std::vector<Binding> makeBindings() {
   add("output.progress_interval", "[s]", "wall-clock time between progress lines on stderr",
       &C::progress_interval);
   add("output.threads", "[-]", "OpenMP threads", &C::threads);
+  add("output.scenario_jobs", "[-]",
+      "scenarios at once: 2 = side by side, threads split between them (faster; about twice the peak "
+      "memory: paper preset 997 MB against 464 MB), 1 = one after the other",
+      &C::scenario_jobs);
   return b;
 }
 
@@ -889,6 +893,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   ck.nonNegative("output.vtk_interval", c.vtk_interval, " (0 = no series)");
   ck.positive("output.progress_interval", c.progress_interval);
   ck.intRange("output.threads", c.threads, 1, 256);
+  ck.intRange("output.scenario_jobs", c.scenario_jobs, 1, 2);
   return problems.items();
 }
 

@@ -138,6 +138,9 @@ struct PlateLoadConfig {
   double vtk_interval = 0.025;
   double progress_interval = 2.0;  ///< progress line on stderr every this many wall seconds [s]
   int threads = 2;                 ///< OpenMP threads [-]
+  /// Scenarios run at once: 2 = side by side, threads split between them (about twice the peak
+  /// memory); 1 = one after the other [-].
+  int scenario_jobs = 2;
 };
 
 /// Every problem (non-finite, out of range, inconsistent), naming the key with its section and

@@ -814,7 +814,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
   // thread count, so the results are the same either way.
   const int n_scen = static_cast<int>(opt.scenarios.size());
   std::vector<Outcome> outcomes(static_cast<size_t>(n_scen));
-  if (n_scen >= 2 && cfg.threads >= 2) {
+  if (n_scen >= 2 && cfg.threads >= 2 && cfg.scenario_jobs >= 2) {
     const int per = std::max(1, cfg.threads / n_scen);
     if (opt.progress)
       std::fprintf(opt.progress, "plate-load: running %d scenarios side by side, %d thread(s) each\n", n_scen, per);

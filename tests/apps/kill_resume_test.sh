@@ -30,7 +30,9 @@ digest() {
     echo "$f $(cksum < "$d/$f")"
   done
   [ -f "$d/viscoelastic/summary.json" ] &&
-    awk '/"performance": \{/ {skip = 1} !skip {print} skip && /\}/ {skip = 0}' "$d/viscoelastic/summary.json" | cksum
+    awk '/"performance": \{/ {skip = 1; depth = 0}
+         skip {depth += gsub(/\{/, "{") - gsub(/\}/, "}"); if (depth <= 0) skip = 0; next}
+         {print}' "$d/viscoelastic/summary.json" | cksum
 }
 
 start=$(date +%s.%N)

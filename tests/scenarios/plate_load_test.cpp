@@ -294,3 +294,23 @@ TEST(PlateLoad, DinReadingsSurviveAStopAndResume) {
   EXPECT_EQ(slurp(dir / "fixed/load_settlement.csv"), slurp(dir_full / "fixed/load_settlement.csv"));
   EXPECT_EQ(slurp(dir / "fixed/ev.json"), slurp(dir_full / "fixed/ev.json"));
 }
+
+TEST(PlateLoad, ScenariosSideBySideGiveTheSameBitsAsOneAfterTheOther) {
+  // output.scenario_jobs = 2 runs the two scenarios on their own threads, 1 runs them in turn:
+  // each world is independent of its thread count, so every output byte must agree.
+  fs::path side_by_side;
+  (void)sharedRun(&side_by_side);  // tinyConfig(): 2 threads, scenario_jobs 2
+  const fs::path one_by_one = freshDir("one_by_one");
+  PlateLoadConfig c = tinyConfig();
+  c.scenario_jobs = 1;
+  PlateLoadRunOptions opt;
+  opt.out_dir = one_by_one;
+  opt.progress = nullptr;
+  (void)runPlateLoad(c, opt);
+  for (const char* s : {"fixed", "viscoelastic"})
+    for (const char* f : {"timeseries.csv", "particles.csv", "tiles.csv"}) {
+      const std::string a = slurp(side_by_side / s / f), b = slurp(one_by_one / s / f);
+      ASSERT_FALSE(a.empty()) << s << "/" << f;
+      EXPECT_EQ(a, b) << s << "/" << f;
+    }
+}
