@@ -14,6 +14,8 @@ namespace {
 // A dashpot value is valid when it is finite and non-zero: > 0 switches the part on, < 0 (also
 // -inf) off. Zero is ambiguous (a dashpot of zero viscosity would carry no force, which is not what
 // "off" means here: off = locked), and +inf is a locked dashpot, which a negative value expresses.
+constexpr double kMinTimeScale = 1e-12;  // [s]
+
 void checkDashpot(std::vector<std::string>& problems, const char* name, double c,
                   const char* part) {
   if (std::isnan(c) || c == 0.0 || c == kInf) {
@@ -37,6 +39,23 @@ std::vector<std::string> validate(const BurgersParams& p) {
     problems.push_back(
         "k2 [N/m] = " + formatValue(p.k2) +
         " is invalid while the Kelvin-Voigt branch is on (c2 > 0): allowed finite > 0");
+  }
+  // A dashpot so small against a spring that its time scale c/k vanishes makes the propagator
+  // overflow (c2 = 5e-324 gives k2/c2 = inf): below 1e-12 s a dashpot is no dashpot.
+  const auto checkTimeScale = [&](const char* c_name, double c, const char* k_name, double k) {
+    if (!(c > 0.0) || !(k > 0.0) || std::isinf(k) || std::isinf(c)) return;
+    if (!(c / k >= kMinTimeScale))
+      problems.push_back(std::string(c_name) + " [N s/m] = " + formatValue(c) + " is invalid: its time scale " +
+                         c_name + "/" + k_name + " = " + formatValue(c / k) + " s is below " +
+                         formatValue(kMinTimeScale) + " s; allowed " + c_name + " >= " +
+                         formatValue(kMinTimeScale * k) + " N s/m, or < 0 to switch it off");
+  };
+  if (problems.empty()) {
+    checkTimeScale("c1", p.c1, "k1", p.k1);
+    if (p.kelvinVoigtOn()) {  // the stiffer of the two springs it meets sets its time scale
+      const bool k1_stiffer = !std::isinf(p.k1) && p.k1 > p.k2;
+      checkTimeScale("c2", p.c2, k1_stiffer ? "k1" : "k2", k1_stiffer ? p.k1 : p.k2);
+    }
   }
   if (p.k1 == kInf && p.c1 < 0.0 && p.c2 < 0.0) {
     problems.push_back("k1 [N/m] = inf is invalid with both dashpots off (c1 = " +

@@ -1,6 +1,7 @@
 #include "world/dem_world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -389,6 +390,28 @@ void DemWorld::rebuildCandidates() {
     m_inc[ib] = static_cast<int>(k);
     m_inc_is_b[ib] = 1;
   }
+  // Chunks of the pair loop (one per thread, contiguous) and the chunk that owns each body's sums.
+  const int npi = static_cast<int>(np);
+  const int chunks = (m_settings.threads <= 1 || npi < m_settings.parallel_threshold) ? 1 : m_settings.threads;
+  m_chunk_begin.resize(static_cast<size_t>(chunks) + 1);
+  for (int c = 0; c <= chunks; ++c)
+    m_chunk_begin[c] = static_cast<int>(static_cast<long long>(npi) * c / chunks);
+  m_chunk_of.assign(static_cast<size_t>(n), kNoChunk);
+  for (int i = 0; i < n; ++i) {
+    int owner = kNoChunk;
+    for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
+      const int k = m_inc[e];
+      int c = static_cast<int>(static_cast<long long>(k) * chunks / std::max(npi, 1));
+      while (c + 1 < chunks && m_chunk_begin[c + 1] <= k) ++c;
+      while (c > 0 && m_chunk_begin[c] > k) --c;
+      if (owner == kNoChunk) owner = c;
+      else if (owner != c) {
+        owner = kSpansChunks;
+        break;
+      }
+    }
+    m_chunk_of[i] = owner;
+  }
   m_pos_at_rebuild = m_pos;
   m_rot_at_rebuild = m_rot;
   m_pairs_need_rebuild = false;
@@ -396,7 +419,6 @@ void DemWorld::rebuildCandidates() {
 }
 
 void DemWorld::computePairLoads() {
-  const int np = static_cast<int>(m_pairs.size());
   const int nm = m_n_materials;
   const double dt = m_settings.dt;
   // One pass per pair: geometry at the current positions, kinematics, the contact law, the loads.
@@ -470,28 +492,43 @@ void DemWorld::computePairLoads() {
         return Acc{g.overlap / rmin, 1};
   };
   const auto combine = [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; };
-  Acc acc{0.0, 0};
-  m_scattered = m_settings.threads <= 1 || np < m_settings.parallel_threshold;
-  if (m_scattered) {
-    // Serial: each pair's loads go straight onto its two bodies, pairs in ascending order, which
-    // is the order in which the parallel gather sums a body's pairs (its incidence list is sorted
-    // by pair): the sums are bitwise the same, without the gather's random reads.
-    const int n = bodyCount();
-    for (int i = 0; i < n; ++i) {
-      m_contact_force[i].setZero();
-      m_contact_torque[i].setZero();
-    }
-    for (int k = 0; k < np; ++k) {
-      acc = combine(acc, evaluate(k));
+  // The pair range is cut into m_chunk_begin's contiguous chunks, one task each (one chunk when
+  // serial). A pair's loads go straight onto each of its bodies whose pairs all lie in this chunk
+  // (m_chunk_of, set at the rebuild), in ascending pair order: the order in which the gather sums
+  // a body's pairs (its incidence list is sorted by pair), so the sums are bitwise those of one
+  // thread. The few bodies whose pairs span two chunks are summed by the gather afterwards.
+  const int n = bodyCount();
+  const int chunks = static_cast<int>(m_chunk_begin.size()) - 1;
+  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
+    m_contact_force[i].setZero();
+    m_contact_torque[i].setZero();
+  });
+  auto run_chunk = [&](int c) {
+    Acc local{0.0, 0};
+    for (int k = m_chunk_begin[c]; k < m_chunk_begin[c + 1]; ++k) {
+      local = combine(local, evaluate(k));
       if (!m_touch[k]) continue;
       const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
-      m_contact_force[b] += m_pair_force[k];
-      m_contact_torque[b] += m_pair_torque_b[k];
-      m_contact_force[a] -= m_pair_force[k];
-      m_contact_torque[a] += m_pair_torque_a[k];
+      if (m_chunk_of[b] == c) {
+        m_contact_force[b] += m_pair_force[k];
+        m_contact_torque[b] += m_pair_torque_b[k];
+      }
+      if (m_chunk_of[a] == c) {
+        m_contact_force[a] -= m_pair_force[k];
+        m_contact_torque[a] += m_pair_torque_a[k];
+      }
     }
+    return local;
+  };
+  Acc acc{0.0, 0};
+  if (chunks <= 1) {
+    if (chunks == 1) acc = run_chunk(0);
   } else {
-    acc = parallelReduce(np, m_settings.threads, m_settings.parallel_threshold, Acc{0.0, 0}, evaluate, combine);
+    std::array<Acc, kMaxThreads> partial;
+    partial.fill(Acc{0.0, 0});
+#pragma omp parallel for num_threads(m_settings.threads) schedule(static, 1)
+    for (int c = 0; c < chunks; ++c) partial[c] = run_chunk(c);
+    for (int c = 0; c < chunks; ++c) acc = combine(acc, partial[c]);
   }
   m_active_contacts = acc.active;
   m_max_overlap_fraction = acc.max_frac;
@@ -500,30 +537,25 @@ void DemWorld::computePairLoads() {
 void DemWorld::gatherForces() {
   const int n = bodyCount();
   const Vec3 g = m_settings.gravity;
-  if (m_scattered) {  // the pair loop has summed each body's contact loads
-    parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-      m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
-      m_torque[i] = m_contact_torque[i];
-    });
-    return;
-  }
   parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
-      const int k = m_inc[e];
-      if (!m_touch[k]) continue;
-      if (m_inc_is_b[e]) {
-        f += m_pair_force[k];
-        t += m_pair_torque_b[k];
-      } else {
-        f -= m_pair_force[k];
-        t += m_pair_torque_a[k];
+    if (m_chunk_of[i] == kSpansChunks) {  // pairs in several chunks: sum them in pair order here
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
+        const int k = m_inc[e];
+        if (!m_touch[k]) continue;
+        if (m_inc_is_b[e]) {
+          f += m_pair_force[k];
+          t += m_pair_torque_b[k];
+        } else {
+          f -= m_pair_force[k];
+          t += m_pair_torque_a[k];
+        }
       }
+      m_contact_force[i] = f;
+      m_contact_torque[i] = t;
     }
-    m_contact_force[i] = f;
-    m_contact_torque[i] = t;
-    m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + f;
-    m_torque[i] = t;
+    m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
+    m_torque[i] = m_contact_torque[i];
   });
 }
 

@@ -316,7 +316,11 @@ class DemWorld {
   std::vector<int> m_inc_fill;  // scratch for building the incidence lists
   mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
   StepTimes m_times;
-  bool m_scattered = false;  // the last pair loop summed the loads per body itself (serial)
+  // Pair-loop chunks [m_chunk_begin[c], m_chunk_begin[c+1]) and, per body, the chunk whose task
+  // sums its loads (kNoChunk: no pairs; kSpansChunks: its pairs span chunks, the gather sums them).
+  static constexpr int kNoChunk = -2, kSpansChunks = -1;
+  std::vector<int> m_chunk_begin{0, 0};
+  std::vector<int> m_chunk_of;
   bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
   bool m_nonfinite = false;      // set by integrate: a position or velocity is not finite
   int m_active_contacts = 0;
