@@ -606,6 +606,9 @@ constexpr long long kMaxTiles = 1'000'000;
 // Memory per particle of a run, measured: the paper preset, 55,092 particles, peaks at 426 MB
 // (7.7 kB each: state, contacts, broadphase proxies, packing, checkpoint buffers).
 constexpr double kBytesPerParticle = 8e3;
+// With both scenarios side by side (output.scenario_jobs = 2) two worlds live at once: measured
+// 997 MB for the paper preset's 56,928 particles (17.5 kB each).
+constexpr double kBytesPerParticleSideBySide = 18e3;
 // Body ids are 32-bit and the sweep-and-prune broadphase (bt32BitAxisSweep3) holds 2 handles per
 // body: a hard limit independent of the machine.
 constexpr double kMaxParticlesHard = 1e9;
@@ -783,7 +786,9 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   if (box_ok && rmin_ok && rmax_ok && porosity_ok && std::isfinite(c.layer_thickness) && c.layer_thickness > 0.0) {
     const double n = estimatedParticleCount(c);
     const double memory = physicalMemory();
-    const double by_memory = memory > 0.0 ? memory / kBytesPerParticle : kMaxParticlesHard;
+    const bool side_by_side = c.scenario_jobs >= 2;
+    const double per_particle = side_by_side ? kBytesPerParticleSideBySide : kBytesPerParticle;
+    const double by_memory = memory > 0.0 ? memory / per_particle : kMaxParticlesHard;
     const double limit = std::min(kMaxParticlesHard, by_memory);
     if (!(n <= limit)) {
       char buf[64];
@@ -791,8 +796,11 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
       problems.add("particles.layer_thickness x geometry.box_size^2 with r in [particles.r_min, particles.r_max] "
                    "gives about " + std::string(buf) + " particles: allowed at most " + formatValue(std::floor(limit)) +
                    (limit == by_memory && memory > 0.0
-                        ? " (this machine's " + formatValue(std::round(memory / 1e8) / 10) +
-                              " GB of memory at ~8 kB per particle, measured: 426 MB for the paper preset's 55,092)"
+                        ? " (this machine's " + formatValue(std::round(memory / 1e8) / 10) + " GB of memory at ~" +
+                              (side_by_side ? std::string("18 kB per particle with output.scenario_jobs = 2 (measured: "
+                                                          "997 MB for the paper preset's 56,928); 8 kB with 1")
+                                            : std::string("8 kB per particle, measured: 426 MB for the paper preset's 55,092")) +
+                              ")"
                         : " (32-bit body ids and broadphase handles)"));
     }
   }
