@@ -303,10 +303,7 @@ TEST(PlateLoad, ScenariosSideBySideGiveTheSameBitsAsOneAfterTheOther) {
   const fs::path one_by_one = freshDir("one_by_one");
   PlateLoadConfig c = tinyConfig();
   c.scenario_jobs = 1;
-  PlateLoadRunOptions opt;
-  opt.out_dir = one_by_one;
-  opt.progress = nullptr;
-  (void)runPlateLoad(c, opt);
+  (void)runPlateLoad(c, quietOptions(one_by_one));
   for (const char* s : {"fixed", "viscoelastic"})
     for (const char* f : {"timeseries.csv", "particles.csv", "tiles.csv"}) {
       const std::string a = slurp(side_by_side / s / f), b = slurp(one_by_one / s / f);

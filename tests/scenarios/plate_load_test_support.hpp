@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "scenarios/plate_load.hpp"
 #include "scenarios/plate_load_config.hpp"
 
 namespace subgrade::scenarios::testing {
@@ -27,6 +28,14 @@ inline std::filesystem::path freshDir(const std::string& name) {
       std::filesystem::temp_directory_path() / ("subgrade_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d;
+}
+
+/// Run options writing into `dir`, without progress lines.
+inline PlateLoadRunOptions quietOptions(const std::filesystem::path& dir) {
+  PlateLoadRunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = nullptr;
+  return opt;
 }
 
 /// The bytes of a file ("" if it cannot be read).
