@@ -17,6 +17,8 @@ cases=(
   "eta0.05_kr_derived|$base materials.kr=0 materials.ktw=0 materials.eta=0.05"
   "eta0.05_plate_guided|particles.deposition_friction=0 particles.deposition_rolling_friction=0 materials.rolling_model=yade plate.dofs=guided materials.kr=298 materials.ktw=298 materials.eta=0.05"
   "epsd2_mur0.1|$base materials.rolling_model=epsd2"
+  "eta0.05_face_radius_yade|$base materials.kr=298 materials.ktw=298 materials.eta=0.05 materials.face_radius=yade"
+  "eta0.05_dt_yade|$base materials.kr=298 materials.ktw=298 materials.eta=0.05 time.dt=8.14e-6"
 )
 run_case() {
   local name=${1%%|*} sets=${1#*|} args=()

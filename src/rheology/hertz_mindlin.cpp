@@ -120,6 +120,8 @@ std::vector<std::string> validate(const HertzMindlinPair& p) {
   nonNegative("alpha [-]", p.alpha);
   nonNegative("cn_coef [Pa^0.5]", p.cn_coef);
   nonNegative("ct_coef [Pa^0.5]", p.ct_coef);
+  if (!(p.face_radius_factor > 0.0 && p.face_radius_factor <= 1.0))
+    out.push_back(rangeProblem("face_radius_factor [-]", p.face_radius_factor, "(0, 1]"));
   for (auto& s : validate(RollingParams{p.rolling, p.kr, p.ktw, p.eta})) out.push_back(std::move(s));
   // The hot-path coefficients must be the ones the moduli imply (a pair edited after
   // makeHertzMindlinPair would otherwise use stale values).

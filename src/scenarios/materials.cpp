@@ -8,22 +8,27 @@ rheology::HertzMaterial hertzMaterial(const MaterialConfig& m) {
 
 void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles, const MaterialConfig& tiles,
                               const MaterialConfig& plate, const MaterialConfig& walls, double restitution,
-                              const rheology::RollingParams& rolling) {
+                              const rheology::RollingParams& rolling, bool yade_face_radius) {
   const auto p = hertzMaterial(particles);
-  auto model = [&](const MaterialConfig& other, const rheology::RollingParams& r) {
-    return world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(p, hertzMaterial(other), restitution, r));
+  // face: R* = factor R for a sphere on that material's faces (tiles and walls are boxes, the
+  // plate is facets); Yade's refR convention when asked, else the true Hertz value.
+  auto model = [&](const MaterialConfig& other, const rheology::RollingParams& r, double face) {
+    rheology::HertzMindlinPair pair = rheology::makeHertzMindlinPair(p, hertzMaterial(other), restitution, r);
+    pair.face_radius_factor = yade_face_radius ? face : 1.0;
+    return world::ContactModel::makeHertz(pair);
   };
   rheology::RollingParams wall_rolling = rolling;
   if (walls.friction == 0.0) wall_rolling.model = rheology::RollingModel::None;
-  w.setContactModel(kParticles, kParticles, model(particles, rolling));
-  w.setContactModel(kParticles, kTiles, model(tiles, rolling));
-  w.setContactModel(kParticles, kPlate, model(plate, rolling));
-  w.setContactModel(kParticles, kWalls, model(walls, wall_rolling));
+  w.setContactModel(kParticles, kParticles, model(particles, rolling, 1.0));
+  w.setContactModel(kParticles, kTiles, model(tiles, rolling, 0.5));
+  w.setContactModel(kParticles, kPlate, model(plate, rolling, 2.0 / 3.0));
+  w.setContactModel(kParticles, kWalls, model(walls, wall_rolling, 0.5));
 }
 
 void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, GranularPhase phase) {
   if (phase == GranularPhase::Material) {
-    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution, rollingParams(c));
+    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution, rollingParams(c),
+                             c.face_radius == "yade");
     return;
   }
   // Deposition: the same elastic constants, the preparation's friction and (epsd2) rolling
@@ -38,7 +43,7 @@ void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, Gra
   rheology::RollingParams r;
   r.model = rheology::RollingModel::Epsd2;
   setGranularContactModels(w, deposit(c.particles), deposit(c.tiles), deposit(c.plate_material), c.walls,
-                           c.restitution, r);
+                           c.restitution, r, c.face_radius == "yade");
 }
 
 std::vector<BodyId> addSquareFunnel(world::DemWorld& w, double L, double z_bottom, double z_top, double thickness) {

@@ -18,7 +18,7 @@ rheology::HertzMaterial hertzMaterial(const MaterialConfig& m);
 /// given a rolling couple either).
 void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles, const MaterialConfig& tiles,
                               const MaterialConfig& plate, const MaterialConfig& walls, double restitution,
-                              const rheology::RollingParams& rolling = {});
+                              const rheology::RollingParams& rolling = {}, bool yade_face_radius = false);
 
 /// Which parameters a plate-load scene's contacts use.
 enum class GranularPhase {

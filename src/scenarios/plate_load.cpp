@@ -143,6 +143,10 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
   if (s == PlateScenario::Viscoelastic) {
     for (BodyId t : m_tiles) w.setDofs(t, world::DofMask::verticalOnly());
     m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg), world::kVerticalAxis);
+    if (m_cfg.release_time > 0.0) {
+      m_release_pending = true;
+      w.addCallback([this](world::DemWorld& wd) { applyRelease(wd); });
+    }
   }
   if (m_cfg.protocol == "din18134") {
     m_schedule = din18134::schedule(dinProtocol(m_cfg));
@@ -177,6 +181,31 @@ void PlateLoadSimulation::applyLoad(world::DemWorld& w) {
   // Called in the pre-integration phase: time() is the force-evaluation time.
   const double F = plateLoad(w.time());
   if (F > 0.0) w.addForce(m_plate, Vec3(0, 0, -F));
+}
+
+void PlateLoadSimulation::applyRelease(world::DemWorld& w) {
+  // Pre-integration: the contact forces are this step's. At the first step after t_ref each tile
+  // is held by exactly what the layer puts on it, so nothing moves at the switch; the holding
+  // force then decreases linearly and the supports take the weight over without a step load.
+  if (m_release_pending) {
+    m_release_hold.resize(m_tiles.size());
+    for (size_t k = 0; k < m_tiles.size(); ++k) m_release_hold[k] = -w.contactForce(m_tiles[k]).z();
+    m_release_pending = false;
+  }
+  const double s = releaseFraction(w.time());
+  if (s <= 0.0) return;
+  for (size_t k = 0; k < m_tiles.size(); ++k) w.addForce(m_tiles[k], Vec3(0, 0, s * m_release_hold[k]));
+}
+
+double PlateLoadSimulation::releaseFraction(double t) const {
+  if (m_release_hold.empty() || m_cfg.release_time <= 0.0) return 0.0;
+  return std::clamp(1.0 - (t - m_cfg.t_ref) / m_cfg.release_time, 0.0, 1.0);
+}
+
+double PlateLoadSimulation::releaseHeldTotal() const {
+  double sum = 0.0;
+  for (double f : m_release_hold) sum += f;
+  return sum;
 }
 
 Vec3 PlateLoadSimulation::referencePosition(BodyId i) const {
@@ -255,6 +284,12 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
     c.support_states = m_support->states();
   }
   c.scalars.emplace_back("has_plate", hasPlate() ? 1.0 : 0.0);
+  // The release of the tiles (viscoelastic, release_time > 0): pending, or each tile's hold.
+  if (m_support && m_cfg.release_time > 0.0) {
+    c.scalars.emplace_back("release_pending", m_release_pending ? 1.0 : 0.0);
+    for (size_t k = 0; k < m_release_hold.size(); ++k)
+      c.scalars.emplace_back("release_hold_" + std::to_string(k), m_release_hold[k]);
+  }
   // din18134: the readings taken so far (settlement since t_ref and time of each).
   if (!m_schedule.empty()) c.scalars.emplace_back("din_readings", static_cast<double>(m_readings.size()));
   for (size_t k = 0; k < m_readings.size(); ++k) {
@@ -273,6 +308,20 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
       throw InputError({"checkpoint '" + c.label + "' has no foundation state for " +
                         std::to_string(m_support->size()) + " tiles"});
     m_support->restore(c.support_reference, c.support_states);
+    if (m_cfg.release_time > 0.0) {
+      const auto pending = io::findScalar(c, "release_pending");
+      if (!pending) throw InputError({"checkpoint '" + c.label + "' has no state of the tiles' release"});
+      m_release_pending = *pending > 0.5;
+      m_release_hold.clear();
+      if (!m_release_pending) {
+        m_release_hold.resize(m_tiles.size());
+        for (size_t k = 0; k < m_tiles.size(); ++k) {
+          const auto f = io::findScalar(c, "release_hold_" + std::to_string(k));
+          if (!f) throw InputError({"checkpoint '" + c.label + "' lacks the release hold of tile " + std::to_string(k)});
+          m_release_hold[k] = *f;
+        }
+      }
+    }
   }
   m_readings.clear();
   const auto n = io::findScalar(c, "din_readings");

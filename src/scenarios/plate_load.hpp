@@ -102,9 +102,15 @@ class PlateLoadSimulation {
   /// Total weight of the particles [N].
   double particleWeight() const;
   PlateScenario scenario() const { return m_scenario; }
+  /// Viscoelastic scenario: the total force that holds the tiles at t_ref, handed over to their
+  /// supports linearly over foundation.release_time (0 before the first step after t_ref and for
+  /// a sudden release) [N], and the part of it still held at time t.
+  double releaseHeldTotal() const;
+  double releaseFraction(double t) const;
 
  private:
   void applyLoad(world::DemWorld& w);
+  void applyRelease(world::DemWorld& w);
   Vec3 referencePosition(BodyId i) const;
 
   PlateLoadConfig m_cfg;
@@ -118,6 +124,10 @@ class PlateLoadSimulation {
   BodyId m_plate = kNoBody;
   double m_dt_rayleigh = 0.0;
   world::BurgersSupport* m_support = nullptr;
+  // Release of the tiles onto their supports: each tile's force at t_ref, taken at the first
+  // force evaluation of the scenario (m_release_pending until then).
+  std::vector<double> m_release_hold;
+  bool m_release_pending = false;
   PlateScenario m_scenario = PlateScenario::Fixed;
   bool m_started_scenario = false;
   std::vector<Vec3> m_reference;  // every body at t_ref (empty before)

@@ -109,6 +109,10 @@ std::vector<Binding> makeBindings() {
       "rolling/twisting law from t_plate on: yade (Yade's Mindlin with moments, kr ktw eta) | epsd2 "
       "(LIGGGHTS, mu_r = rolling_friction) | none",
       &C::rolling_model);
+  add("materials.face_radius", "[-]",
+      "Hertz radius of a sphere on a tile, wall or plate facet: hertz (R, the true value; default) | yade "
+      "(Yade's R/2 on boxes, 2R/3 on facets)",
+      &C::face_radius);
   add("materials.kr", "[N m/rad]", "yade: bending stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
       &C::kr);
   add("materials.ktw", "[N m/rad]", "yade: twisting stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
@@ -157,6 +161,10 @@ std::vector<Binding> makeBindings() {
   add("foundation.k2", "[N/m]", "per-tile Kelvin-Voigt spring (paper: 6250)", &C::k2);
   add("foundation.c2", "[N s/m]",
       "per-tile Kelvin-Voigt dashpot; negative = branch off (paper: 12500)", &C::c2);
+  add("foundation.release_time", "[s]",
+      "the layer's weight is handed over to the supports linearly over this time from t_ref; 0 = the "
+      "paper's sudden release (the layer rings on its supports; not in the paper)",
+      &C::release_time);
   add("foundation.kb1", "[N/m^3]",
       "bedding modulus, k1 = kb1 x tile top area; nan = unset (paper's values imply 2e7)", &C::kb1);
   add("foundation.kb2", "[N/m^3]",
@@ -831,6 +839,8 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   ck.nonNegative("particles.deposition_rolling_friction", c.deposition_rolling_friction);
   if (!parseRollingModel(c.rolling_model))
     ck.fail("materials.rolling_model", "\"" + c.rolling_model + "\"", "yade, epsd2 or none");
+  if (c.face_radius != "hertz" && c.face_radius != "yade")
+    ck.fail("materials.face_radius", "\"" + c.face_radius + "\"", "hertz or yade");
   ck.nonNegative("materials.kr", c.kr);
   ck.nonNegative("materials.ktw", c.ktw);
   ck.nonNegative("materials.eta", c.eta);
@@ -848,6 +858,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   }
 
   // [foundation]
+  ck.nonNegative("foundation.release_time", c.release_time);
   bool moduli_ok = bedding(ck, "foundation.kb1", c.kb1, false);
   moduli_ok = bedding(ck, "foundation.kb2", c.kb2, false) && moduli_ok;
   moduli_ok = bedding(ck, "foundation.cb1", c.cb1, true) && moduli_ok;

@@ -80,6 +80,10 @@ struct PlateLoadConfig {
   /// [materials] rolling_model: "yade" (Yade's Hertz-Mindlin with moments: kr, ktw, eta), "epsd2"
   /// (LIGGGHTS: the materials' rolling_friction) or "none" [-]
   std::string rolling_model = "yade";
+  /// Hertz radius of a sphere on a flat face (tile, wall, plate facet): "hertz" (R, the true
+  /// sphere-plane value; default) or "yade" (Yade's refR convention: R/2 on a box, 2R/3 on a
+  /// facet, softer contacts; for the cross-check with Yade, issue 12).
+  std::string face_radius = "hertz";
   double kr = 0.0;   ///< [materials] yade bending stiffness [N m/rad]; 0 = kt Rbar^2 per contact
   double ktw = 0.0;  ///< [materials] yade twisting stiffness [N m/rad]; 0 = kt Rbar^2 per contact
   double eta = 0.3;  ///< [materials] yade bending cap coefficient, |Mr| <= eta Rbar Fn [-]; 0 = no cap
@@ -102,6 +106,14 @@ struct PlateLoadConfig {
   double kb2 = std::numeric_limits<double>::quiet_NaN();  ///< [N/m^3]; NaN = unset
   double cb1 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
   double cb2 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
+  /// Time over which the layer's weight is handed over to the supports from t_ref [s]. Each tile
+  /// is first held by a force equal to what it carries at t_ref, removed linearly over this time,
+  /// so the supports take the weight gradually. 0 = the paper's sudden release: the whole weight
+  /// is a step load on unloaded supports and the layer rings on them at its mass-on-k1 frequency
+  /// (18 Hz in the quick preset), which the Kelvin-Voigt dashpot hardly damps (c2 omega >> k1):
+  /// the tiles' force swings between 0.35 and 1.87 of the weight plus the load during the ramp
+  /// (measured, quick preset; README "Release onto the supports"). Not in the paper.
+  double release_time = 0.2;
 
   // [loading]
   /// "ramp" (the paper's: linear to F_max in ramp_time, held to t_end) or "din18134" (load

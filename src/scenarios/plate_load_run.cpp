@@ -796,6 +796,8 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
                          // How this run got its specimen (a resumed or repeated run reuses its own).
                          {"specimen_reused_from", info.specimen_from.string()}}}};
     summary["loading_protocol"] = cfg.protocol;
+    if (s == PlateScenario::Viscoelastic)
+      summary["foundation"] = {{"release_time_s", cfg.release_time}, {"release_held_total_N", sim.releaseHeldTotal()}};
     if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);
     io::OutputFile f(dir / "summary.json");
     f.printf("%s\n", summary.dump(2).c_str());

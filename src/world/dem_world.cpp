@@ -475,7 +475,8 @@ void DemWorld::computePairLoads() {
           case ContactModel::Kind::Linear: load = rheology::linearContact(model.linear, kin, pair.history); break;
           case ContactModel::Kind::HertzMindlin: {
             const double ra = sphere_a ? A.radius : kInf;
-            load = rheology::hertzMindlin(model.hertz, rheology::effectiveRadius(ra, B.radius),
+            const double Rs = sphere_a ? rheology::effectiveRadius(ra, B.radius) : model.hertz.face_radius_factor * B.radius;
+            load = rheology::hertzMindlin(model.hertz, Rs,
                                           rheology::meanRadius(ra, B.radius), rheology::effectiveMass(A.mass, B.mass),
                                           kin, pair.history);
             break;
@@ -644,7 +645,7 @@ double DemWorld::estimateCriticalTimeStep(BodyId& worst) const {
       kt = model.linear.kt;
     } else if (model.kind == ContactModel::Kind::HertzMindlin) {
       const double ra = m_kind[a] == ShapeKind::Sphere ? m_radius[a] : kInf;
-      const double Rs = rheology::effectiveRadius(ra, m_radius[b]);
+      const double Rs = std::isinf(ra) ? model.hertz.face_radius_factor * m_radius[b] : rheology::effectiveRadius(ra, m_radius[b]);
       kn = rheology::hertzNormalStiffness(model.hertz, Rs, m_overlap[k]);
       kt = kn * 4.0 * model.hertz.G_star / model.hertz.E_star;  // 8 G* sqrt(R d) / (2 E* sqrt(R d))
     }

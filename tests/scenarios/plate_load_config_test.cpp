@@ -413,6 +413,18 @@ TEST(PlateLoadConfig, ValidateCatchesMaterialAndFoundationProblems) {
   c = PlateLoadConfig{};
   c.cb2 = 0.0;
   EXPECT_TRUE(anyContains(sc::validate(c), "foundation.cb2 [N s/m^3] = 0"));
+  c = PlateLoadConfig{};
+  c.release_time = -0.1;
+  c.face_radius = "Yade";
+  const auto p2 = sc::validate(c);
+  EXPECT_EQ(p2.size(), 2u) << joined(p2);
+  EXPECT_TRUE(anyContains(p2, "foundation.release_time [s] = -0.1 is invalid: allowed finite >= 0"));
+  EXPECT_TRUE(anyContains(p2, "materials.face_radius [-] = \"Yade\" is invalid: allowed hertz or yade"));
+  c.release_time = std::numeric_limits<double>::quiet_NaN();
+  c.face_radius = "yade";
+  EXPECT_TRUE(anyContains(sc::validate(c), "foundation.release_time [s] = nan"));
+  EXPECT_EQ(PlateLoadConfig{}.release_time, 0.2);  // not in the paper: README "Release onto the supports"
+  EXPECT_EQ(PlateLoadConfig{}.face_radius, "hertz");
 }
 
 TEST(PlateLoadConfig, TomlRoundTripIsExact) {

@@ -2,6 +2,9 @@
 // the qualitative acceptance of issue 4, checkpoint/resume identity, bad input.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +40,27 @@ std::vector<TileRow> readTiles(const fs::path& p) {
     rows.push_back(r);
   }
   return rows;
+}
+
+/// The tiles' force in the first sample of a scenario's timeseries.csv (t_ref) [N].
+double ts0TilesForce(const fs::path& dir) {
+  Problems pr;
+  auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv", {"tiles_force_z"}, pr);
+  return ts["tiles_force_z"].empty() ? 0.0 : ts["tiles_force_z"].front();
+}
+
+/// Root mean square of tiles_force_z / (tiles_force_z at t_ref + F) - 1 over a scenario's series:
+/// how far the tiles' force strays from the weight plus the load while the layer rings.
+double forceScatter(const fs::path& scenario_dir) {
+  Problems pr;
+  auto ts = io::readNumericCsv(scenario_dir / "timeseries.csv", {"F", "tiles_force_z"}, pr);
+  EXPECT_TRUE(pr.empty());
+  const auto& F = ts["F"];
+  const auto& R = ts["tiles_force_z"];
+  double sq = 0.0;
+  for (size_t k = 1; k < R.size(); ++k) sq += std::pow(R[k] / (R.front() + F[k]) - 1.0, 2);
+  EXPECT_GT(R.size(), 20u);
+  return std::sqrt(sq / std::max<double>(1.0, static_cast<double>(R.size()) - 1.0));
 }
 
 /// One shared run of both scenarios (the suite's most expensive part, a few seconds).
@@ -95,6 +119,15 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
     const PlateLoadConfig cfg = tinyConfig();
     const rheology::BurgersParams bp = tileBurgersParams(cfg);
     ASSERT_LT(bp.c1, 0.0);  // the paper's Zener support: Maxwell dashpot off
+    // During the release the supports carry the tiles' force less the part still held, which
+    // decreases linearly from the tiles' force at t_ref (summary.json) to 0 over release_time.
+    ASSERT_GT(cfg.release_time, 0.0);
+    const auto summary = nlohmann::json::parse(slurp(dir / "viscoelastic/summary.json"));
+    const double held = summary.at("foundation").at("release_held_total_N").get<double>();
+    EXPECT_NEAR(held, ts0TilesForce(dir), 0.05 * held);  // the first sample: what the tiles carry at t_ref
+    auto support_force = [&](double t, double R) {
+      return R - held * std::clamp(1.0 - (t - cfg.t_ref) / cfg.release_time, 0.0, 1.0);
+    };
     Problems pr;
     auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv", {"t", "tiles_force_z", "tiles_mean_uz"}, pr);
     ASSERT_TRUE(pr.empty());
@@ -106,8 +139,9 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
     int hold_n = 0, n = 0;
     for (size_t k = 1; k < t.size(); ++k) {
       const double a = std::exp(-bp.k2 / bp.c2 * (t[k] - t[k - 1]));
-      x = x * a + (1.0 - a) * 0.5 * (R[k - 1] + R[k]) / bp.k2;
-      const double predicted = -(R[k] / bp.k1 + x) / n_tiles;
+      const double Rs0 = support_force(t[k - 1], R[k - 1]), Rs1 = support_force(t[k], R[k]);
+      x = x * a + (1.0 - a) * 0.5 * (Rs0 + Rs1) / bp.k2;
+      const double predicted = -(Rs1 / bp.k1 + x) / n_tiles;
       if (t[k] < cfg.t_ref + 0.05) continue;  // the first samples: the supports are still picking up the weight
       const double ratio = mean_uz[k] / predicted;
       sum += ratio;
@@ -144,6 +178,34 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
   EXPECT_LT(under / n_under, -1e-3);
   // The plate settles more on the soft foundation.
   EXPECT_GT(info.scenarios[1].final_row.plate_settlement, info.scenarios[0].final_row.plate_settlement);
+}
+
+// The layer's weight handed over to the supports over foundation.release_time: the tiles' force
+// stays on the layer's weight; released at once (the paper's protocol), the layer rings on its
+// supports, a step load the Kelvin-Voigt dashpot hardly damps. A plate load of 1 N isolates the
+// release (the tiny preset's 0.3 s ramp to 17.7 kN rings by itself). Measured: rms 0.029 against
+// 0.373. A release that were a no-op, or held the tiles by the wrong sign or amount, fails.
+TEST(PlateLoad, GradualReleaseKeepsTheTilesForceOnTheLayersWeight) {
+  double scatter[2] = {0, 0}, held[2] = {0, 0};
+  for (int gradual = 0; gradual < 2; ++gradual) {
+    const fs::path d = freshDir(gradual ? "release_gradual" : "release_sudden");
+    PlateLoadConfig cfg = tinyConfig(1);
+    cfg.F_max = 1.0;
+    cfg.release_time = gradual ? 0.2 : 0.0;
+    PlateLoadRunOptions opt = quietOptions(d);
+    opt.scenarios = {PlateScenario::Viscoelastic};
+    runPlateLoad(cfg, opt);
+    scatter[gradual] = forceScatter(d / "viscoelastic");
+    held[gradual] = nlohmann::json::parse(slurp(d / "viscoelastic/summary.json"))
+                        .at("foundation").at("release_held_total_N").get<double>();
+    if (gradual) {
+      EXPECT_NEAR(held[gradual], ts0TilesForce(d), 0.05 * held[gradual]);  // what the tiles carry at t_ref
+    }
+  }
+  std::printf("rms scatter of the tiles' force: sudden release %.4f, gradual %.4f\n", scatter[0], scatter[1]);
+  EXPECT_LT(scatter[1], 0.25 * scatter[0]);
+  EXPECT_LT(scatter[1], 0.06);
+  EXPECT_EQ(held[0], 0.0);
 }
 
 TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {

@@ -108,3 +108,39 @@ TEST(RollingResistance, TwoEqualSpheresCapTheMomentWithTheMeanRadius) {
   EXPECT_NEAR(t_stop / expected, 1.0, 0.01) << "stopped at " << t_stop << " s, expected " << expected << " s";
   EXPECT_NEAR(w.angularVelocity(ib).x(), -w.angularVelocity(ia).x(), 1e-9);  // symmetric braking
 }
+
+TEST(HertzFaceRadius, SphereOnABoxRestsAtTheHertzOverlapOfItsFaceRadius) {
+  // A sphere resting on a box under gravity settles at the static Hertz overlap of R* = factor R:
+  // factor 1 (the true sphere-plane value, the default) and 0.5 (Yade's box convention, issue 12),
+  // deeper by 2^(1/3) = 1.26. A world that ignored the factor, or applied it between two spheres'
+  // radii, would sit at the other overlap.
+  const double g = 10.0;
+  for (const double factor : {1.0, 0.5}) {
+    WorldSettings s;
+    s.gravity = Vec3(0, 0, -g);
+    s.dt = 2e-6;
+    s.verlet_distance = 1e-3;
+    DemWorld w(s);
+    rheology::HertzMindlinPair p = rheology::makeHertzMindlinPair(grain(), grain(), 0.5);
+    p.face_radius_factor = factor;
+    ASSERT_TRUE(rheology::validate(p).empty());
+    w.setContactModel(kGrain, kGrain, ContactModel::makeHertz(p));
+    BoxDef floor;
+    floor.position = Vec3(0, 0, -0.05);
+    floor.half_extents = Vec3(0.1, 0.1, 0.05);
+    floor.material = kGrain;
+    w.addBox(floor);
+    SphereDef b;
+    b.radius = kR;
+    b.density = kRho;
+    b.material = kGrain;
+    b.position = Vec3(0, 0, kR);  // touching, released at rest: it rings about the static overlap and settles
+    const BodyId ball = w.addSphere(b);
+    for (int i = 0; i < 20000; ++i) ASSERT_TRUE(w.step().ok());
+    const double expected = hertzOverlap(kMass * g, factor * kR);
+    EXPECT_NEAR((kR - w.position(ball).z()) / expected, 1.0, 0.01) << "factor " << factor;
+  }
+  rheology::HertzMindlinPair bad = rheology::makeHertzMindlinPair(grain(), grain(), 0.5);
+  bad.face_radius_factor = 0.0;
+  EXPECT_FALSE(rheology::validate(bad).empty());
+}
