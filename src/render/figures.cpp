@@ -263,6 +263,14 @@ void drawSphere(GLuint list, const std::array<double, 3>& c, double r) {
   glPopMatrix();
 }
 
+/// Rasterises what has been drawn every `every` spheres: Mesa's software rasteriser bins a whole
+/// frame's triangles before drawing them. Rendering the paper preset's figures (57,000 spheres)
+/// peaked at 753 MB without flushing, 627 MB flushing every 4096 and 526 MB every 512 spheres
+/// (`/usr/bin/time -v plate-load render`). Depth-tested opaque drawing: the PNGs are byte-identical.
+void flushEvery(std::size_t k, std::size_t every = 512) {
+  if ((k + 1) % every == 0) glFlush();
+}
+
 std::vector<Point> platePolygon(const SceneInfo& s, const Axes& ax) {
   // Vertex k at angle 2 pi k / edges from the x axis (the convention of the plate mesh).
   std::vector<Point> pts;
@@ -329,10 +337,12 @@ RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scal
   const double view[16] = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, yc, 1};
   glMultMatrixd(view);
   const GLuint list = sphereList(28, 18);
-  for (const auto& p : parts) {
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const auto& p = parts[k];
     const Rgb c = scale_mm(norm3(p.u) * 1000.0);
     glColor3ub(c.r, c.g, c.b);
     drawSphere(list, p.x, p.r);
+    flushEvery(k);
   }
   glDeleteLists(list, 1);
   cv.begin2d();
@@ -601,12 +611,14 @@ Image renderOverview(const PlateLoadScenario& sc) {
 
   // Spheres: sand colours varied per id (deterministic), so the packing reads as grains.
   const GLuint list = sphereList(16, 10);
-  for (const auto& p : sc.particles) {
+  for (std::size_t k = 0; k < sc.particles.size(); ++k) {
+    const auto& p = sc.particles[k];
     const unsigned hsh = static_cast<unsigned>(p.id) * 2654435761u;
     const double v = ((hsh >> 16) & 0xFF) / 255.0;
     glColor3ub(static_cast<GLubyte>(196 + 30 * v), static_cast<GLubyte>(160 + 28 * v),
                static_cast<GLubyte>(108 + 22 * v));
     drawSphere(list, p.x, p.r);
+    flushEvery(k);
   }
   glDeleteLists(list, 1);
 
