@@ -19,6 +19,7 @@ cases=(
   "epsd2_mur0.1|$base materials.rolling_model=epsd2"
   "eta0.05_face_radius_yade|$base materials.kr=298 materials.ktw=298 materials.eta=0.05 materials.face_radius=yade"
   "eta0.05_dt_yade|$base materials.kr=298 materials.ktw=298 materials.eta=0.05 time.dt=8.14e-6"
+  "eta0.05_dtfrac0.1|$base materials.kr=298 materials.ktw=298 materials.eta=0.05 time.dt_fraction=0.1"
 )
 run_case() {
   local name=${1%%|*} sets=${1#*|} args=()
