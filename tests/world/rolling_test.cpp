@@ -31,6 +31,25 @@ double hertzOverlap(double force, double R_star) {
   return std::pow(3.0 * force / (4.0 * E_star * std::sqrt(R_star)), 2.0 / 3.0);
 }
 
+/// A fixed box of the grain material whose top face is z = 0.
+void addFloor(DemWorld& w, const Vec3& centre_xy, const Vec3& half_extents) {
+  BoxDef floor;
+  floor.position = Vec3(centre_xy.x(), centre_xy.y(), -half_extents.z());
+  floor.half_extents = half_extents;
+  floor.material = kGrain;
+  w.addBox(floor);
+}
+
+/// A grain sphere of radius kR at `position`.
+SphereDef grainAt(const Vec3& position) {
+  SphereDef b;
+  b.radius = kR;
+  b.density = kRho;
+  b.material = kGrain;
+  b.position = position;
+  return b;
+}
+
 }  // namespace
 
 TEST(RollingResistance, SphereRollingOnAFaceStopsAfterTheCapDistance) {
@@ -46,16 +65,8 @@ TEST(RollingResistance, SphereRollingOnAFaceStopsAfterTheCapDistance) {
   s.verlet_distance = 2e-3;
   DemWorld w(s);
   setYade(w, 0.0, eta);  // kr = kt R^2 per contact
-  BoxDef floor;
-  floor.position = Vec3(0.2, 0, -0.05);
-  floor.half_extents = Vec3(0.5, 0.5, 0.05);
-  floor.material = kGrain;
-  w.addBox(floor);
-  SphereDef b;
-  b.radius = kR;
-  b.density = kRho;
-  b.material = kGrain;
-  b.position = Vec3(0, 0, kR - hertzOverlap(kMass * g, kR));
+  addFloor(w, Vec3(0.2, 0, 0), Vec3(0.5, 0.5, 0.05));
+  SphereDef b = grainAt(Vec3(0, 0, kR - hertzOverlap(kMass * g, kR)));
   b.velocity = Vec3(v0, 0, 0);
   b.angular_velocity = Vec3(0, v0 / kR, 0);  // rolling towards +x
   const BodyId ball = w.addSphere(b);
@@ -125,17 +136,9 @@ TEST(HertzFaceRadius, SphereOnABoxRestsAtTheHertzOverlapOfItsFaceRadius) {
     p.face_radius_factor = factor;
     ASSERT_TRUE(rheology::validate(p).empty());
     w.setContactModel(kGrain, kGrain, ContactModel::makeHertz(p));
-    BoxDef floor;
-    floor.position = Vec3(0, 0, -0.05);
-    floor.half_extents = Vec3(0.1, 0.1, 0.05);
-    floor.material = kGrain;
-    w.addBox(floor);
-    SphereDef b;
-    b.radius = kR;
-    b.density = kRho;
-    b.material = kGrain;
-    b.position = Vec3(0, 0, kR);  // touching, released at rest: it rings about the static overlap and settles
-    const BodyId ball = w.addSphere(b);
+    addFloor(w, Vec3::Zero(), Vec3(0.1, 0.1, 0.05));
+    // Touching, released at rest: it rings about the static overlap and settles.
+    const BodyId ball = w.addSphere(grainAt(Vec3(0, 0, kR)));
     for (int i = 0; i < 20000; ++i) ASSERT_TRUE(w.step().ok());
     const double expected = hertzOverlap(kMass * g, factor * kR);
     EXPECT_NEAR((kR - w.position(ball).z()) / expected, 1.0, 0.01) << "factor " << factor;
