@@ -133,8 +133,8 @@ static void BM_WorldRebuild(benchmark::State& state) {
 BENCHMARK(BM_WorldRebuild)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
 
 /// Building Bullet's sweep and prune for N resting spheres (the first step of a world, or of a
-/// world restored from a checkpoint): the insertion sorts each new handle's edges into three
-/// axes, O(N^2) swaps in all. Timed: the first step of a fresh world.
+/// world restored from a checkpoint): the bulk build sorts the axes once, O(N log N), where
+/// Bullet's one-by-one insertion made O(N^2) swaps. Timed: the first step of a fresh world.
 static void BM_BroadphaseBuild(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   for (auto _ : state) {
@@ -160,6 +160,6 @@ static void BM_BroadphaseBuild(benchmark::State& state) {
     state.ResumeTiming();
   }
 }
-BENCHMARK(BM_BroadphaseBuild)->Arg(5000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_BroadphaseBuild)->Arg(5000)->Arg(20000)->Arg(57000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

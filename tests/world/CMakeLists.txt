@@ -1,3 +1,3 @@
 subgrade_test(world_test
-  SOURCES world_test.cpp readme_example_test.cpp rolling_test.cpp
+  SOURCES world_test.cpp readme_example_test.cpp rolling_test.cpp broadphase_test.cpp
   LIBS subgrade_world)

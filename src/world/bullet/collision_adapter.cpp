@@ -8,6 +8,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/mesh.hpp"
@@ -22,13 +23,117 @@ btQuaternion toBt(const Quat& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w(
 
 constexpr int kGroupSphere = 1;
 constexpr int kGroupOther = 2;
+
+/// Bullet's 32-bit sweep and prune with a bulk build. Bullet inserts a proxy by appending its six
+/// edges at the ends of the three axes and swapping them down into place, O(N) each: O(N^2) for a
+/// world (about 120 s at 57,000 bodies, once per world). Here the proxies registered before the
+/// first query only get a handle; the first query sorts each axis once (O(N log N)) and adds the
+/// overlapping pairs by one sweep along x, leaving exactly the state the incremental insertions
+/// would have left: every axis sorted, each handle's edge indices, and in the pair cache every
+/// pair whose boxes overlap on all three axes (the cache's filter decides as it does for
+/// insertions). From then on it is Bullet's incremental sweep and prune, unchanged. Uses the
+/// protected interface Bullet gives subclasses (handles, edges, quantisation, the pair cache).
+class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
+ public:
+  BulkSweepAndPrune(const btVector3& lo, const btVector3& hi, unsigned max_handles)
+      : bt32BitAxisSweep3(lo, hi, max_handles, nullptr, /*disableRaycastAccelerator=*/true) {}
+
+  btBroadphaseProxy* createProxy(const btVector3& aabb_min, const btVector3& aabb_max, int shape_type, void* user,
+                                 int group, int mask, btDispatcher* dispatcher) override {
+    if (!m_deferring) return bt32BitAxisSweep3::createProxy(aabb_min, aabb_max, shape_type, user, group, mask, dispatcher);
+    const unsigned h = allocHandle();
+    Handle* p = getHandle(h);
+    p->m_uniqueId = static_cast<int>(h);
+    p->m_clientObject = user;
+    p->m_collisionFilterGroup = group;
+    p->m_collisionFilterMask = mask;
+    p->m_aabbMin = aabb_min;
+    p->m_aabbMax = aabb_max;
+    p->m_dbvtProxy = nullptr;
+    return p;
+  }
+
+  void setAabb(btBroadphaseProxy* proxy, const btVector3& aabb_min, const btVector3& aabb_max,
+               btDispatcher* dispatcher) override {
+    if (!m_deferring) return bt32BitAxisSweep3::setAabb(proxy, aabb_min, aabb_max, dispatcher);
+    proxy->m_aabbMin = aabb_min;
+    proxy->m_aabbMax = aabb_max;
+  }
+
+  void destroyProxy(btBroadphaseProxy* proxy, btDispatcher* dispatcher) override {
+    finishBulk();
+    bt32BitAxisSweep3::destroyProxy(proxy, dispatcher);
+  }
+
+  /// Sorts the deferred proxies into the axes and fills the pair cache; later proxies are
+  /// inserted one by one as Bullet does. Idempotent.
+  void finishBulk() {
+    if (!m_deferring) return;
+    m_deferring = false;
+    const unsigned n = m_numHandles;  // handles 1..n, allocated in order from a fresh pool
+    std::vector<unsigned> lo(3 * static_cast<size_t>(n) + 3), hi(lo.size());
+    for (unsigned h = 1; h <= n; ++h) {
+      quantize(&lo[3 * h], getHandle(h)->m_aabbMin, 0);
+      quantize(&hi[3 * h], getHandle(h)->m_aabbMax, 1);
+    }
+    std::vector<Edge> edges(2 * static_cast<size_t>(n));
+    for (int axis = 0; axis < 3; ++axis) {
+      for (unsigned h = 1; h <= n; ++h) {
+        edges[2 * (h - 1)] = Edge{lo[3 * h + axis], h};
+        edges[2 * (h - 1) + 1] = Edge{hi[3 * h + axis], h};
+      }
+      // A minimum is even and a maximum odd, so no minimum ties a maximum: any order of ties is
+      // the sorted order Bullet's insertions keep. Stable, so the build is reproducible.
+      std::stable_sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.m_pos < b.m_pos; });
+      Edge* out = m_pEdges[axis];
+      out[0] = Edge{0, 0};
+      for (unsigned e = 0; e < 2 * n; ++e) {
+        out[e + 1] = edges[e];
+        Handle* p = getHandle(edges[e].m_handle);
+        if (edges[e].IsMax()) p->m_maxEdges[axis] = e + 1;
+        else p->m_minEdges[axis] = e + 1;
+      }
+      out[2 * n + 1] = Edge{m_handleSentinel, 0};
+      m_pHandles[0].m_minEdges[axis] = 0;
+      m_pHandles[0].m_maxEdges[axis] = 2 * n + 1;
+    }
+    // One sweep along x: at each minimum, the boxes whose x-interval is open overlap it in x; the
+    // pair enters the cache if they overlap in y and z too (Bullet's test on edge indices).
+    std::vector<unsigned> open, slot(static_cast<size_t>(n) + 1, 0);
+    for (unsigned e = 1; e <= 2 * n; ++e) {
+      const Edge& edge = m_pEdges[0][e];
+      const unsigned h = edge.m_handle;
+      if (edge.IsMax()) {
+        const unsigned s = slot[h];
+        slot[open.back()] = s;
+        open[s] = open.back();
+        open.pop_back();
+        continue;
+      }
+      Handle* p = getHandle(h);
+      for (const unsigned o : open) {
+        Handle* q = getHandle(o);
+        if (p->m_maxEdges[1] < q->m_minEdges[1] || q->m_maxEdges[1] < p->m_minEdges[1] ||
+            p->m_maxEdges[2] < q->m_minEdges[2] || q->m_maxEdges[2] < p->m_minEdges[2])
+          continue;
+        m_pairCache->addOverlappingPair(p, q);
+        if (m_userPairCallback) m_userPairCallback->addOverlappingPair(p, q);
+      }
+      slot[h] = static_cast<unsigned>(open.size());
+      open.push_back(h);
+    }
+  }
+
+ private:
+  bool m_deferring = true;
+};
 }  // namespace
 
 struct CollisionAdapter::Impl {
   // Order matters for destruction: objects before the world, the world before its parts.
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
-  bt32BitAxisSweep3 broadphase;
+  BulkSweepAndPrune broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;
@@ -41,8 +146,7 @@ struct CollisionAdapter::Impl {
   Vec3 domain_lo, domain_hi;
   int capacity;
   Impl(const Vec3& lo, const Vec3& hi, int max_bodies)
-      : broadphase(toBt(lo), toBt(hi), static_cast<unsigned>(std::max(max_bodies, 16)), nullptr,
-                   /*disableRaycastAccelerator=*/true),
+      : broadphase(toBt(lo), toBt(hi), static_cast<unsigned>(std::max(max_bodies, 16))),
         domain_lo(lo),
         domain_hi(hi),
         capacity(std::max(max_bodies, 16)) {}
@@ -126,6 +230,7 @@ void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyI
     obj->getCollisionShape()->getAabb(obj->getWorldTransform(), lo, hi);
     m.broadphase.setAabb(obj->getBroadphaseHandle(), lo - pad, hi + pad, &m.dispatcher);
   }
+  m.broadphase.finishBulk();  // the first query sorts the bodies registered so far at once
   m.broadphase.calculateOverlappingPairs(&m.dispatcher);
   ++m.runs;
   const btBroadphasePairArray& pairs = m.broadphase.getOverlappingPairCache()->getOverlappingPairArray();

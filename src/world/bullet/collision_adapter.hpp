@@ -50,9 +50,10 @@ class CollisionAdapter {
   /// Bodies registered so far.
   int bodyCount() const;
   /// Whether `more` further bodies with AABBs inside [lo, hi] can still be registered: the sweep
-  /// and prune has room for its handles and quantises them inside its domain. Adding one costs a
-  /// sort of its edges into the axes (O(N)); building the broadphase anew costs O(N^2) swaps
-  /// (about 2 minutes of CPU for 57,000 bodies), so a body added late is registered alone.
+  /// and prune has room for its handles and quantises them inside its domain. The bodies
+  /// registered before the first candidatePairs() are sorted into the axes at once there
+  /// (O(N log N)); a body added later is inserted alone as Bullet does, a sort of its edges into
+  /// the axes (O(N)), which for one body (the plate) is cheaper than a new broadphase.
   bool canAdd(int more, const Vec3& lo, const Vec3& hi) const;
 
  private:
