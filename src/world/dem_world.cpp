@@ -500,13 +500,22 @@ void DemWorld::computePairLoads() {
   // thread. The few bodies whose pairs span two chunks are summed by the gather afterwards.
   const int n = bodyCount();
   const int chunks = static_cast<int>(m_chunk_begin.size()) - 1;
+  constexpr int kPrefetch = 8;
   parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     m_contact_force[i].setZero();
     m_contact_torque[i].setZero();
   });
   auto run_chunk = [&](int c) {
     Acc local{0.0, 0};
-    for (int k = m_chunk_begin[c]; k < m_chunk_begin[c + 1]; ++k) {
+    const int end = m_chunk_begin[c + 1];
+    for (int k = m_chunk_begin[c]; k < end; ++k) {
+      // Body b of a pair is a neighbour of a a few layers of ids away: a read the hardware cannot
+      // predict. Fetch the record of the pair kPrefetch ahead (both cache lines of it).
+      if (k + kPrefetch < end) {
+        const char* next = reinterpret_cast<const char*>(&m_hot[m_pairs[k + kPrefetch].b]);
+        __builtin_prefetch(next);
+        __builtin_prefetch(next + sizeof(HotBody) - 1);
+      }
       local = combine(local, evaluate(k));
       if (!m_touch[k]) continue;
       const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
