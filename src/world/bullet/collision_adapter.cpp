@@ -98,7 +98,7 @@ class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
       m_pHandles[0].m_maxEdges[axis] = 2 * n + 1;
     }
     // One sweep along x: at each minimum, the boxes whose x-interval is open overlap it in x; the
-    // pair enters the cache if they overlap in y and z too (Bullet's test on edge indices).
+    // pair enters the cache if they overlap in y and z too (Bullet's own test on edge indices).
     std::vector<unsigned> open, slot(static_cast<size_t>(n) + 1, 0);
     for (unsigned e = 1; e <= 2 * n; ++e) {
       const Edge& edge = m_pEdges[0][e];
@@ -113,9 +113,7 @@ class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
       Handle* p = getHandle(h);
       for (const unsigned o : open) {
         Handle* q = getHandle(o);
-        if (p->m_maxEdges[1] < q->m_minEdges[1] || q->m_maxEdges[1] < p->m_minEdges[1] ||
-            p->m_maxEdges[2] < q->m_minEdges[2] || q->m_maxEdges[2] < p->m_minEdges[2])
-          continue;
+        if (!testOverlap2D(p, q, 1, 2)) continue;
         m_pairCache->addOverlappingPair(p, q);
         if (m_userPairCallback) m_userPairCallback->addOverlappingPair(p, q);
       }
