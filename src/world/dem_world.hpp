@@ -232,6 +232,8 @@ class DemWorld {
   /// Contacts (overlap > 0) of the last force evaluation.
   std::vector<ContactInfo> contacts() const;
   int activeContactCount() const { return m_active_contacts; }
+  /// Candidate pairs of the last rebuild: every pair that can touch before the next one.
+  int candidatePairCount() const { return static_cast<int>(m_pairs.size()); }
   /// Sum of the contact force magnitudes of the last force evaluation (no allocation) [N].
   double contactForceMagnitudeSum() const;
   long broadphaseRuns() const;

@@ -194,6 +194,32 @@ TEST(DemWorld, SkinSizeDoesNotChangeTheResult) {
   EXPECT_GT(runs_small, 10 * runs_large);  // the large skin really skipped broadphase runs
 }
 
+TEST(DemWorld, CandidatesAreTheSpherePairsWithinOneSkin) {
+  // Spheres a and b (r = 0.01 m) start 0.99 skin apart and close the gap at 2 m/s: each moves
+  // 0.495 skin before they touch, less than the half skin that triggers a rebuild, so the pair
+  // must be a candidate from the first rebuild on. Sphere c is diagonal to a: the padded boxes of
+  // a and c overlap (0.018 m < 0.022 m per axis), their surfaces are 2.7 skins apart; a Verlet
+  // list drops that pair.
+  const double skin = 2e-3, r = 0.01;
+  DemWorld w(settings(1e-6, 0.0));
+  w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = 1e5}));
+  const BodyId a = addBall(w, Vec3(0, 0, 0), r);
+  const BodyId b = addBall(w, Vec3(2 * r + 0.99 * skin, 0, 0), r);
+  addBall(w, Vec3(-0.018, 0.018, 0), r);
+  w.setVelocity(a, Vec3(1.0, 0, 0));
+  w.setVelocity(b, Vec3(-1.0, 0, 0));
+  stepOk(w, 1);
+  EXPECT_EQ(w.candidatePairCount(), 1);
+  long runs_at_touch = -1;
+  for (int k = 0; k < 1200; ++k) {
+    stepOk(w, 1);
+    const double gap = (w.positionAtForces(b) - w.positionAtForces(a)).norm() - 2 * r;
+    ASSERT_EQ(w.activeContactCount(), gap < 0.0 ? 1 : 0) << "step " << k << ", gap " << gap << " m";
+    if (gap < 0.0 && runs_at_touch < 0) runs_at_touch = w.broadphaseRuns();
+  }
+  EXPECT_EQ(runs_at_touch, 1);  // they touched, and with the first list: it had the pair
+}
+
 TEST(DemWorld, SameInputSameStateForAnyThreadCount) {
   auto run = [](int threads) {
     WorldSettings s = settings(1e-5);
