@@ -391,7 +391,7 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
     out.vec(p.history.tangential_force);
     out.vec(p.history.rolling_moment);
     out.f64(p.history.twisting_moment);
-    out.vec(p.history.normal);
+    out.vec(p.normal);
   }
 
   out.section("SUPP", supp);
@@ -530,7 +530,7 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
     in.vec(p.history.tangential_force, "pair");
     in.vec(p.history.rolling_moment, "pair");
     p.history.twisting_moment = in.f64("pair");
-    in.vec(p.history.normal, "pair");
+    in.vec(p.normal, "pair");
   }
   in.endSection("PAIR");
 

@@ -20,7 +20,6 @@ struct ContactHistory {
   Vec3 tangential_force = Vec3::Zero();  ///< elastic tangential force on b [N]
   Vec3 rolling_moment = Vec3::Zero();    ///< elastic rolling moment on b [N m]
   double twisting_moment = 0.0;          ///< elastic twisting moment on b about the normal [N m]
-  Vec3 normal = Vec3::Zero();            ///< normal of the previous step (zero: new contact) [-]
 };
 
 /// What a contact law returns: the load on body b; body a receives the opposite.

@@ -256,7 +256,6 @@ ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double R_b
     case RollingModel::None: break;
   }
 
-  h.normal = n;
   return load;
 }
 

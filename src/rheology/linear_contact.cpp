@@ -40,7 +40,6 @@ ContactLoad linearContact(const LinearContactParams& p, const ContactKinematics&
     h.tangential_force = ft;
     load.force += ft;
   }
-  h.normal = n;
   return load;
 }
 

@@ -789,7 +789,7 @@ WorldState DemWorld::captureState() const {
   }
   // Only touching pairs carry history (it is reset on separation); m_pairs is sorted by (a, b).
   for (size_t k = 0; k < m_pairs.size(); ++k)
-    if (m_touch[k]) s.pairs.push_back({m_pairs[k].a, m_pairs[k].b, m_pairs[k].history});
+    if (m_touch[k]) s.pairs.push_back({m_pairs[k].a, m_pairs[k].b, m_pairs[k].history, m_normal[k]});
   return s;
 }
 

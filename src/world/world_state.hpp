@@ -27,6 +27,9 @@ struct BodyState {
 struct PairState {
   BodyId a = kNoBody, b = kNoBody;
   rheology::ContactHistory history;
+  /// Normal of the last force evaluation, a to b [-]: written to checkpoints for readers of the
+  /// file; no contact law reads it back (the histories are rotated with the current normal).
+  Vec3 normal = Vec3::Zero();
 };
 
 struct WorldState {

@@ -96,7 +96,7 @@ Checkpoint makeCheckpoint(std::size_t bodies, std::size_t pairs, std::size_t sup
     p.history.tangential_force = f.vec();
     p.history.rolling_moment = f.vec();
     p.history.twisting_moment = f.next();
-    p.history.normal = f.vec();
+    p.normal = f.vec();
     c.world.pairs.push_back(p);
   }
   for (std::size_t i = 0; i < supports; ++i) {
@@ -149,7 +149,7 @@ void expectBitwiseEqual(const Checkpoint& a, const Checkpoint& b) {
     expectBitwise(x.history.tangential_force, y.history.tangential_force, at + "tangential");
     expectBitwise(x.history.rolling_moment, y.history.rolling_moment, at + "rolling");
     EXPECT_EQ(bits(x.history.twisting_moment), bits(y.history.twisting_moment)) << at;
-    expectBitwise(x.history.normal, y.history.normal, at + "normal");
+    expectBitwise(x.normal, y.normal, at + "normal");
   }
   ASSERT_EQ(a.support_reference.size(), b.support_reference.size());
   ASSERT_EQ(a.support_states.size(), b.support_states.size());

@@ -156,8 +156,7 @@ TEST(HertzMindlin, CoulombCapOpposesLargeSlip) {
 
 TEST(HertzMindlin, HistoryIsRotatedIntoTheNewTangentPlane) {
   const HertzMindlinPair p = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5);
-  ContactHistory h;
-  h.normal = Vec3::UnitZ();
+  ContactHistory h;  // stored in the plane of the old normal +z
   h.tangential_force = Vec3(0.02, 0.01, 0.0);
   h.rolling_moment = Vec3(0.0, 1e-5, 0.0);
   const double ft0 = h.tangential_force.norm(), mr0 = h.rolling_moment.norm();
@@ -170,7 +169,6 @@ TEST(HertzMindlin, HistoryIsRotatedIntoTheNewTangentPlane) {
   EXPECT_NEAR(h.tangential_force.dot(k.normal), 0.0, 1e-15);
   EXPECT_NEAR(h.rolling_moment.norm(), mr0, 1e-18);
   EXPECT_NEAR(h.rolling_moment.dot(k.normal), 0.0, 1e-18);
-  EXPECT_EQ(h.normal, k.normal);
 }
 
 TEST(HertzMindlin, RollingSpringHasStiffnessKtRSquaredAndCap) {
