@@ -112,6 +112,7 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   r.broadphase_runs_timed = w.broadphaseRuns() - runs0;
   r.particle_steps_per_second = r.particles * static_cast<double>(c.steps) / r.timed_seconds;
   r.contacts_per_particle = 2.0 * w.activeContactCount() / r.particles;
+  r.candidate_pairs = w.candidatePairCount();
   return r;
 }
 

@@ -28,6 +28,7 @@ struct BenchResult {
   double warmup_seconds = 0.0;        ///< [s]
   double particle_steps_per_second = 0.0;  ///< N T / timed_seconds
   double contacts_per_particle = 0.0;      ///< 2 * contacts / N at the end
+  int candidate_pairs = 0;            ///< candidate pairs of the last rebuild (the Verlet list)
   long broadphase_runs_timed = 0;     ///< broadphase rebuilds during the timed steps
   world::StepTimes timed_phases;      ///< wall time per phase of the timed steps [s]
 };

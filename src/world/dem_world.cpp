@@ -422,6 +422,9 @@ void DemWorld::rebuildCandidates() {
     }
     m_chunk_of[i] = owner;
   }
+  m_spanning.clear();
+  for (int i = 0; i < n; ++i)
+    if (m_chunk_of[i] == kSpansChunks) m_spanning.push_back(i);
   m_pos_at_rebuild = m_pos;
   m_rot_at_rebuild = m_rot;
   m_pairs_need_rebuild = false;
@@ -452,6 +455,9 @@ void DemWorld::computePairLoads() {
     h.angvel = m_angvel_half[i] + 0.5 * dt * m_angacc[i];
     h.material = m_material[i];
     h.kind = m_kind[i];
+    // Bodies owned by a chunk sum into these in the pair loop; the others get theirs in the gather.
+    m_contact_force[i].setZero();
+    m_contact_torque[i].setZero();
   });
   auto evaluate = [&](int k) {
         Pair& pair = m_pairs[k];
@@ -508,13 +514,8 @@ void DemWorld::computePairLoads() {
   // (m_chunk_of, set at the rebuild), in ascending pair order: the order in which the gather sums
   // a body's pairs (its incidence list is sorted by pair), so the sums are bitwise those of one
   // thread. The few bodies whose pairs span two chunks are summed by the gather afterwards.
-  const int n = bodyCount();
   const int chunks = static_cast<int>(m_chunk_begin.size()) - 1;
   constexpr int kPrefetch = 8;
-  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-    m_contact_force[i].setZero();
-    m_contact_torque[i].setZero();
-  });
   auto run_chunk = [&](int c) {
     Acc local{0.0, 0};
     const int end = m_chunk_begin[c + 1];
@@ -557,26 +558,43 @@ void DemWorld::computePairLoads() {
 void DemWorld::gatherForces() {
   const int n = bodyCount();
   const Vec3 g = m_settings.gravity;
-  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-    if (m_chunk_of[i] == kSpansChunks) {  // pairs in several chunks: sum them in pair order here
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-      for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
-        const int k = m_inc[e];
-        if (!m_touch[k]) continue;
-        if (m_inc_is_b[e]) {
-          f += m_pair_force[k];
-          t += m_pair_torque_b[k];
-        } else {
-          f -= m_pair_force[k];
-          t += m_pair_torque_a[k];
-        }
+  // Bodies whose pairs lie in several chunks of the pair loop sum them here, in pair order. They
+  // cluster (the walls and the spheres along them, near a chunk boundary), so they are split
+  // evenly over the threads first; then every body adds gravity and its persistent force.
+  const auto sum_spanning = [&](int s) {
+    const int i = m_spanning[s];
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
+      const int k = m_inc[e];
+      if (!m_touch[k]) continue;
+      if (m_inc_is_b[e]) {
+        f += m_pair_force[k];
+        t += m_pair_torque_b[k];
+      } else {
+        f -= m_pair_force[k];
+        t += m_pair_torque_a[k];
       }
-      m_contact_force[i] = f;
-      m_contact_torque[i] = t;
     }
+    m_contact_force[i] = f;
+    m_contact_torque[i] = t;
+  };
+  const auto total = [&](int i) {
     m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
     m_torque[i] = m_contact_torque[i];
-  });
+  };
+  const int ns = static_cast<int>(m_spanning.size());
+  if (m_settings.threads <= 1 || n < m_settings.parallel_threshold) {
+    for (int s = 0; s < ns; ++s) sum_spanning(s);
+    for (int i = 0; i < n; ++i) total(i);
+    return;
+  }
+#pragma omp parallel num_threads(m_settings.threads)
+  {
+#pragma omp for schedule(static)
+    for (int s = 0; s < ns; ++s) sum_spanning(s);
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) total(i);
+  }
 }
 
 void DemWorld::runCallbacks() {

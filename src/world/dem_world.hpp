@@ -323,6 +323,7 @@ class DemWorld {
   static constexpr int kNoChunk = -2, kSpansChunks = -1;
   std::vector<int> m_chunk_begin{0, 0};
   std::vector<int> m_chunk_of;
+  std::vector<int> m_spanning;  // the bodies with kSpansChunks, ascending: the gather splits them evenly
   bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
   bool m_nonfinite = false;      // set by integrate: a position or velocity is not finite
   int m_active_contacts = 0;

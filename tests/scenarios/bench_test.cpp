@@ -39,6 +39,7 @@ TEST(Bench, AcceptsASettledBedTouchingTheFloorWallsAndEachOther) {
   EXPECT_EQ(r.particles, 2);
   // Both touch the floor and each other from the first step; the first also touches a wall.
   EXPECT_DOUBLE_EQ(r.contacts_per_particle, 2.0 * 4 / 2);
+  EXPECT_EQ(r.candidate_pairs, 4);  // the same four: nothing else is within a skin
   fs::remove(p);
 }
 
