@@ -1,6 +1,7 @@
 // plate-load: the plate load test of paper §2.3 (the main job), its peer benchmark, and the
 // figures (renders from saved results, never inside the physics step).
 #include <CLI/CLI.hpp>
+#include <malloc.h>
 
 #include <algorithm>
 #include <csignal>
@@ -245,6 +246,10 @@ int main(int argc, char** argv) {
     }
     std::printf("  outputs in %s\n", out_dir.c_str());
     if (complete && !no_render) {
+      // The simulation's worlds are gone, but glibc keeps most of their freed heap mapped: hand it
+      // back before the renderer allocates its own (measured on the paper preset: the run's peak
+      // resident size falls from the two stacked to the larger of the two).
+      malloc_trim(0);
       for (const auto& p : renderAll(out_dir, soft_contact_csv, renders)) std::printf("  wrote %s\n", p.c_str());
     }
     return 0;
