@@ -246,9 +246,9 @@ int main(int argc, char** argv) {
     }
     std::printf("  outputs in %s\n", out_dir.c_str());
     if (complete && !no_render) {
-      // The simulation's worlds are gone, but glibc keeps most of their freed heap mapped: hand it
-      // back before the renderer allocates its own (measured on the paper preset: the run's peak
-      // resident size falls from the two stacked to the larger of the two).
+      // The simulation's worlds are gone, but glibc keeps part of their freed heap mapped: hand it
+      // back before the renderer allocates its own (measured on a shortened paper-preset run: peak
+      // resident size 625,700 kB without, 591,524 kB with; the renderer alone peaks at 512,488 kB).
       malloc_trim(0);
       for (const auto& p : renderAll(out_dir, soft_contact_csv, renders)) std::printf("  wrote %s\n", p.c_str());
     }
