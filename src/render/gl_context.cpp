@@ -9,15 +9,16 @@
 namespace subgrade::render {
 
 namespace {
-// One OSMesa context and colour buffer per thread, reused by consecutive figures: allocating and
-// page-faulting a fresh 100+ MB of buffers per figure costs more than rendering it. Deliberately
+// One OSMesa context and colour buffer per thread, reused by consecutive figures that fit in it
+// (remade at the new size when one does not): allocating and page-faulting a fresh 100+ MB of
+// buffers per figure costs more than rendering a small one. Deliberately
 // never destroyed (reachable from a static, so not a leak), which keeps it clear of Mesa's own
 // teardown order at exit.
 struct CachedContext {
   OSMesaContext ctx = nullptr;
   std::vector<std::uint8_t> buffer;
-  int width = 0;   // size the context was made current with [px]; a figure uses its upper-left part,
-  int height = 0;  // so that Mesa keeps its depth buffer instead of reallocating it per figure size
+  int width = 0;   // size the context was made current with [px]; a smaller figure uses its
+  int height = 0;  // upper-left part, so that Mesa keeps its depth buffer
   bool in_use = false;
 };
 thread_local CachedContext* t_cache = nullptr;
@@ -37,17 +38,24 @@ OffscreenContext::OffscreenContext(int width, int height)
     m_impl->owned = new CachedContext();
     c = m_impl->owned;
   }
+  if (c->width < width || c->height < height) {
+    // Too small: a new context at exactly this size. Growing the old one in place kept Mesa's
+    // buffers of every size used: rendering the paper preset's figures peaked at 512 MB that way,
+    // 401 MB remaking it at the union of the sizes and 359 MB at each figure's own size
+    // (`/usr/bin/time -v plate-load render`), for 3 s more on the 10 s.
+    if (c->ctx != nullptr) OSMesaDestroyContext(c->ctx);
+    c->ctx = nullptr;
+    std::vector<std::uint8_t>().swap(c->buffer);
+    c->width = width;
+    c->height = height;
+    c->buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  }
   if (c->ctx == nullptr) {
     c->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (c->ctx == nullptr) {
       delete m_impl->owned;
       throw IoError("OSMesa: cannot create an off-screen context");
     }
-  }
-  if (c->width < width || c->height < height) {
-    c->width = std::max(c->width, width);
-    c->height = std::max(c->height, height);
-    c->buffer.assign(static_cast<std::size_t>(c->width) * static_cast<std::size_t>(c->height) * 4, 0);
   }
   if (!OSMesaMakeCurrent(c->ctx, c->buffer.data(), GL_UNSIGNED_BYTE, c->width, c->height)) {
     if (m_impl->owned != nullptr) {

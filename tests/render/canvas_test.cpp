@@ -43,3 +43,23 @@ TEST(Canvas, FillsExactColoursAndDrawsLinesAndText) {
   }
   EXPECT_TRUE(ink);
 }
+
+// Consecutive canvases reuse one GL context, remade when a canvas does not fit in it (wide, then
+// tall, then small, then wide again): each must see only its own drawing, in its own corners.
+TEST(Canvas, ConsecutiveCanvasesOfOtherShapesDrawOnlyTheirOwnPixels) {
+  const int sizes[][2] = {{90, 30}, {30, 90}, {20, 20}, {90, 30}, {100, 100}};
+  for (int k = 0; k < 5; ++k) {
+    const int w = sizes[k][0], h = sizes[k][1];
+    Canvas cv(w, h, 2);
+    const Rgb c{static_cast<std::uint8_t>(40 * k), 100, 200};
+    cv.fillRect({w - 5.0, h - 5.0, static_cast<double>(w), static_cast<double>(h)}, c);  // bottom-right block
+    const Image img = cv.finish();
+    ASSERT_EQ(img.width(), w);
+    ASSERT_EQ(img.height(), h);
+    EXPECT_EQ(img.at(w - 1, h - 1), c) << "canvas " << k;
+    EXPECT_EQ(img.at(w - 5, h - 5), c) << "canvas " << k;
+    EXPECT_EQ(img.at(0, 0), (Rgb{255, 255, 255})) << "canvas " << k << ": drawing of an earlier one left";
+    EXPECT_EQ(img.at(w - 6, h - 1), (Rgb{255, 255, 255})) << "canvas " << k;
+    EXPECT_EQ(img.at(w - 1, h - 6), (Rgb{255, 255, 255})) << "canvas " << k;
+  }
+}
