@@ -459,7 +459,7 @@ void DemWorld::computePairLoads() {
     m_contact_force[i].setZero();
     m_contact_torque[i].setZero();
   });
-  auto evaluate = [&](int k) {
+  auto evaluate = [&](int k, int c) {
         Pair& pair = m_pairs[k];
         const HotBody& A = m_hot[pair.a];
         const HotBody& B = m_hot[pair.b];
@@ -503,8 +503,23 @@ void DemWorld::computePairLoads() {
         m_overlap[k] = g.overlap;
         m_point[k] = g.point;
         m_pair_force[k] = load.force;
-        m_pair_torque_b[k] = (g.point - B.pos).cross(load.force) + load.moment;
-        m_pair_torque_a[k] = (g.point - A.pos).cross(-load.force) - load.moment;
+        // The loads go straight onto each body whose pairs all lie in this chunk; only a body
+        // the gather sums (its pairs span chunks) reads its torque from memory afterwards.
+        const Vec3 torque_b = (g.point - B.pos).cross(load.force) + load.moment;
+        const Vec3 torque_a = (g.point - A.pos).cross(-load.force) - load.moment;
+        const BodyId b = pair.b;
+        if (m_chunk_of[b] == c) {
+          m_contact_force[b] += load.force;
+          m_contact_torque[b] += torque_b;
+        } else {
+          m_pair_torque_b[k] = torque_b;
+        }
+        if (m_chunk_of[a] == c) {
+          m_contact_force[a] -= load.force;
+          m_contact_torque[a] += torque_a;
+        } else {
+          m_pair_torque_a[k] = torque_a;
+        }
         const double rmin = sphere_a ? std::min(A.radius, B.radius) : B.radius;
         return Acc{g.overlap / rmin, 1};
   };
@@ -527,17 +542,7 @@ void DemWorld::computePairLoads() {
         __builtin_prefetch(next);
         __builtin_prefetch(next + sizeof(HotBody) - 1);
       }
-      local = combine(local, evaluate(k));
-      if (!m_touch[k]) continue;
-      const BodyId a = m_pairs[k].a, b = m_pairs[k].b;
-      if (m_chunk_of[b] == c) {
-        m_contact_force[b] += m_pair_force[k];
-        m_contact_torque[b] += m_pair_torque_b[k];
-      }
-      if (m_chunk_of[a] == c) {
-        m_contact_force[a] -= m_pair_force[k];
-        m_contact_torque[a] += m_pair_torque_a[k];
-      }
+      local = combine(local, evaluate(k, c));
     }
     return local;
   };
