@@ -566,4 +566,15 @@ std::optional<double> findScalar(const Checkpoint& c, std::string_view name) {
   return std::nullopt;
 }
 
+ScalarTable::ScalarTable(const Checkpoint& c) {
+  m_values.reserve(c.scalars.size());
+  for (const auto& [n, v] : c.scalars) m_values.emplace(n, v);  // keeps the first of a repeated name
+}
+
+std::optional<double> ScalarTable::find(std::string_view name) const {
+  const auto it = m_values.find(name);
+  if (it == m_values.end()) return std::nullopt;
+  return it->second;
+}
+
 }  // namespace subgrade::io

@@ -27,6 +27,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -63,5 +64,17 @@ Checkpoint readCheckpoint(const std::filesystem::path& file);
 
 /// The value of the named scalar, or nothing if the checkpoint has none of that name.
 std::optional<double> findScalar(const Checkpoint& c, std::string_view name);
+
+/// The checkpoint's scalars by name, for looking up many of them (a tile's release hold each):
+/// findScalar is a linear search. Refers to the checkpoint's names: it must outlive the table.
+/// A name repeated in the file gives its first value, as findScalar does.
+class ScalarTable {
+ public:
+  explicit ScalarTable(const Checkpoint& c);
+  std::optional<double> find(std::string_view name) const;  ///< nothing if no scalar has the name
+
+ private:
+  std::unordered_map<std::string_view, double> m_values;
+};
 
 }  // namespace subgrade::io

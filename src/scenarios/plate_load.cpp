@@ -300,7 +300,8 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
 }
 
 void PlateLoadSimulation::restore(const io::Checkpoint& c) {
-  const auto has_plate = io::findScalar(c, "has_plate");
+  const io::ScalarTable scalars(c);  // 1,600 release holds: one lookup each, not a search each
+  const auto has_plate = scalars.find("has_plate");
   if (has_plate && *has_plate > 0.5 && !hasPlate()) placePlate();
   m_world->restoreState(c.world);
   if (m_support) {
@@ -309,14 +310,14 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
                         std::to_string(m_support->size()) + " tiles"});
     m_support->restore(c.support_reference, c.support_states);
     if (m_cfg.release_time > 0.0) {
-      const auto pending = io::findScalar(c, "release_pending");
+      const auto pending = scalars.find("release_pending");
       if (!pending) throw InputError({"checkpoint '" + c.label + "' has no state of the tiles' release"});
       m_release_pending = *pending > 0.5;
       m_release_hold.clear();
       if (!m_release_pending) {
         m_release_hold.resize(m_tiles.size());
         for (size_t k = 0; k < m_tiles.size(); ++k) {
-          const auto f = io::findScalar(c, "release_hold_" + std::to_string(k));
+          const auto f = scalars.find("release_hold_" + std::to_string(k));
           if (!f) throw InputError({"checkpoint '" + c.label + "' lacks the release hold of tile " + std::to_string(k)});
           m_release_hold[k] = *f;
         }
@@ -324,13 +325,13 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
     }
   }
   m_readings.clear();
-  const auto n = io::findScalar(c, "din_readings");
+  const auto n = scalars.find("din_readings");
   if (n && !m_schedule.empty()) {
     if (*n > static_cast<double>(m_schedule.size()))
       throw InputError({"checkpoint '" + c.label + "' has more DIN 18134 readings than the schedule has steps"});
     for (size_t k = 0; k < static_cast<size_t>(*n); ++k) {
-      const auto s = io::findScalar(c, "din_reading_" + std::to_string(k) + "_settlement");
-      const auto t = io::findScalar(c, "din_reading_" + std::to_string(k) + "_t");
+      const auto s = scalars.find("din_reading_" + std::to_string(k) + "_settlement");
+      const auto t = scalars.find("din_reading_" + std::to_string(k) + "_t");
       if (!s || !t) throw InputError({"checkpoint '" + c.label + "' lacks DIN 18134 reading " + std::to_string(k)});
       const din18134::Step& st = m_schedule[k];
       m_readings.push_back({st.cycle, st.branch, st.sigma, *s, *t});

@@ -587,19 +587,8 @@ void DemWorld::gatherForces() {
     m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
     m_torque[i] = m_contact_torque[i];
   };
-  const int ns = static_cast<int>(m_spanning.size());
-  if (m_settings.threads <= 1 || n < m_settings.parallel_threshold) {
-    for (int s = 0; s < ns; ++s) sum_spanning(s);
-    for (int i = 0; i < n; ++i) total(i);
-    return;
-  }
-#pragma omp parallel num_threads(m_settings.threads)
-  {
-#pragma omp for schedule(static)
-    for (int s = 0; s < ns; ++s) sum_spanning(s);
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) total(i);
-  }
+  parallelForThen(static_cast<int>(m_spanning.size()), sum_spanning, n, total, m_settings.threads,
+                  m_settings.parallel_threshold);
 }
 
 void DemWorld::runCallbacks() {

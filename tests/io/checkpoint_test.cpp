@@ -396,4 +396,20 @@ TEST(Checkpoint, FindScalarLooksUpByName) {
   EXPECT_FALSE(subgrade::io::findScalar(c, "no_such_value").has_value());
 }
 
+TEST(Checkpoint, ScalarTableFindsEveryNameAsFindScalarDoes) {
+  subgrade::io::Checkpoint c;
+  for (int k = 0; k < 1600; ++k) c.scalars.emplace_back("release_hold_" + std::to_string(k), 0.5 * k - 3.0);
+  c.scalars.emplace_back("release_hold_7", 99.0);  // a repeat (not written by writeCheckpoint): first wins
+  const subgrade::io::ScalarTable table(c);
+  for (int k = 0; k < 1600; k += 37) {
+    const std::string name = "release_hold_" + std::to_string(k);
+    ASSERT_TRUE(table.find(name).has_value()) << name;
+    EXPECT_EQ(*table.find(name), 0.5 * k - 3.0) << name;
+    EXPECT_EQ(*table.find(name), *subgrade::io::findScalar(c, name)) << name;
+  }
+  EXPECT_EQ(*table.find("release_hold_7"), 0.5 * 7 - 3.0);
+  EXPECT_FALSE(table.find("release_hold_1600").has_value());
+  EXPECT_FALSE(table.find("").has_value());
+}
+
 }  // namespace
