@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
     if (complete && !no_render) {
       // The simulation's worlds are gone, but glibc keeps part of their freed heap mapped: hand it
       // back before the renderer allocates its own (measured on a shortened paper-preset run: peak
-      // resident size 625,700 kB without, 591,524 kB with; the renderer alone peaks at 512,488 kB).
+      // resident size 469,416 kB without, 420,168 kB with; the renderer alone peaks at 358,816 kB).
       malloc_trim(0);
       for (const auto& p : renderAll(out_dir, soft_contact_csv, renders)) std::printf("  wrote %s\n", p.c_str());
     }

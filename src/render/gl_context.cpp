@@ -45,7 +45,7 @@ OffscreenContext::OffscreenContext(int width, int height)
     // (`/usr/bin/time -v plate-load render`), for 3 s more on the 10 s.
     if (c->ctx != nullptr) OSMesaDestroyContext(c->ctx);
     c->ctx = nullptr;
-    std::vector<std::uint8_t>().swap(c->buffer);
+    std::vector<std::uint8_t>().swap(c->buffer);  // freed before the new one is allocated
     c->width = width;
     c->height = height;
     c->buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);

@@ -587,8 +587,8 @@ void DemWorld::gatherForces() {
     m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
     m_torque[i] = m_contact_torque[i];
   };
-  parallelForThen(static_cast<int>(m_spanning.size()), sum_spanning, n, total, m_settings.threads,
-                  m_settings.parallel_threshold);
+  parallelForThen(static_cast<int>(m_spanning.size()), n, m_settings.threads, m_settings.parallel_threshold,
+                  sum_spanning, total);
 }
 
 void DemWorld::runCallbacks() {

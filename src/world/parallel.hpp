@@ -25,7 +25,7 @@ void parallelFor(int n, int threads, int min_n, F&& f) {
 /// f1(i) for i in [0, n1), then f2(j) for j in [0, n2): one parallel region (each loop split
 /// statically, the second started when the first is done everywhere) when n2 >= min_n.
 template <class F1, class F2>
-void parallelForThen(int n1, F1&& f1, int n2, F2&& f2, int threads, int min_n) {
+void parallelForThen(int n1, int n2, int threads, int min_n, F1&& f1, F2&& f2) {
   if (threads <= 1 || n2 < min_n) {
     for (int i = 0; i < n1; ++i) f1(i);
     for (int j = 0; j < n2; ++j) f2(j);
