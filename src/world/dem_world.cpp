@@ -375,9 +375,6 @@ void DemWorld::rebuildCandidates() {
     m_touch[k] = kept ? m_touch_old[j] : 0;
   }
   const size_t np = m_pairs.size();
-  m_normal.resize(np);
-  m_overlap.resize(np);
-  m_point.resize(np);
   m_pair_force.resize(np);
   m_pair_torque_a.resize(np);
   m_pair_torque_b.resize(np);
@@ -427,6 +424,7 @@ void DemWorld::rebuildCandidates() {
     if (m_chunk_of[i] == kSpansChunks) m_spanning.push_back(i);
   m_pos_at_rebuild = m_pos;
   m_rot_at_rebuild = m_rot;
+  m_hot_valid = false;  // until the pair loop has evaluated the new list
   m_pairs_need_rebuild = false;
   m_skin_exceeded = false;
 }
@@ -446,6 +444,8 @@ void DemWorld::computePairLoads() {
   // same expressions as velocity() and the predicted angular velocity: bitwise the same loads.
   const int n_bodies = bodyCount();
   m_hot.resize(static_cast<size_t>(n_bodies));
+  m_hot_rot.resize(static_cast<size_t>(n_bodies));
+  m_restored_normal.clear();
   parallelFor(n_bodies, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
     HotBody& h = m_hot[i];
     h.pos = m_pos[i];
@@ -455,6 +455,7 @@ void DemWorld::computePairLoads() {
     h.angvel = m_angvel_half[i] + 0.5 * dt * m_angacc[i];
     h.material = m_material[i];
     h.kind = m_kind[i];
+    if (h.kind != ShapeKind::Sphere) m_hot_rot[i] = m_rot[i];
     // Bodies owned by a chunk sum into these in the pair loop; the others get theirs in the gather.
     m_contact_force[i].setZero();
     m_contact_torque[i].setZero();
@@ -464,12 +465,7 @@ void DemWorld::computePairLoads() {
         const HotBody& A = m_hot[pair.a];
         const HotBody& B = m_hot[pair.b];
         const BodyId a = pair.a;
-        ContactGeometry g;
-        switch (A.kind) {
-          case ShapeKind::Sphere: g = sphereSphere(A.pos, A.radius, B.pos, B.radius); break;
-          case ShapeKind::Box: g = boxSphere(A.pos, m_rot[a], m_half[a], B.pos, B.radius); break;
-          case ShapeKind::Mesh: g = m_collision->meshContact(a, A.pos, m_rot[a], B.pos, B.radius); break;
-        }
+        const ContactGeometry g = geometryOf(A, B, a);
         if (!g.touching) {
           if (m_touch[k]) {
             pair.history = ContactHistory{};
@@ -499,9 +495,6 @@ void DemWorld::computePairLoads() {
           }
           case ContactModel::Kind::None: break;
         }
-        m_normal[k] = g.normal;
-        m_overlap[k] = g.overlap;
-        m_point[k] = g.point;
         m_pair_force[k] = load.force;
         // The loads go straight onto each body whose pairs all lie in this chunk; only a body
         // the gather sums (its pairs span chunks) reads its torque from memory afterwards.
@@ -558,6 +551,16 @@ void DemWorld::computePairLoads() {
   }
   m_active_contacts = acc.active;
   m_max_overlap_fraction = acc.max_frac;
+  m_hot_valid = true;
+}
+
+ContactGeometry DemWorld::geometryOf(const HotBody& A, const HotBody& B, BodyId a) const {
+  switch (A.kind) {
+    case ShapeKind::Sphere: return sphereSphere(A.pos, A.radius, B.pos, B.radius);
+    case ShapeKind::Box: return boxSphere(A.pos, m_hot_rot[a], m_half[a], B.pos, B.radius);
+    case ShapeKind::Mesh: return m_collision->meshContact(a, A.pos, m_hot_rot[a], B.pos, B.radius);
+  }
+  return {};
 }
 
 void DemWorld::gatherForces() {
@@ -677,7 +680,7 @@ double DemWorld::estimateCriticalTimeStep(BodyId& worst) const {
     } else if (model.kind == ContactModel::Kind::HertzMindlin) {
       const double ra = m_kind[a] == ShapeKind::Sphere ? m_radius[a] : kInf;
       const double Rs = std::isinf(ra) ? model.hertz.face_radius_factor * m_radius[b] : rheology::effectiveRadius(ra, m_radius[b]);
-      kn = rheology::hertzNormalStiffness(model.hertz, Rs, m_overlap[k]);
+      kn = m_hot_valid ? rheology::hertzNormalStiffness(model.hertz, Rs, pairGeometry(k).overlap) : 0.0;
       kt = kn * 4.0 * model.hertz.G_star / model.hertz.E_star;  // 8 G* sqrt(R d) / (2 E* sqrt(R d))
     }
     const double kc = std::max(kn, 3.5 * kt);
@@ -749,13 +752,24 @@ std::vector<ContactInfo> DemWorld::contacts() const {
   std::vector<ContactInfo> out;
   for (size_t k = 0; k < m_pairs.size(); ++k) {
     if (!m_touch[k]) continue;
-    out.push_back({m_pairs[k].a, m_pairs[k].b, m_point[k], m_normal[k], m_overlap[k], m_pair_force[k]});
+    ContactInfo c{m_pairs[k].a, m_pairs[k].b};
+    if (m_hot_valid) {
+      const ContactGeometry g = pairGeometry(k);
+      c.point = g.point;
+      c.normal = g.normal;
+      c.overlap = g.overlap;
+      c.force = m_pair_force[k];
+    } else if (k < m_restored_normal.size()) {
+      c.normal = m_restored_normal[k];  // restored, not yet evaluated: only the normal is known
+    }
+    out.push_back(c);
   }
   return out;
 }
 
 double DemWorld::contactForceMagnitudeSum() const {
   double sum = 0.0;
+  if (!m_hot_valid) return 0.0;
   for (size_t k = 0; k < m_pairs.size(); ++k)
     if (m_touch[k]) sum += m_pair_force[k].norm();
   return sum;
@@ -800,8 +814,12 @@ WorldState DemWorld::captureState() const {
     b.dof_angular = m_dofs[i].angular;
   }
   // Only touching pairs carry history (it is reset on separation); m_pairs is sorted by (a, b).
-  for (size_t k = 0; k < m_pairs.size(); ++k)
-    if (m_touch[k]) s.pairs.push_back({m_pairs[k].a, m_pairs[k].b, m_pairs[k].history, m_normal[k]});
+  for (size_t k = 0; k < m_pairs.size(); ++k) {
+    if (!m_touch[k]) continue;
+    const Vec3 normal = m_hot_valid ? pairGeometry(k).normal
+                        : k < m_restored_normal.size() ? m_restored_normal[k] : Vec3::Zero();
+    s.pairs.push_back({m_pairs[k].a, m_pairs[k].b, m_pairs[k].history, normal});
+  }
   return s;
 }
 
@@ -845,6 +863,7 @@ void DemWorld::restoreState(const WorldState& s) {
   // Rebuild the candidates now and re-attach the histories (both sorted by key).
   ensureBroadphase();
   rebuildCandidates();
+  m_restored_normal.assign(m_pairs.size(), Vec3::Zero());
   size_t j = 0;
   for (size_t k = 0; k < m_pairs.size(); ++k) {
     Pair& p = m_pairs[k];
@@ -852,6 +871,7 @@ void DemWorld::restoreState(const WorldState& s) {
     while (j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) < key) ++j;
     const bool captured = j < s.pairs.size() && pairKey(s.pairs[j].a, s.pairs[j].b) == key;
     p.history = captured ? s.pairs[j].history : ContactHistory{};
+    m_restored_normal[k] = captured ? s.pairs[j].normal : Vec3::Zero();
     // Captured pairs are those that touched: the flag lets the first step reset a history whose
     // pair no longer touches, as the uninterrupted run does.
     m_touch[k] = captured ? 1 : 0;

@@ -13,6 +13,7 @@
 #include "rheology/contact_types.hpp"
 #include "rheology/hertz_mindlin.hpp"
 #include "rheology/linear_contact.hpp"
+#include "world/contact_geometry.hpp"
 #include "world/world_state.hpp"
 
 namespace subgrade {
@@ -302,14 +303,24 @@ class DemWorld {
     ShapeKind kind;
   };
   std::vector<HotBody> m_hot;
-  // Per pair, written only while it touches (m_touch): normal, overlap, point and the loads.
-  std::vector<Vec3> m_normal;
-  std::vector<double> m_overlap;
-  std::vector<Vec3> m_point;                       // contact point per pair
+  // Orientation of each non-sphere at the last force evaluation (a sphere's is not used).
+  std::vector<Quat> m_hot_rot;
+  // m_hot and m_hot_rot hold the last force evaluation of the current pairs (false after a
+  // restore, until the next step). A pair's normal, overlap and point are not stored by the pair
+  // loop (56 B of writes per touching pair and step, which only outputs read): pairGeometry
+  // recomputes them from these, bitwise, when asked.
+  bool m_hot_valid = false;
+  /// Geometry of a pair of bodies a (A) and B at the last force evaluation: the pair loop's call.
+  ContactGeometry geometryOf(const HotBody& A, const HotBody& B, BodyId a) const;
+  /// Geometry of candidate pair k at the last force evaluation (requires m_hot_valid).
+  ContactGeometry pairGeometry(size_t k) const { return geometryOf(m_hot[m_pairs[k].a], m_hot[m_pairs[k].b], m_pairs[k].a); }
+  // The normals a restored checkpoint carried, per pair, until the next step (captureState
+  // writes them back unchanged).
+  std::vector<Vec3> m_restored_normal;
   // 1 if the pair touched at the last evaluation; carried over rebuilds with the history, so a
   // pair's history is reset once, when it separates, and untouched pairs cost no writes.
   std::vector<std::uint8_t> m_touch, m_touch_old;
-  std::vector<Vec3> m_pair_force;                  // on b [N]
+  std::vector<Vec3> m_pair_force;                  // on b [N], written while the pair touches
   std::vector<Vec3> m_pair_torque_a, m_pair_torque_b;  // about each body's centre [N m]
   bool m_pairs_need_rebuild = true;
   // Incidence (CSR): for body i, pairs m_inc[m_inc_start[i] .. m_inc_start[i+1]), sign in m_inc_sign.

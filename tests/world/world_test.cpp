@@ -484,6 +484,40 @@ TEST(DemWorld, ABodyReleasedNextToAnImmovableOneGetsItsContactAtOnce) {
   EXPECT_NEAR(w.contactForce(b).z(), kn * overlap, 1e-9 * kn * overlap);
 }
 
+TEST(DemWorld, ContactsDescribeThePosesOfTheLastForceEvaluation) {
+  // contacts() recomputes a pair's normal, overlap and point when asked (the pair loop does not
+  // store them): they must be those at which the forces were computed, not those after the
+  // integration moved and turned the bodies. A ball strikes a free box off its centre and sets it
+  // spinning; with a pure normal spring the stored force on the ball is kn * overlap * normal of
+  // the same evaluation, and it is the ball's gathered contact force.
+  DemWorld w(settings(1e-5, 0.0));
+  const double kn = 1e5;
+  w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = kn}));
+  BoxDef box;
+  box.half_extents = Vec3(0.1, 0.05, 0.05);
+  box.mass = 1.0;
+  box.material = kBall;
+  box.dofs = DofMask::free();
+  w.addBox(box);
+  const BodyId ball = addBall(w, Vec3(0.1 + 0.05 + 1e-4, 0.04, 0.0), 0.05);
+  w.setVelocity(ball, Vec3(-1.0, 0.0, 0.0));
+  int checked = 0;
+  for (int s = 0; s < 1500; ++s) {
+    stepOk(w, 1);
+    for (const ContactInfo& c : w.contacts()) {
+      ASSERT_EQ(c.b, ball);
+      const Vec3 expected = (kn * c.overlap) * c.normal;
+      for (int d = 0; d < 3; ++d) {
+        EXPECT_NEAR(c.force[d], expected[d], 1e-12 * kn * c.overlap) << "step " << s;
+        EXPECT_NEAR(w.contactForce(ball)[d], expected[d], 1e-12 * kn * c.overlap) << "step " << s;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(w.orientation(0).angularDistance(Quat::Identity()), 1e-3);  // the box did turn
+}
+
 TEST(DemWorld, ARestoredStateContinuesBitwiseLikeTheOriginal) {
   // Checkpoint/resume rests on this: a world restored from a captured state, in a scene built
   // the same way, continues exactly as the original (every double equal). Spinning balls with
@@ -507,8 +541,17 @@ TEST(DemWorld, ARestoredStateContinuesBitwiseLikeTheOriginal) {
   build(a);
   build(b);
   for (BodyId i = 2; i < a.bodyCount(); ++i) a.setVelocity(i, Vec3(1.0, -0.2 * i, 0));
-  stepOk(a, 3000);
-  b.restoreState(a.captureState());
+  stepOk(a, 2000);  // a ball touches a box at this step: the state carries a pair's normal
+  const WorldState captured = a.captureState();
+  b.restoreState(captured);
+  // Captured again before any step, the restored world writes the same pairs and normals back.
+  const WorldState again = b.captureState();
+  ASSERT_EQ(again.pairs.size(), captured.pairs.size());
+  ASSERT_FALSE(captured.pairs.empty());
+  for (size_t k = 0; k < captured.pairs.size(); ++k) {
+    EXPECT_EQ(again.pairs[k].normal, captured.pairs[k].normal) << "pair " << k;
+    EXPECT_NE(captured.pairs[k].normal, Vec3::Zero()) << "pair " << k;
+  }
   stepOk(a, 3000);
   stepOk(b, 3000);
   for (int i = 0; i < a.bodyCount(); ++i) {
