@@ -230,7 +230,8 @@ class DemWorld {
   const Vec3& gravity() const { return m_settings.gravity; }
   void setGravity(const Vec3& g) { m_settings.gravity = g; }
 
-  /// Contacts (overlap > 0) of the last force evaluation.
+  /// Contacts (overlap > 0) of the last force evaluation; geometry recomputed at its poses. After
+  /// restoreState and before the next step: the restored pairs with their normals only.
   std::vector<ContactInfo> contacts() const;
   int activeContactCount() const { return m_active_contacts; }
   /// Candidate pairs of the last rebuild: every pair that can touch before the next one.
