@@ -9,3 +9,9 @@ add_executable(subgrade-bullet-dynamics-bench bullet_dynamics_bench.cpp)
 target_link_libraries(subgrade-bullet-dynamics-bench PRIVATE subgrade_world PkgConfig::BULLET benchmark::benchmark)
 subgrade_warnings(subgrade-bullet-dynamics-bench)
 set_target_properties(subgrade-bullet-dynamics-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Bullet's sweep and prune against its dynamic AABB tree for the Verlet-list rebuilds (README, "Speed").
+add_executable(subgrade-broadphase-bench broadphase_bench.cpp)
+target_link_libraries(subgrade-broadphase-bench PRIVATE PkgConfig::BULLET benchmark::benchmark)
+subgrade_warnings(subgrade-broadphase-bench)
+set_target_properties(subgrade-broadphase-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
