@@ -13,7 +13,6 @@
 #include <memory>
 #include <random>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,10 +27,11 @@ struct Sphere {
 const char* const kPacking = "assets/bench/packing_14k_L0.5.txt";
 constexpr double kHalfSkin = 0.001;  // [m], the world's default verlet_distance / 2
 
+/// The packing's spheres; empty if the file cannot be read (the caller reports it).
 std::vector<Sphere> readPacking() {
   std::ifstream in(kPacking);
-  if (!in) throw std::runtime_error(std::string("cannot open ") + kPacking + " (run from the repository root)");
   std::vector<Sphere> s;
+  if (!in) return s;
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -52,6 +52,11 @@ void aabb(const Sphere& q, btVector3& lo, btVector3& hi) {
 /// Inserts the packing, then per iteration moves range(0) % of the bodies and times the update.
 void runRebuilds(benchmark::State& state, btBroadphaseInterface& bp) {
   std::vector<Sphere> s = readPacking();
+  if (s.empty()) {
+    state.SkipWithError((std::string("cannot read the packing ") + kPacking +
+                         ": run from the repository root").c_str());
+    return;
+  }
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
   std::vector<btBroadphaseProxy*> proxies(s.size());
