@@ -12,6 +12,6 @@ set_target_properties(subgrade-bullet-dynamics-bench PROPERTIES RUNTIME_OUTPUT_D
 
 # Bullet's sweep and prune against its dynamic AABB tree for the Verlet-list rebuilds (README, "Speed").
 add_executable(subgrade-broadphase-bench broadphase_bench.cpp)
-target_link_libraries(subgrade-broadphase-bench PRIVATE PkgConfig::BULLET benchmark::benchmark)
+target_link_libraries(subgrade-broadphase-bench PRIVATE subgrade_scenarios PkgConfig::BULLET benchmark::benchmark)
 subgrade_warnings(subgrade-broadphase-bench)
 set_target_properties(subgrade-broadphase-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,10 +9,10 @@
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 
-#include <fstream>
-#include <memory>
+#include "scenarios/packing.hpp"
+
+#include <exception>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,41 +20,24 @@ extern btScalar gDbvtMargin;  // Bullet's global fattening of the tree's leaves 
 
 namespace {
 
-struct Sphere {
-  double x, y, z, r;
-};
+using subgrade::scenarios::Sphere;
 
 const char* const kPacking = "assets/bench/packing_14k_L0.5.txt";
 constexpr double kHalfSkin = 0.001;  // [m], the world's default verlet_distance / 2
 
-/// The packing's spheres; empty if the file cannot be read (the caller reports it).
-std::vector<Sphere> readPacking() {
-  std::ifstream in(kPacking);
-  std::vector<Sphere> s;
-  if (!in) return s;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    Sphere q{};
-    ls >> q.x >> q.y >> q.z >> q.r;
-    s.push_back(q);
-  }
-  return s;
-}
-
 void aabb(const Sphere& q, btVector3& lo, btVector3& hi) {
-  const btVector3 c(q.x, q.y, q.z), e(q.r + kHalfSkin, q.r + kHalfSkin, q.r + kHalfSkin);
-  lo = c - e;
-  hi = c + e;
+  const double e = q.radius + kHalfSkin;
+  lo = btVector3(q.center.x() - e, q.center.y() - e, q.center.z() - e);
+  hi = btVector3(q.center.x() + e, q.center.y() + e, q.center.z() + e);
 }
 
 /// Inserts the packing, then per iteration moves range(0) % of the bodies and times the update.
 void runRebuilds(benchmark::State& state, btBroadphaseInterface& bp) {
-  std::vector<Sphere> s = readPacking();
-  if (s.empty()) {
-    state.SkipWithError((std::string("cannot read the packing ") + kPacking +
-                         ": run from the repository root").c_str());
+  std::vector<Sphere> s;
+  try {
+    s = subgrade::scenarios::readPackingFile(kPacking);
+  } catch (const std::exception& e) {
+    state.SkipWithError((std::string(e.what()) + " (run from the repository root)").c_str());
     return;
   }
   btDefaultCollisionConfiguration config;
@@ -73,9 +56,9 @@ void runRebuilds(benchmark::State& state, btBroadphaseInterface& bp) {
     state.PauseTiming();
     for (auto& q : s)
       if (pick(rng) < percent) {
-        q.x += step(rng);
-        q.y += step(rng);
-        q.z += step(rng);
+        q.center.x() += step(rng);
+        q.center.y() += step(rng);
+        q.center.z() += step(rng);
       }
     state.ResumeTiming();
     for (size_t i = 0; i < s.size(); ++i) {
