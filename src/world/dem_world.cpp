@@ -334,30 +334,42 @@ void DemWorld::rebuildCandidates() {
   const int n = bodyCount();
   for (int i = 0; i < n; ++i) m_collision->setPose(i, m_pos[i], m_rot[i]);
   m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates);
-  // Canonical order: a non-sphere is always body a; pairs without a contact model are dropped,
-  // and so are pairs of two immovable bodies.
+  // Canonical order: a non-sphere is always body a.
   for (auto& [a, b] : m_candidates)
     if (m_kind[a] == ShapeKind::Sphere && m_kind[b] != ShapeKind::Sphere) std::swap(a, b);
-  std::erase_if(m_candidates, [&](const std::pair<BodyId, BodyId>& p) {
-    const auto [a, b] = p;
-    if (m_n_materials == 0 || m_material[a] >= m_n_materials || m_material[b] >= m_n_materials) return true;
-    if (m_models[m_material[a] * m_n_materials + m_material[b]].kind == ContactModel::Kind::None) return true;
+  // Sorted by (a, b), the order of the pair loop, in O(pairs): a counting sort by a, then each
+  // body's few pairs by b (keys are unique, so the order is the one a full sort would give). The
+  // filter then reads body a's data in id order and b's nearby: a cache-friendly pass.
+  m_bucket.assign(static_cast<size_t>(n) + 1, 0);
+  for (const auto& p : m_candidates) ++m_bucket[p.first + 1];
+  for (int i = 0; i < n; ++i) m_bucket[i + 1] += m_bucket[i];
+  m_sorted_candidates.resize(m_candidates.size());
+  m_inc_fill.assign(m_bucket.begin(), m_bucket.end() - 1);
+  for (const auto& p : m_candidates) m_sorted_candidates[m_inc_fill[p.first]++] = p;
+  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
+    const auto first = m_sorted_candidates.begin() + m_bucket[i], last = m_sorted_candidates.begin() + m_bucket[i + 1];
+    if (last - first > 1) std::sort(first, last, [](const auto& p, const auto& q) { return p.second < q.second; });
+  });
+  // Pairs without a contact model are dropped, and so are pairs of two immovable bodies.
+  const auto keep = [&](BodyId a, BodyId b) {
+    if (m_n_materials == 0 || m_material[a] >= m_n_materials || m_material[b] >= m_n_materials) return false;
+    if (m_models[m_material[a] * m_n_materials + m_material[b]].kind == ContactModel::Kind::None) return false;
     if (m_inv_mass[a] == 0.0 && m_inv_mass[b] == 0.0 && m_inv_inertia_body[a].isZero() &&
         m_inv_inertia_body[b].isZero())
-      return true;
+      return false;
     // Two spheres whose surfaces are a skin or more apart cannot touch before the next rebuild:
     // each moves at most half a skin first. The broadphase's padded boxes also pair their
     // corners (about 30 % of a dense bed's candidates never touch); a Verlet list keeps only the
     // pairs within the skin. The 1 % margin covers the rounding of the two tests.
     if (m_kind[a] == ShapeKind::Sphere && m_kind[b] == ShapeKind::Sphere) {
       const double reach = m_radius[a] + m_radius[b] + 1.01 * m_settings.verlet_distance;
-      return (m_pos[b] - m_pos[a]).squaredNorm() >= reach * reach;
+      return (m_pos[b] - m_pos[a]).squaredNorm() < reach * reach;
     }
-    return false;
-  });
-  std::sort(m_candidates.begin(), m_candidates.end(), [](const auto& p, const auto& q) {
-    return pairKey(p.first, p.second) < pairKey(q.first, q.second);
-  });
+    return true;
+  };
+  m_candidates.clear();
+  for (const auto& [a, b] : m_sorted_candidates)
+    if (keep(a, b)) m_candidates.emplace_back(a, b);
   // Carry the history and the touch flag of pairs that stay candidates (both lists sorted by key).
   std::swap(m_pairs, m_pairs_old);
   std::swap(m_touch, m_touch_old);
@@ -398,26 +410,41 @@ void DemWorld::rebuildCandidates() {
     m_inc_is_b[ib] = 1;
   }
   // Chunks of the pair loop (one per thread, contiguous) and the chunk that owns each body's sums.
+  // The chunks carry equal estimated work, not equal pair counts: a touching pair (geometry,
+  // contact law, loads) costs tens of times a pair that does not touch (its geometry test), and
+  // the touching ones cluster (the settled bottom of a falling bed holds most of them). The touch
+  // flags of the last evaluation estimate the next ones. Where the cuts fall changes which task
+  // adds a body's loads, never the order of its sums: results do not depend on the chunks.
   const int npi = static_cast<int>(np);
   const int chunks = (m_settings.threads <= 1 || npi < m_settings.parallel_threshold) ? 1 : m_settings.threads;
   m_chunk_begin.resize(static_cast<size_t>(chunks) + 1);
-  for (int c = 0; c <= chunks; ++c)
-    m_chunk_begin[c] = static_cast<int>(static_cast<long long>(npi) * c / chunks);
-  m_chunk_of.assign(static_cast<size_t>(n), kNoChunk);
-  for (int i = 0; i < n; ++i) {
-    int owner = kNoChunk;
-    for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
-      const int k = m_inc[e];
-      int c = static_cast<int>(static_cast<long long>(k) * chunks / std::max(npi, 1));
-      while (c + 1 < chunks && m_chunk_begin[c + 1] <= k) ++c;
-      while (c > 0 && m_chunk_begin[c] > k) --c;
-      if (owner == kNoChunk) owner = c;
-      else if (owner != c) {
-        owner = kSpansChunks;
-        break;
-      }
+  m_chunk_begin[0] = 0;
+  m_chunk_begin[chunks] = npi;
+  if (chunks > 1) {
+    long long total = 0;
+    for (size_t k = 0; k < np; ++k) total += 1 + kTouchingPairCost * m_touch[k];
+    long long sum = 0;
+    int c = 1;
+    for (int k = 0; k < npi && c < chunks; ++k) {
+      while (c < chunks && sum >= total * c / chunks) m_chunk_begin[c++] = k;
+      sum += 1 + kTouchingPairCost * m_touch[k];
     }
-    m_chunk_of[i] = owner;
+    while (c < chunks) m_chunk_begin[c++] = npi;
+  }
+  // A body's incidence list is sorted by pair: its pairs lie in one chunk iff its first and last do.
+  const auto chunk_of_pair = [&](int k) {
+    return static_cast<int>(std::upper_bound(m_chunk_begin.begin() + 1, m_chunk_begin.end() - 1, k) -
+                            (m_chunk_begin.begin() + 1));
+  };
+  m_chunk_of.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const int e0 = m_inc_start[i], e1 = m_inc_start[i + 1];
+    if (e0 == e1) {
+      m_chunk_of[i] = kNoChunk;
+      continue;
+    }
+    const int c0 = chunk_of_pair(m_inc[e0]);
+    m_chunk_of[i] = c0 == chunk_of_pair(m_inc[e1 - 1]) ? c0 : kSpansChunks;
   }
   m_spanning.clear();
   for (int i = 0; i < n; ++i)
