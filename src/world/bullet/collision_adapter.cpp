@@ -65,6 +65,11 @@ class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
     bt32BitAxisSweep3::destroyProxy(proxy, dispatcher);
   }
 
+  /// The handle index of a proxy of this broadphase (pointer arithmetic: no read of the proxy).
+  unsigned handleIndex(const btBroadphaseProxy* proxy) const {
+    return static_cast<unsigned>(static_cast<const Handle*>(proxy) - m_pHandles);
+  }
+
   /// Sorts the deferred proxies into the axes and fills the pair cache; later proxies are
   /// inserted one by one as Bullet does. Idempotent.
   void finishBulk() {
@@ -138,8 +143,12 @@ struct CollisionAdapter::Impl {
   std::vector<std::unique_ptr<btTriangleIndexVertexArray>> mesh_arrays;
   std::vector<std::vector<btScalar>> mesh_vertices;
   std::vector<std::vector<int>> mesh_indices;
-  std::vector<Vec3> positions;
-  std::vector<Quat> rotations;
+  // Per body: the sphere radius, or a negative value for boxes and meshes (their AABB comes from
+  // Bullet's shape at their transform).
+  std::vector<double> sphere_radius;
+  // Body id of each sweep-and-prune handle: reading the pairs' ids from their collision objects
+  // would cost two dependent cache misses per pair.
+  std::vector<BodyId> handle_body;
   long runs = 0;
   Vec3 domain_lo, domain_hi;
   int capacity;
@@ -170,10 +179,12 @@ struct CollisionAdapter::Impl {
     obj->setActivationState(DISABLE_DEACTIVATION);
     world.addCollisionObject(obj.get(), sphere ? kGroupSphere : kGroupOther,
                              sphere ? (kGroupSphere | kGroupOther) : kGroupSphere);
+    const unsigned h = broadphase.handleIndex(obj->getBroadphaseHandle());
+    if (handle_body.size() <= h) handle_body.resize(static_cast<size_t>(h) + 1, kNoBody);
+    handle_body[h] = id;
+    sphere_radius.push_back(sphere ? static_cast<const btSphereShape*>(shape.get())->getRadius() : -1.0);
     shapes.push_back(std::move(shape));
     objects.push_back(std::move(obj));
-    positions.push_back(pos);
-    rotations.push_back(rot);
   }
 };
 
@@ -212,21 +223,36 @@ void CollisionAdapter::addMesh(BodyId id, const TriangleMesh& mesh, const Vec3& 
 }
 
 void CollisionAdapter::setPose(BodyId id, const Vec3& position, const Quat& orientation) {
+  btCollisionObject& obj = *m_impl->objects[id];
+  if (m_impl->sphere_radius[id] >= 0.0) {
+    // A sphere's orientation does not change its shape (and the world keeps it the identity).
+    obj.getWorldTransform().setOrigin(toBt(position));
+    return;
+  }
   btTransform tr;
   tr.setOrigin(toBt(position));
   tr.setRotation(toBt(orientation));
-  m_impl->objects[id]->setWorldTransform(tr);
-  m_impl->positions[id] = position;
-  m_impl->rotations[id] = orientation;
+  obj.setWorldTransform(tr);
 }
 
 void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out) {
   Impl& m = *m_impl;
   const btVector3 pad(margin, margin, margin);
-  for (auto& obj : m.objects) {
+  for (size_t i = 0; i < m.objects.size(); ++i) {
+    btCollisionObject& obj = *m.objects[i];
     btVector3 lo, hi;
-    obj->getCollisionShape()->getAabb(obj->getWorldTransform(), lo, hi);
-    m.broadphase.setAabb(obj->getBroadphaseHandle(), lo - pad, hi + pad, &m.dispatcher);
+    const double r = m.sphere_radius[i];
+    if (r >= 0.0) {
+      // What btSphereShape::getAabb computes (centre -+ its margin, the radius), without the
+      // virtual call and the read of the shape.
+      const btVector3& c = obj.getWorldTransform().getOrigin();
+      const btVector3 extent(r, r, r);
+      lo = c - extent;
+      hi = c + extent;
+    } else {
+      obj.getCollisionShape()->getAabb(obj.getWorldTransform(), lo, hi);
+    }
+    m.broadphase.setAabb(obj.getBroadphaseHandle(), lo - pad, hi + pad, &m.dispatcher);
   }
   m.broadphase.finishBulk();  // the first query sorts the bodies registered so far at once
   m.broadphase.calculateOverlappingPairs(&m.dispatcher);
@@ -235,9 +261,8 @@ void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyI
   out.clear();
   out.reserve(static_cast<size_t>(pairs.size()));
   for (int k = 0; k < pairs.size(); ++k) {
-    const auto* o0 = static_cast<const btCollisionObject*>(pairs[k].m_pProxy0->m_clientObject);
-    const auto* o1 = static_cast<const btCollisionObject*>(pairs[k].m_pProxy1->m_clientObject);
-    BodyId a = o0->getUserIndex(), b = o1->getUserIndex();
+    BodyId a = m.handle_body[m.broadphase.handleIndex(pairs[k].m_pProxy0)];
+    BodyId b = m.handle_body[m.broadphase.handleIndex(pairs[k].m_pProxy1)];
     if (a > b) std::swap(a, b);
     out.emplace_back(a, b);
   }
