@@ -409,28 +409,17 @@ void DemWorld::rebuildCandidates() {
     m_inc[ib] = static_cast<int>(k);
     m_inc_is_b[ib] = 1;
   }
-  // Chunks of the pair loop (one per thread, contiguous) and the chunk that owns each body's sums.
-  // The chunks carry equal estimated work, not equal pair counts: a touching pair (geometry,
-  // contact law, loads) costs tens of times a pair that does not touch (its geometry test), and
-  // the touching ones cluster (the settled bottom of a falling bed holds most of them). The touch
-  // flags of the last evaluation estimate the next ones. Where the cuts fall changes which task
-  // adds a body's loads, never the order of its sums: results do not depend on the chunks.
+  // Chunks of the pair loop (one per thread, contiguous, equal pair counts) and the chunk that
+  // owns each body's sums. Chunks of equal estimated work (a touching pair weighted 24 times one
+  // that does not touch) balanced the per-chunk times of the loose 14k bench (1.39 / 0.99 ms to
+  // 1.16 / 1.18 ms) but made its pair loop slower, 1.10 against 1.06 ms per step (two alternating
+  // pairs of runs): equal counts are kept. Where the cuts fall changes which task adds a body's
+  // loads, never the order of its sums: results do not depend on the chunks.
   const int npi = static_cast<int>(np);
   const int chunks = (m_settings.threads <= 1 || npi < m_settings.parallel_threshold) ? 1 : m_settings.threads;
   m_chunk_begin.resize(static_cast<size_t>(chunks) + 1);
-  m_chunk_begin[0] = 0;
-  m_chunk_begin[chunks] = npi;
-  if (chunks > 1) {
-    long long total = 0;
-    for (size_t k = 0; k < np; ++k) total += 1 + kTouchingPairCost * m_touch[k];
-    long long sum = 0;
-    int c = 1;
-    for (int k = 0; k < npi && c < chunks; ++k) {
-      while (c < chunks && sum >= total * c / chunks) m_chunk_begin[c++] = k;
-      sum += 1 + kTouchingPairCost * m_touch[k];
-    }
-    while (c < chunks) m_chunk_begin[c++] = npi;
-  }
+  for (int c = 0; c <= chunks; ++c)
+    m_chunk_begin[c] = static_cast<int>(static_cast<long long>(npi) * c / chunks);
   // A body's incidence list is sorted by pair: its pairs lie in one chunk iff its first and last do.
   const auto chunk_of_pair = [&](int k) {
     return static_cast<int>(std::upper_bound(m_chunk_begin.begin() + 1, m_chunk_begin.end() - 1, k) -

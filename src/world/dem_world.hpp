@@ -330,9 +330,6 @@ class DemWorld {
   std::vector<int> m_inc_fill;  // scratch for building the incidence lists and the candidate sort
   std::vector<int> m_bucket;    // scratch: the candidates of body a start at m_bucket[a] in the sort
   std::vector<std::pair<BodyId, BodyId>> m_sorted_candidates;  // scratch: the broadphase's pairs, sorted
-  // Estimated cost of a touching pair in the pair loop, in units of a pair that does not touch
-  // (measured on the loose 14k bench: about 120 ns against a few ns) [-].
-  static constexpr int kTouchingPairCost = 24;
   mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
   StepTimes m_times;
   // Pair-loop chunks [m_chunk_begin[c], m_chunk_begin[c+1]) and, per body, the chunk whose task
