@@ -334,14 +334,15 @@ void DemWorld::rebuildCandidates() {
   const int n = bodyCount();
   for (int i = 0; i < n; ++i) m_collision->setPose(i, m_pos[i], m_rot[i]);
   m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates);
-  // Canonical order: a non-sphere is always body a.
-  for (auto& [a, b] : m_candidates)
-    if (m_kind[a] == ShapeKind::Sphere && m_kind[b] != ShapeKind::Sphere) std::swap(a, b);
-  // Sorted by (a, b), the order of the pair loop, in O(pairs): a counting sort by a, then each
-  // body's few pairs by b (keys are unique, so the order is the one a full sort would give). The
-  // filter then reads body a's data in id order and b's nearby: a cache-friendly pass.
+  // Canonical order: a non-sphere is always body a. Then sorted by (a, b), the order of the pair
+  // loop, in O(pairs): a counting sort by a, then each body's few pairs by b (keys are unique, so
+  // the order is the one a full sort would give). The filter then reads body a's data in id order
+  // and b's nearby: a cache-friendly pass.
   m_bucket.assign(static_cast<size_t>(n) + 1, 0);
-  for (const auto& p : m_candidates) ++m_bucket[p.first + 1];
+  for (auto& [a, b] : m_candidates) {
+    if (m_kind[a] == ShapeKind::Sphere && m_kind[b] != ShapeKind::Sphere) std::swap(a, b);
+    ++m_bucket[a + 1];
+  }
   for (int i = 0; i < n; ++i) m_bucket[i + 1] += m_bucket[i];
   m_sorted_candidates.resize(m_candidates.size());
   m_inc_fill.assign(m_bucket.begin(), m_bucket.end() - 1);

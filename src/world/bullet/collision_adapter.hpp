@@ -31,12 +31,12 @@ class CollisionAdapter {
   /// The mesh in body coordinates; kept by the adapter.
   void addMesh(BodyId id, const TriangleMesh& mesh, const Vec3& position, const Quat& orientation);
 
-  /// Updates a body's pose (used for the AABB and for mesh narrowphase).
+  /// Updates a body's pose for its AABB (meshContact takes the poses it needs as arguments).
   void setPose(BodyId id, const Vec3& position, const Quat& orientation);
 
   /// Recomputes every AABB from the current poses inflated by `margin` on each side, runs the
-  /// broadphase and returns the candidate pairs as (a, b), a < b, sorted, without pairs of two
-  /// non-spheres (boxes and meshes meet only spheres) [m].
+  /// broadphase and returns the candidate pairs as (a, b), a < b, in the pair cache's order (not
+  /// sorted), without pairs of two non-spheres (boxes and meshes meet only spheres) [m].
   void candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out);
 
   /// Contact of a sphere with a mesh body at the given poses: Bullet's BVH (midphase) picks the
