@@ -2,7 +2,9 @@
 /// The DEM world: bodies in flat arrays, Bullet for collision detection behind an adapter, penalty
 /// contact laws of our own, pre-integration callbacks (Burgers supports, loads), velocity Verlet.
 /// This header includes no Bullet header.
+#include <cstddef>
 #include <cstdint>
+#include <new>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +23,21 @@ struct TriangleMesh;
 }
 
 namespace subgrade::world {
+
+/// Allocator of cache-line-aligned arrays: records read at random places (a pair's body b) then
+/// span as few lines as their size allows (a 96-byte record two, not three).
+template <class T>
+struct CacheAligned {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  CacheAligned() = default;
+  template <class U>
+  CacheAligned(const CacheAligned<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, n * sizeof(T), kAlign); }
+  template <class U>
+  bool operator==(const CacheAligned<U>&) const noexcept { return true; }
+};
 
 namespace bullet {
 class CollisionAdapter;
@@ -291,7 +308,7 @@ class DemWorld {
   std::vector<Quat> m_rot_at_rebuild;
 
   // Contacts: candidate pairs sorted by (a, b), their history, and the last evaluation.
-  std::vector<Pair> m_pairs, m_pairs_old;
+  std::vector<Pair, CacheAligned<Pair>> m_pairs, m_pairs_old;
   std::vector<std::pair<BodyId, BodyId>> m_candidates;
   // Per body, what the pair loop reads, packed (refreshed at the start of every pair loop).
   struct HotBody {
@@ -303,7 +320,7 @@ class DemWorld {
     MaterialId material;
     ShapeKind kind;
   };
-  std::vector<HotBody> m_hot;
+  std::vector<HotBody, CacheAligned<HotBody>> m_hot;
   // Orientation of each non-sphere at the last force evaluation (a sphere's is not used).
   std::vector<Quat> m_hot_rot;
   // m_hot and m_hot_rot hold the last force evaluation of the current pairs (false after a
