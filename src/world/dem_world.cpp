@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <omp.h>
+
 #include "core/error.hpp"
 #include "core/mesh.hpp"
 #include "world/bullet/collision_adapter.hpp"
@@ -410,17 +412,43 @@ void DemWorld::rebuildCandidates() {
     m_inc[ib] = static_cast<int>(k);
     m_inc_is_b[ib] = 1;
   }
-  // Chunks of the pair loop (one per thread, contiguous, equal pair counts) and the chunk that
-  // owns each body's sums. Chunks of equal estimated work (a touching pair weighted 24 times one
-  // that does not touch) balanced the per-chunk times of the loose 14k bench (1.39 / 0.99 ms to
-  // 1.16 / 1.18 ms) but made its pair loop slower, 1.10 against 1.06 ms per step (two alternating
-  // pairs of runs): equal counts are kept. Where the cuts fall changes which task adds a body's
-  // loads, never the order of its sums: results do not depend on the chunks.
+  // Chunks of the pair loop (one per thread, contiguous) and the chunk that owns each body's sums.
+  // The cuts share the cost measured since the last rebuild equally: the old list's cost is taken
+  // as uniform within each of its chunks, its cumulative cost inverted at equal fractions, and the
+  // cut placed at the same fraction of the new list (consecutive lists cover the same bodies in
+  // the same order). The first list, or one after a change of size or thread count, is cut into
+  // equal pair counts. A pair's cost depends on where it is (the settled bottom of a bed touches,
+  // the falling top does not) and on the core that runs it; equal counts left the loose 14k
+  // scene's two tasks at 1.09 / 0.90 ms. Where the cuts fall changes which task adds a body's
+  // loads, never the order of its sums: results do not depend on the chunks (nor on the timing).
   const int npi = static_cast<int>(np);
   const int chunks = (m_settings.threads <= 1 || npi < m_settings.parallel_threshold) ? 1 : m_settings.threads;
-  m_chunk_begin.resize(static_cast<size_t>(chunks) + 1);
-  for (int c = 0; c <= chunks; ++c)
-    m_chunk_begin[c] = static_cast<int>(static_cast<long long>(npi) * c / chunks);
+  const int old_chunks = static_cast<int>(m_chunk_begin.size()) - 1;
+  double measured = 0.0;
+  if (old_chunks == chunks && static_cast<int>(m_chunk_seconds.size()) == chunks)
+    for (const double t : m_chunk_seconds) measured += t;
+  if (chunks > 1 && measured > 0.0 && m_chunk_begin[chunks] > 0) {
+    const double old_n = m_chunk_begin[chunks];
+    std::vector<int>& cuts = m_inc_fill;  // scratch: the new cuts
+    cuts.assign(static_cast<size_t>(chunks) + 1, 0);
+    int c = 0;
+    double before = 0.0;  // measured cost of the old chunks below c
+    for (int k = 1; k < chunks; ++k) {
+      const double target = measured * k / chunks;
+      while (c < chunks - 1 && before + m_chunk_seconds[c] < target) before += m_chunk_seconds[c++];
+      const double len = m_chunk_begin[c + 1] - m_chunk_begin[c];
+      const double in = m_chunk_seconds[c] > 0.0 ? (target - before) / m_chunk_seconds[c] : 0.5;
+      const double at = (m_chunk_begin[c] + std::clamp(in, 0.0, 1.0) * len) / old_n;  // fraction of the old list
+      cuts[k] = std::clamp(static_cast<int>(at * npi), cuts[k - 1], npi);
+    }
+    cuts[chunks] = npi;
+    m_chunk_begin.assign(cuts.begin(), cuts.end());
+  } else {
+    m_chunk_begin.resize(static_cast<size_t>(chunks) + 1);
+    for (int c = 0; c <= chunks; ++c)
+      m_chunk_begin[c] = static_cast<int>(static_cast<long long>(npi) * c / chunks);
+  }
+  m_chunk_seconds.assign(static_cast<size_t>(chunks), 0.0);
   // A body's incidence list is sorted by pair: its pairs lie in one chunk iff its first and last do.
   const auto chunk_of_pair = [&](int k) {
     return static_cast<int>(std::upper_bound(m_chunk_begin.begin() + 1, m_chunk_begin.end() - 1, k) -
@@ -542,6 +570,7 @@ void DemWorld::computePairLoads() {
   const int chunks = static_cast<int>(m_chunk_begin.size()) - 1;
   constexpr int kPrefetch = 8;
   auto run_chunk = [&](int c) {
+    const double t0 = omp_get_wtime();
     Acc local{0.0, 0};
     const int end = m_chunk_begin[c + 1];
     for (int k = m_chunk_begin[c]; k < end; ++k) {
@@ -554,6 +583,7 @@ void DemWorld::computePairLoads() {
       }
       local = combine(local, evaluate(k, c));
     }
+    if (chunks > 1) m_chunk_seconds[c] += omp_get_wtime() - t0;
     return local;
   };
   Acc acc{0.0, 0};

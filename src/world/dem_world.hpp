@@ -353,6 +353,9 @@ class DemWorld {
   // sums its loads (kNoChunk: no pairs; kSpansChunks: its pairs span chunks, the gather sums them).
   static constexpr int kNoChunk = -2, kSpansChunks = -1;
   std::vector<int> m_chunk_begin{0, 0};
+  // Wall time each chunk's task took since the last rebuild [s]: the next rebuild cuts the list
+  // where the measured cost is shared equally (see rebuildCandidates).
+  std::vector<double> m_chunk_seconds;
   std::vector<int> m_chunk_of;
   std::vector<int> m_spanning;  // the bodies with kSpansChunks, ascending: the gather splits them evenly
   bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
