@@ -165,9 +165,10 @@ int main(int argc, char** argv) {
       std::printf("bench: %d particles, L = %g m, %d thread(s), dt = %g s, W = %ld, T = %ld\n", r.particles, bench.box,
                   bench.threads, bench.dt, bench.warmup, bench.steps);
       std::printf("bench: %.4g particle-steps/s (timed %.2f s), %.2f contacts per particle, %ld broadphase runs "
-                  "in the timed steps, warm-up %.1f s, %d candidate pairs at the end\n",
+                  "in the timed steps, warm-up %.1f s, %d candidate pairs at the end, %ld bodies inserted into "
+                  "a half of the broadphase after its build\n",
                   r.particle_steps_per_second, r.timed_seconds, r.contacts_per_particle, r.broadphase_runs_timed,
-                  r.warmup_seconds, r.candidate_pairs);
+                  r.warmup_seconds, r.candidate_pairs, r.late_insertions);
       const world::StepTimes& ph = r.timed_phases;
       const double per = 1e3 / static_cast<double>(std::max(1L, ph.steps));
       std::printf("bench: per timed step [ms]: rebuild %.3f (%ld rebuilds), pairs %.3f, gather %.3f, integrate %.3f, "

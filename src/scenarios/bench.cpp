@@ -110,6 +110,7 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   r.timed_phases.steps = after.steps - before.steps;
   r.timed_phases.rebuilds = after.rebuilds - before.rebuilds;
   r.broadphase_runs_timed = w.broadphaseRuns() - runs0;
+  r.late_insertions = w.broadphaseLateInsertions();
   r.particle_steps_per_second = r.particles * static_cast<double>(c.steps) / r.timed_seconds;
   r.contacts_per_particle = 2.0 * w.activeContactCount() / r.particles;
   r.candidate_pairs = w.candidatePairCount();

@@ -322,7 +322,10 @@ void DemWorld::ensureBroadphase() {
     lo -= pad;
     hi += pad;
   }
-  m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, std::max(bodyCount() * 2, 1024));
+  // The broadphase's two halves split along the axis least aligned with gravity (x when level).
+  const Vec3 ga = m_settings.gravity.cwiseAbs();
+  const int split_axis = ga.x() <= ga.y() && ga.x() <= ga.z() ? 0 : ga.y() <= ga.z() ? 1 : 2;
+  m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, std::max(bodyCount() * 2, 1024), split_axis);
   for (int i = 0; i < bodyCount(); ++i) registerWithBroadphase(i);
   m_pairs_need_rebuild = true;
 }
@@ -335,7 +338,8 @@ bool DemWorld::needsRebuild() const {
 void DemWorld::rebuildCandidates() {
   const int n = bodyCount();
   for (int i = 0; i < n; ++i) m_collision->setPose(i, m_pos[i], m_rot[i]);
-  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates);
+  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates,
+                              n >= m_settings.parallel_threshold ? m_settings.threads : 1);
   // Canonical order: a non-sphere is always body a. Then sorted by (a, b), the order of the pair
   // loop, in O(pairs): a counting sort by a, then each body's few pairs by b (keys are unique, so
   // the order is the one a full sort would give). The filter then reads body a's data in id order
@@ -821,6 +825,8 @@ double DemWorld::contactForceMagnitudeSum() const {
     if (m_touch[k]) sum += m_pair_force[k].norm();
   return sum;
 }
+
+long DemWorld::broadphaseLateInsertions() const { return m_collision ? m_collision->lateInsertions() : 0; }
 
 long DemWorld::broadphaseRuns() const {
   return m_broadphase_runs_before + (m_collision ? m_collision->broadphaseRuns() : 0);

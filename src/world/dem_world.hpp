@@ -256,6 +256,9 @@ class DemWorld {
   /// Sum of the contact force magnitudes of the last force evaluation (no allocation) [N].
   double contactForceMagnitudeSum() const;
   long broadphaseRuns() const;
+  /// Bodies the current broadphase inserted one by one after its bulk build (O(N) each): bodies
+  /// added later and first visits to the other half of the domain (see CollisionAdapter).
+  long broadphaseLateInsertions() const;
   /// Wall time per phase since the world was made.
   const StepTimes& stepTimes() const { return m_times; }
   /// Kinetic energy at forceTime(): translation and rotation [J].

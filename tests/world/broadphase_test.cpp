@@ -55,10 +55,10 @@ void add(CollisionAdapter& c, const Scene& s, int from, int to) {
   }
 }
 
-Pairs query(CollisionAdapter& c, const Scene& s, double margin) {
+Pairs query(CollisionAdapter& c, const Scene& s, double margin, int threads = 1) {
   for (int i = 0; i < static_cast<int>(s.pos.size()); ++i) c.setPose(i, s.pos[i], Quat::Identity());
   Pairs p;
-  c.candidatePairs(margin, p);
+  c.candidatePairs(margin, p, threads);
   std::sort(p.begin(), p.end());
   return p;
 }
@@ -127,6 +127,42 @@ TEST(BulkBroadphase, IncrementalUpdatesFromTheBulkBuildMatchBullets) {
     const Pairs exact = bruteForce(s, margin);
     EXPECT_TRUE(std::includes(a.begin(), a.end(), exact.begin(), exact.end())) << "round " << round;
   }
+}
+
+// The broadphase is two sweeps and prunes, one per half of the domain along x (split at 0.25 m
+// here, inside the scene). Spheres carried across the split and back, far enough to leave a half
+// (parked there) and to enter one they never visited (inserted), must give every round the pairs a
+// broadphase built afresh at those positions gives, each pair once, on one thread or two.
+TEST(BulkBroadphase, HalvesFollowBodiesAcrossTheSplit) {
+  Scene s = makeScene(2000, 5);
+  const int n = static_cast<int>(s.pos.size());
+  const Vec3 lo = Vec3::Constant(-1.0), hi = Vec3::Constant(1.5);
+  const double margin = 0.001;
+  CollisionAdapter one(lo, hi, 2 * n), two(lo, hi, 2 * n);
+  add(one, s, 0, n);
+  add(two, s, 0, n);
+  ASSERT_EQ(query(one, s, margin, 1), query(two, s, margin, 2));
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.004, 0.004);
+  const double shifts[] = {0.08, 0.08, -0.12, -0.1, 0.14, 0.0};
+  long last_inserted = 0;
+  for (int round = 0; round < 6; ++round) {
+    for (int i = 0; i < n; ++i)
+      if (s.radius[i] > 0.0) s.pos[i] += Vec3(shifts[round] + u(rng), u(rng), u(rng));
+    const Pairs a = query(one, s, margin, 1), b = query(two, s, margin, 2);
+    CollisionAdapter fresh(lo, hi, 2 * n);
+    add(fresh, s, 0, n);
+    const Pairs c = query(fresh, s, margin);
+    EXPECT_EQ(a, c) << "round " << round;
+    EXPECT_EQ(b, c) << "round " << round;
+    EXPECT_TRUE(std::adjacent_find(a.begin(), a.end()) == a.end()) << "round " << round << ": a pair twice";
+    const Pairs exact = bruteForce(s, margin);
+    EXPECT_TRUE(std::includes(a.begin(), a.end(), exact.begin(), exact.end())) << "round " << round;
+    if (round == 0) last_inserted = one.lateInsertions();
+  }
+  // The shifts did carry spheres into a half they had never visited, and back.
+  EXPECT_GT(last_inserted, 100);
+  EXPECT_GT(one.lateInsertions(), last_inserted);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <vector>
 
 #include "core/error.hpp"
@@ -132,37 +134,55 @@ class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
 };
 }  // namespace
 
+/// One half of the domain along the split axis, with a sweep and prune of its own. A body is live
+/// in a slab while its box reaches into the slab's half, and stays live until it is more than the
+/// hysteresis `band` beyond it; a body that leaves is parked: its box stays where it was with
+/// filter group and mask 0, so it meets nothing, costs nothing, and comes back by a short move
+/// (the pairs its box then overlaps are added to the cache by a scan, since its edges cross none).
+/// A body that never reached the slab has no proxy there; the first time it does, Bullet inserts
+/// it (O(N) edge swaps, as for any proxy added after the bulk build).
+struct Slab {
+  Slab(const btVector3& lo, const btVector3& hi, unsigned max_handles) : sap(lo, hi, max_handles) {}
+  BulkSweepAndPrune sap;
+  std::vector<btBroadphaseProxy*> proxy;  // per body, nullptr until it first reaches the slab
+  std::vector<std::uint8_t> live;         // per body
+  std::vector<BodyId> handle_body;        // per handle of this sweep and prune
+  std::vector<BodyId> members;            // bodies with a proxy here, in the order they got it
+  std::vector<BodyId> unparked;           // scratch: bodies made live again in this query
+  std::vector<std::pair<BodyId, BodyId>> found;  // this query's pairs owned by the slab
+  long inserted = 0;                      // bodies Bullet inserted after the bulk build
+};
+
 struct CollisionAdapter::Impl {
-  // Order matters for destruction: objects before the world, the world before its parts.
+  // Order matters for destruction: objects before their shapes.
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
-  BulkSweepAndPrune broadphase;
-  btCollisionWorld world{&dispatcher, &broadphase, &config};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;
   std::vector<std::unique_ptr<btTriangleIndexVertexArray>> mesh_arrays;
   std::vector<std::vector<btScalar>> mesh_vertices;
   std::vector<std::vector<int>> mesh_indices;
   // Per body: the sphere radius, or a negative value for boxes and meshes (their AABB comes from
-  // Bullet's shape at their transform).
+  // Bullet's shape at their transform); its filter group and mask (spheres meet everything, the
+  // others only spheres); its inflated AABB of the current query.
   std::vector<double> sphere_radius;
-  // Body id of each sweep-and-prune handle: reading the pairs' ids from their collision objects
-  // would cost two dependent cache misses per pair.
-  std::vector<BodyId> handle_body;
-  long runs = 0;
+  std::vector<int> group, mask;
+  std::vector<btVector3> aabb_lo, aabb_hi;
+  // Two slabs split at the domain's middle along split_axis (a horizontal axis: bodies settle
+  // across it rarely). A pair belongs to the slab holding the low end of the two boxes' overlap
+  // along the axis, so each pair is reported once and the set does not depend on the split.
+  std::vector<std::unique_ptr<Slab>> slabs;
+  int split_axis;
+  double split = 0.0, band = 0.0;  // [m]
+  bool built = false;              // the first query has run (bulk builds done)
+  std::atomic<long> runs{0};       // read by the world while a query may run elsewhere
   Vec3 domain_lo, domain_hi;
   int capacity;
-  Impl(const Vec3& lo, const Vec3& hi, int max_bodies)
-      : broadphase(toBt(lo), toBt(hi), static_cast<unsigned>(std::max(max_bodies, 16))),
-        domain_lo(lo),
-        domain_hi(hi),
-        capacity(std::max(max_bodies, 16)) {}
-
-  ~Impl() {
-    // Removing objects one by one is O(N) each in sweep and prune (O(N^2) for 57k bodies: minutes
-    // at exit). Nothing else refers to the proxies (no manifolds, no algorithms), so the world
-    // forgets its objects and the broadphase and pair cache free their arrays whole.
-    world.getCollisionObjectArray().clear();
+  Impl(const Vec3& lo, const Vec3& hi, int max_bodies, int axis)
+      : split_axis(axis), domain_lo(lo), domain_hi(hi), capacity(std::max(max_bodies, 16)) {
+    split = 0.5 * (lo[axis] + hi[axis]);
+    for (int k = 0; k < 2; ++k)
+      slabs.push_back(std::make_unique<Slab>(toBt(lo), toBt(hi), static_cast<unsigned>(capacity)));
   }
 
   void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos, const Quat& rot) {
@@ -174,22 +194,102 @@ struct CollisionAdapter::Impl {
     tr.setRotation(toBt(rot));
     obj->setWorldTransform(tr);
     obj->setUserIndex(id);
-    // Contact forces are ours: keep any Bullet response out, and never let a body sleep.
-    obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
-    obj->setActivationState(DISABLE_DEACTIVATION);
-    world.addCollisionObject(obj.get(), sphere ? kGroupSphere : kGroupOther,
-                             sphere ? (kGroupSphere | kGroupOther) : kGroupSphere);
-    const unsigned h = broadphase.handleIndex(obj->getBroadphaseHandle());
-    if (handle_body.size() <= h) handle_body.resize(static_cast<size_t>(h) + 1, kNoBody);
-    handle_body[h] = id;
     sphere_radius.push_back(sphere ? static_cast<const btSphereShape*>(shape.get())->getRadius() : -1.0);
+    group.push_back(sphere ? kGroupSphere : kGroupOther);
+    mask.push_back(sphere ? (kGroupSphere | kGroupOther) : kGroupSphere);
+    aabb_lo.emplace_back();
+    aabb_hi.emplace_back();
+    for (auto& sl : slabs) {
+      sl->proxy.push_back(nullptr);
+      sl->live.push_back(0);
+    }
     shapes.push_back(std::move(shape));
     objects.push_back(std::move(obj));
   }
+
+  /// Whether body i's box reaches into slab k's half, widened by `widen` on the split side.
+  bool reaches(int k, BodyId i, double widen) const {
+    return k == 0 ? aabb_lo[i][split_axis] < split + widen : aabb_hi[i][split_axis] >= split - widen;
+  }
+
+  btBroadphaseProxy* createIn(Slab& sl, BodyId i) {
+    btBroadphaseProxy* p = sl.sap.createProxy(aabb_lo[i], aabb_hi[i], objects[i]->getCollisionShape()->getShapeType(),
+                                              objects[i].get(), group[i], mask[i], &dispatcher);
+    const unsigned h = sl.sap.handleIndex(p);
+    if (sl.handle_body.size() <= h) sl.handle_body.resize(static_cast<size_t>(h) + 1, kNoBody);
+    sl.handle_body[h] = i;
+    sl.proxy[i] = p;
+    sl.live[i] = 1;
+    sl.members.push_back(i);
+    return p;
+  }
+
+  /// Slab k's part of a query: its bodies' boxes updated, bodies entering, leaving and coming back,
+  /// then the pairs it owns.
+  void querySlab(int k) {
+    Slab& sl = *slabs[static_cast<size_t>(k)];
+    const int n = static_cast<int>(objects.size());
+    if (!built) {
+      // The first query: the bodies that reach the slab are sorted into its axes at once.
+      for (BodyId i = 0; i < n; ++i)
+        if (reaches(k, i, 0.0)) createIn(sl, i);
+      sl.sap.finishBulk();
+    } else {
+      sl.unparked.clear();
+      for (BodyId i = 0; i < n; ++i) {
+        btBroadphaseProxy* p = sl.proxy[i];
+        if (!p) {
+          if (reaches(k, i, 0.0)) {
+            createIn(sl, i);
+            ++sl.inserted;
+          }
+          continue;
+        }
+        if (sl.live[i]) {
+          if (!reaches(k, i, band)) {  // park: it meets nothing until it comes back
+            p->m_collisionFilterGroup = 0;
+            p->m_collisionFilterMask = 0;
+            sl.live[i] = 0;
+            continue;
+          }
+        } else {
+          if (!reaches(k, i, 0.0)) continue;
+          p->m_collisionFilterGroup = group[i];
+          p->m_collisionFilterMask = mask[i];
+          sl.live[i] = 1;
+          sl.unparked.push_back(i);
+        }
+        sl.sap.setAabb(p, aabb_lo[i], aabb_hi[i], &dispatcher);
+      }
+      // A body back from the parking may already overlap boxes its edges never crossed.
+      btOverlappingPairCache* cache = sl.sap.getOverlappingPairCache();
+      for (const BodyId i : sl.unparked)
+        for (const BodyId j : sl.members)
+          if (j != i && sl.live[j] && sl.sap.testAabbOverlap(sl.proxy[i], sl.proxy[j]))
+            cache->addOverlappingPair(sl.proxy[i], sl.proxy[j]);
+    }
+    sl.sap.calculateOverlappingPairs(&dispatcher);
+    // The pairs this slab owns: both live, their boxes overlapping along the split axis (the
+    // quantised test may also pair boxes that only just miss) from a low end on this side.
+    const btBroadphasePairArray& pairs = sl.sap.getOverlappingPairCache()->getOverlappingPairArray();
+    sl.found.clear();
+    sl.found.reserve(static_cast<size_t>(pairs.size()));
+    const int ax = split_axis;
+    for (int q = 0; q < pairs.size(); ++q) {
+      BodyId a = sl.handle_body[sl.sap.handleIndex(pairs[q].m_pProxy0)];
+      BodyId b = sl.handle_body[sl.sap.handleIndex(pairs[q].m_pProxy1)];
+      if (!sl.live[a] || !sl.live[b]) continue;
+      const double low = std::max(aabb_lo[a][ax], aabb_lo[b][ax]);
+      if (low > std::min(aabb_hi[a][ax], aabb_hi[b][ax])) continue;
+      if ((low < split) != (k == 0)) continue;
+      if (a > b) std::swap(a, b);
+      sl.found.emplace_back(a, b);
+    }
+  }
 };
 
-CollisionAdapter::CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies)
-    : m_impl(std::make_unique<Impl>(world_min, world_max, max_bodies)) {}
+CollisionAdapter::CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies, int split_axis)
+    : m_impl(std::make_unique<Impl>(world_min, world_max, max_bodies, split_axis)) {}
 
 CollisionAdapter::~CollisionAdapter() = default;
 
@@ -235,10 +335,12 @@ void CollisionAdapter::setPose(BodyId id, const Vec3& position, const Quat& orie
   obj.setWorldTransform(tr);
 }
 
-void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out) {
+void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out, int threads) {
   Impl& m = *m_impl;
   const btVector3 pad(margin, margin, margin);
-  for (size_t i = 0; i < m.objects.size(); ++i) {
+  const int n = static_cast<int>(m.objects.size());
+  double largest = 0.0;
+  for (int i = 0; i < n; ++i) {
     btCollisionObject& obj = *m.objects[i];
     btVector3 lo, hi;
     const double r = m.sphere_radius[i];
@@ -249,23 +351,21 @@ void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyI
       const btVector3 extent(r, r, r);
       lo = c - extent;
       hi = c + extent;
+      largest = std::max(largest, r);
     } else {
       obj.getCollisionShape()->getAabb(obj.getWorldTransform(), lo, hi);
     }
-    m.broadphase.setAabb(obj.getBroadphaseHandle(), lo - pad, hi + pad, &m.dispatcher);
+    m.aabb_lo[i] = lo - pad;
+    m.aabb_hi[i] = hi + pad;
   }
-  m.broadphase.finishBulk();  // the first query sorts the bodies registered so far at once
-  m.broadphase.calculateOverlappingPairs(&m.dispatcher);
+  // Hysteresis: a body stays live in a slab until it is a sphere's width (inflated) beyond it.
+  if (!m.built) m.band = 2.0 * (largest + margin);
+#pragma omp parallel for num_threads(std::clamp(threads, 1, 2)) schedule(static, 1)
+  for (int k = 0; k < 2; ++k) m.querySlab(k);
+  m.built = true;
   ++m.runs;
-  const btBroadphasePairArray& pairs = m.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
   out.clear();
-  out.reserve(static_cast<size_t>(pairs.size()));
-  for (int k = 0; k < pairs.size(); ++k) {
-    BodyId a = m.handle_body[m.broadphase.handleIndex(pairs[k].m_pProxy0)];
-    BodyId b = m.handle_body[m.broadphase.handleIndex(pairs[k].m_pProxy1)];
-    if (a > b) std::swap(a, b);
-    out.emplace_back(a, b);
-  }
+  for (const auto& sl : m.slabs) out.insert(out.end(), sl->found.begin(), sl->found.end());
 }
 
 namespace {
@@ -298,7 +398,13 @@ ContactGeometry CollisionAdapter::meshContact(BodyId mesh, const Vec3& mesh_pos,
   return g;
 }
 
-long CollisionAdapter::broadphaseRuns() const { return m_impl->runs; }
+long CollisionAdapter::broadphaseRuns() const { return m_impl->runs.load(); }
+
+long CollisionAdapter::lateInsertions() const {
+  long n = 0;
+  for (const auto& sl : m_impl->slabs) n += sl->inserted;
+  return n;
+}
 
 int CollisionAdapter::bodyCount() const { return static_cast<int>(m_impl->objects.size()); }
 

@@ -19,7 +19,10 @@ namespace subgrade::world::bullet {
 class CollisionAdapter {
  public:
   /// world_min/max bound every AABB ever passed (sweep-and-prune quantises inside them) [m].
-  CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies);
+  /// The domain is split at its middle along split_axis (0, 1, 2: x, y, z) into two halves with a
+  /// sweep and prune each, updated side by side; pick an axis bodies rarely cross (a horizontal
+  /// one under gravity): a body's first visit to the other half costs an insertion, O(N).
+  CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies, int split_axis = 0);
   ~CollisionAdapter();
   CollisionAdapter(const CollisionAdapter&) = delete;
   CollisionAdapter& operator=(const CollisionAdapter&) = delete;
@@ -35,9 +38,11 @@ class CollisionAdapter {
   void setPose(BodyId id, const Vec3& position, const Quat& orientation);
 
   /// Recomputes every AABB from the current poses inflated by `margin` on each side, runs the
-  /// broadphase and returns the candidate pairs as (a, b), a < b, in the pair cache's order (not
-  /// sorted), without pairs of two non-spheres (boxes and meshes meet only spheres) [m].
-  void candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out);
+  /// broadphase (the two halves on up to two of `threads`) and returns the candidate pairs as
+  /// (a, b), a < b, each once, in the pair caches' order (not sorted), without pairs of two
+  /// non-spheres (boxes and meshes meet only spheres). Every pair whose inflated boxes overlap is
+  /// there; the quantised sweep may add pairs whose boxes only just miss [m].
+  void candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out, int threads = 1);
 
   /// Contact of a sphere with a mesh body at the given poses: Bullet's BVH (midphase) picks the
   /// triangles near the sphere, the distance is computed exactly in double. Read-only on Bullet's
@@ -47,6 +52,9 @@ class CollisionAdapter {
 
   /// Number of broadphase runs so far.
   long broadphaseRuns() const;
+  /// Bodies inserted one by one into a half after its bulk build (their first visit to it, or
+  /// bodies added later such as the plate): O(N) each.
+  long lateInsertions() const;
   /// Bodies registered so far.
   int bodyCount() const;
   /// Whether `more` further bodies with AABBs inside [lo, hi] can still be registered: the sweep
