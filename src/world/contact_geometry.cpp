@@ -4,22 +4,6 @@
 
 namespace subgrade::world {
 
-ContactGeometry sphereSphere(const Vec3& ca, double ra, const Vec3& cb, double rb) {
-  ContactGeometry g;
-  const Vec3 d = cb - ca;
-  const double dist2 = d.squaredNorm();
-  const double rsum = ra + rb;
-  if (dist2 >= rsum * rsum) return g;
-  const double dist = std::sqrt(dist2);
-  g.touching = true;
-  g.overlap = rsum - dist;
-  // Coincident centres have no defined normal: choose +z so the run can continue and the health
-  // check (overlap fraction) reports it.
-  g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
-  g.point = ca + g.normal * (ra - 0.5 * g.overlap);
-  return g;
-}
-
 ContactGeometry boxSphere(const Vec3& box_centre, const Quat& box_rot, const Vec3& half,
                           const Vec3& cb, double rb) {
   ContactGeometry g;

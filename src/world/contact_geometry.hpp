@@ -1,6 +1,8 @@
 #pragma once
 /// Exact contact geometry in double precision for the simple shape pairs (no Bullet): Bullet's
 /// box shapes are shrunk by their collision margin, so we compute these overlaps ourselves.
+#include <cmath>
+
 #include "core/types.hpp"
 
 namespace subgrade::world {
@@ -12,8 +14,23 @@ struct ContactGeometry {
   Vec3 point = Vec3::Zero();   ///< contact point (middle of the overlap) [m]
 };
 
-/// Sphere a (centre ca, radius ra) against sphere b.
-ContactGeometry sphereSphere(const Vec3& ca, double ra, const Vec3& cb, double rb);
+/// Sphere a (centre ca, radius ra) against sphere b. Inline: the pair loop calls it for every
+/// candidate pair, and most of them (about half on a loose bed) end at the first test.
+inline ContactGeometry sphereSphere(const Vec3& ca, double ra, const Vec3& cb, double rb) {
+  ContactGeometry g;
+  const Vec3 d = cb - ca;
+  const double dist2 = d.squaredNorm();
+  const double rsum = ra + rb;
+  if (dist2 >= rsum * rsum) return g;
+  const double dist = std::sqrt(dist2);
+  g.touching = true;
+  g.overlap = rsum - dist;
+  // Coincident centres have no defined normal: choose +z so the run can continue and the health
+  // check (overlap fraction) reports it.
+  g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+  g.point = ca + g.normal * (ra - 0.5 * g.overlap);
+  return g;
+}
 
 /// Box a (centre, orientation, half extents) against sphere b. Handles a centre inside the box
 /// (pushes out through the nearest face).

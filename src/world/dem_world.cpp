@@ -33,6 +33,8 @@ std::uint64_t pairKey(BodyId a, BodyId b) {
          static_cast<std::uint32_t>(b);
 }
 
+bool isFree(const DofMask& d) { return (d.linear.array() == 1.0).all() && (d.angular.array() == 1.0).all(); }
+
 /// Rotation angle between two unit quaternions [rad].
 double angleBetween(const Quat& a, const Quat& b) { return a.angularDistance(b); }
 
@@ -90,6 +92,7 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
   m_inv_inertia_free.push_back(Mat3::Zero());
   m_inv_inertia_sphere.push_back(0.0);
   m_dofs.push_back(d);
+  m_dof_free.push_back(isFree(d) ? 1 : 0);
   m_pos_at_rebuild.push_back(x);
   m_rot_at_rebuild.push_back(q.normalized());
   m_mesh_index.push_back(-1);
@@ -228,6 +231,7 @@ void DemWorld::setVelocity(BodyId i, const Vec3& v) {
 
 void DemWorld::setDofs(BodyId i, const DofMask& d) {
   m_dofs[i] = d;
+  m_dof_free[i] = isFree(d) ? 1 : 0;
   m_inv_mass[i] = d.linear.isZero() ? 0.0 : 1.0 / m_mass[i];
   // The inverse computed when the body was added: recomputing it (a cofactor inverse) could differ
   // in the last bit, and a run restored from a checkpoint would drift from the original.
@@ -337,9 +341,9 @@ bool DemWorld::needsRebuild() const {
 
 void DemWorld::rebuildCandidates() {
   const int n = bodyCount();
-  for (int i = 0; i < n; ++i) m_collision->setPose(i, m_pos[i], m_rot[i]);
-  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates,
-                              n >= m_settings.parallel_threshold ? m_settings.threads : 1);
+  const int bp_threads = n >= m_settings.parallel_threshold ? m_settings.threads : 1;
+  m_collision->setPoses(m_pos.data(), m_rot.data(), n, bp_threads);
+  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates, bp_threads);
   // Canonical order: a non-sphere is always body a. Then sorted by (a, b), the order of the pair
   // loop, in O(pairs): a counting sort by a, then each body's few pairs by b (keys are unique, so
   // the order is the one a full sort would give). The filter then reads body a's data in id order
@@ -353,10 +357,6 @@ void DemWorld::rebuildCandidates() {
   m_sorted_candidates.resize(m_candidates.size());
   m_inc_fill.assign(m_bucket.begin(), m_bucket.end() - 1);
   for (const auto& p : m_candidates) m_sorted_candidates[m_inc_fill[p.first]++] = p;
-  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
-    const auto first = m_sorted_candidates.begin() + m_bucket[i], last = m_sorted_candidates.begin() + m_bucket[i + 1];
-    if (last - first > 1) std::sort(first, last, [](const auto& p, const auto& q) { return p.second < q.second; });
-  });
   // Pairs without a contact model are dropped, and so are pairs of two immovable bodies.
   const auto keep = [&](BodyId a, BodyId b) {
     if (m_n_materials == 0 || m_material[a] >= m_n_materials || m_material[b] >= m_n_materials) return false;
@@ -374,25 +374,46 @@ void DemWorld::rebuildCandidates() {
     }
     return true;
   };
+  // Per body a, in parallel: its pairs sorted by b and the filter's verdicts; then the kept ones
+  // in order.
+  m_keep.resize(m_sorted_candidates.size());
+  parallelFor(n, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
+    const auto first = m_sorted_candidates.begin() + m_bucket[i], last = m_sorted_candidates.begin() + m_bucket[i + 1];
+    if (last - first > 1) std::sort(first, last, [](const auto& p, const auto& q) { return p.second < q.second; });
+    for (int k = m_bucket[i]; k < m_bucket[i + 1]; ++k)
+      m_keep[k] = keep(m_sorted_candidates[k].first, m_sorted_candidates[k].second) ? 1 : 0;
+  });
   m_candidates.clear();
-  for (const auto& [a, b] : m_sorted_candidates)
-    if (keep(a, b)) m_candidates.emplace_back(a, b);
+  for (size_t k = 0; k < m_sorted_candidates.size(); ++k)
+    if (m_keep[k]) m_candidates.push_back(m_sorted_candidates[k]);
   // Carry the history and the touch flag of pairs that stay candidates (both lists sorted by key).
   std::swap(m_pairs, m_pairs_old);
   std::swap(m_touch, m_touch_old);
-  m_pairs.resize(m_candidates.size());
-  m_touch.resize(m_candidates.size());
-  size_t j = 0;
-  for (size_t k = 0; k < m_candidates.size(); ++k) {
-    const auto [a, b] = m_candidates[k];
-    const std::uint64_t key = pairKey(a, b);
-    while (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) < key) ++j;
-    m_pairs[k].a = a;
-    m_pairs[k].b = b;
-    const bool kept = j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key;
-    m_pairs[k].history = kept ? m_pairs_old[j].history : ContactHistory{};
-    m_touch[k] = kept ? m_touch_old[j] : 0;
-  }
+  const size_t nc = m_candidates.size();
+  m_pairs.resize(nc);
+  m_touch.resize(nc);
+  // A merge of the two sorted lists, cut into one contiguous part per thread (each part finds
+  // its start in the old list by bisection).
+  const auto merge = [&](size_t k0, size_t k1) {
+    if (k0 >= k1) return;
+    const std::uint64_t key0 = pairKey(m_candidates[k0].first, m_candidates[k0].second);
+    size_t j = static_cast<size_t>(
+        std::lower_bound(m_pairs_old.begin(), m_pairs_old.end(), key0,
+                         [](const Pair& p, std::uint64_t key) { return pairKey(p.a, p.b) < key; }) -
+        m_pairs_old.begin());
+    for (size_t k = k0; k < k1; ++k) {
+      const auto [a, b] = m_candidates[k];
+      const std::uint64_t key = pairKey(a, b);
+      while (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) < key) ++j;
+      m_pairs[k].a = a;
+      m_pairs[k].b = b;
+      const bool kept = j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key;
+      m_pairs[k].history = kept ? m_pairs_old[j].history : ContactHistory{};
+      m_touch[k] = kept ? m_touch_old[j] : 0;
+    }
+  };
+  const int parts = static_cast<int>(nc) >= m_settings.parallel_threshold ? m_settings.threads : 1;
+  parallelFor(parts, parts, 1, [&](int t) { merge(nc * t / parts, nc * (t + 1) / parts); });
   const size_t np = m_pairs.size();
   m_pair_force.resize(np);
   m_pair_torque_a.resize(np);
@@ -663,9 +684,11 @@ void DemWorld::integrate() {
       n, m_settings.threads, m_settings.parallel_threshold, 0,
       [&](int i) {
         m_pos_prev[i] = m_pos[i];
-        const DofMask& d = m_dofs[i];
+        // A free body's factors are all 1 (x * 1 = x, bitwise): its 48-byte mask is not read.
+        const bool free_dofs = m_dof_free[i] != 0;
         if (m_inv_mass[i] > 0.0) {
-          const Vec3 a = (m_force[i] * m_inv_mass[i]).cwiseProduct(d.linear);
+          const Vec3 f = m_force[i] * m_inv_mass[i];
+          const Vec3 a = free_dofs ? f : Vec3(f.cwiseProduct(m_dofs[i].linear));
           m_vel_half[i] += (first ? 0.5 * dt : dt) * a;
           m_acc[i] = a;
           m_pos[i] += m_vel_half[i] * dt;
@@ -674,7 +697,8 @@ void DemWorld::integrate() {
         if (m_kind[i] == ShapeKind::Sphere) {
           // A sphere's orientation enters no force: only its angular velocity is integrated.
           if (m_inv_inertia_sphere[i] > 0.0) {
-            const Vec3 alpha = (m_inv_inertia_sphere[i] * m_torque[i]).cwiseProduct(d.angular);
+            const Vec3 t = m_inv_inertia_sphere[i] * m_torque[i];
+            const Vec3 alpha = free_dofs ? t : Vec3(t.cwiseProduct(m_dofs[i].angular));
             m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
             m_angacc[i] = alpha;
           }
@@ -685,7 +709,7 @@ void DemWorld::integrate() {
             const Mat3 Iinv_w = R * m_inv_inertia_body[i] * R.transpose();
             const Vec3& w = m_angvel_half[i];
             Vec3 alpha = Iinv_w * (m_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
-            alpha = alpha.cwiseProduct(d.angular);
+            alpha = alpha.cwiseProduct(m_dofs[i].angular);
             m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
             m_angacc[i] = alpha;
             const Vec3 dphi = m_angvel_half[i] * dt;

@@ -307,6 +307,7 @@ class DemWorld {
   std::vector<Mat3> m_inv_inertia_free;  // inverse inertia with every rotation free, fixed at creation
   std::vector<double> m_inv_inertia_sphere;  // spheres: the scalar 1/I, 0 if no rotation is free
   std::vector<DofMask> m_dofs;
+  std::vector<std::uint8_t> m_dof_free;  // 1 if every factor of m_dofs is 1
   std::vector<Vec3> m_pos_at_rebuild;
   std::vector<Quat> m_rot_at_rebuild;
 
@@ -350,6 +351,7 @@ class DemWorld {
   std::vector<int> m_inc_fill;  // scratch for building the incidence lists and the candidate sort
   std::vector<int> m_bucket;    // scratch: the candidates of body a start at m_bucket[a] in the sort
   std::vector<std::pair<BodyId, BodyId>> m_sorted_candidates;  // scratch: the broadphase's pairs, sorted
+  std::vector<std::uint8_t> m_keep;  // scratch: the filter's verdict per sorted candidate
   mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
   StepTimes m_times;
   // Pair-loop chunks [m_chunk_begin[c], m_chunk_begin[c+1]) and, per body, the chunk whose task

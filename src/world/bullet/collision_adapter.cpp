@@ -335,6 +335,11 @@ void CollisionAdapter::setPose(BodyId id, const Vec3& position, const Quat& orie
   obj.setWorldTransform(tr);
 }
 
+void CollisionAdapter::setPoses(const Vec3* positions, const Quat* orientations, int n, int threads) {
+#pragma omp parallel for num_threads(std::max(threads, 1)) schedule(static) if (threads > 1)
+  for (int i = 0; i < n; ++i) setPose(i, positions[i], orientations[i]);
+}
+
 void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out, int threads) {
   Impl& m = *m_impl;
   const btVector3 pad(margin, margin, margin);

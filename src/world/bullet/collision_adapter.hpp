@@ -36,6 +36,8 @@ class CollisionAdapter {
 
   /// Updates a body's pose for its AABB (meshContact takes the poses it needs as arguments).
   void setPose(BodyId id, const Vec3& position, const Quat& orientation);
+  /// setPose for bodies 0 .. n-1 from the arrays, on up to `threads` threads.
+  void setPoses(const Vec3* positions, const Quat* orientations, int n, int threads = 1);
 
   /// Recomputes every AABB from the current poses inflated by `margin` on each side, runs the
   /// broadphase (the two halves on up to two of `threads`) and returns the candidate pairs as
