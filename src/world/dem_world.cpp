@@ -483,7 +483,10 @@ void DemWorld::rebuildCandidates() {
   for (int i = 0; i < n; ++i) {
     const int e0 = m_inc_start[i], e1 = m_inc_start[i + 1];
     if (e0 == e1) {
+      // No pairs: the pair loop skips its record, and its contact loads stay zero until it has some.
       m_chunk_of[i] = kNoChunk;
+      m_contact_force[i].setZero();
+      m_contact_torque[i].setZero();
       continue;
     }
     const int c0 = chunk_of_pair(m_inc[e0]);
@@ -516,7 +519,10 @@ void DemWorld::computePairLoads() {
   m_hot.resize(static_cast<size_t>(n_bodies));
   m_hot_rot.resize(static_cast<size_t>(n_bodies));
   m_restored_normal.clear();
+  // A body without candidate pairs (most of a loose bed while it falls) is read by no pair: its
+  // record is not written (outputs read the records of pairs only).
   parallelFor(n_bodies, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
+    if (m_chunk_of[i] == kNoChunk) return;
     HotBody& h = m_hot[i];
     h.pos = m_pos[i];
     h.radius = m_radius[i];
