@@ -541,7 +541,9 @@ void DemWorld::computePairLoads() {
         const HotBody& A = m_hot[pair.a];
         const HotBody& B = m_hot[pair.b];
         const BodyId a = pair.a;
-        const ContactGeometry g = geometryOf(A, B, a);
+        // Sphere pairs (body a is a sphere only if b is one) take the inline test directly.
+        const ContactGeometry g = A.kind == ShapeKind::Sphere ? sphereSphere(A.pos, A.radius, B.pos, B.radius)
+                                                              : geometryOf(A, B, a);
         if (!g.touching) {
           if (m_touch[k]) {
             pair.history = ContactHistory{};
