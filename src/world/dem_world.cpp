@@ -329,7 +329,10 @@ void DemWorld::ensureBroadphase() {
   // The broadphase's two halves split along the axis least aligned with gravity (x when level).
   const Vec3 ga = m_settings.gravity.cwiseAbs();
   const int split_axis = ga.x() <= ga.y() && ga.x() <= ga.z() ? 0 : ga.y() <= ga.z() ? 1 : 2;
-  m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, std::max(bodyCount() * 2, 1024), split_axis);
+  // Room for a quarter more bodies (at least 1024: the plate joins a settled layer) before the
+  // broadphase is built anew; each half reserves handles for all of them.
+  const int room = bodyCount() + std::max(bodyCount() / 4, 1024);
+  m_collision = std::make_unique<bullet::CollisionAdapter>(lo, hi, room, split_axis);
   for (int i = 0; i < bodyCount(); ++i) registerWithBroadphase(i);
   m_pairs_need_rebuild = true;
 }
