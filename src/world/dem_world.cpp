@@ -539,22 +539,30 @@ void DemWorld::computePairLoads() {
     m_contact_force[i].setZero();
     m_contact_torque[i].setZero();
   });
-  auto evaluate = [&](int k, int c) {
+  // The geometry of candidate k: false if it does not touch (its history is reset once, when
+  // it separates).
+  auto geometry = [&](int k, ContactGeometry& g) {
         Pair& pair = m_pairs[k];
         const HotBody& A = m_hot[pair.a];
         const HotBody& B = m_hot[pair.b];
-        const BodyId a = pair.a;
         // Sphere pairs (body a is a sphere only if b is one) take the inline test directly.
-        const ContactGeometry g = A.kind == ShapeKind::Sphere ? sphereSphere(A.pos, A.radius, B.pos, B.radius)
-                                                              : geometryOf(A, B, a);
+        g = A.kind == ShapeKind::Sphere ? sphereSphere(A.pos, A.radius, B.pos, B.radius) : geometryOf(A, B, pair.a);
         if (!g.touching) {
           if (m_touch[k]) {
             pair.history = ContactHistory{};
             m_touch[k] = 0;
           }
-          return Acc{0.0, 0};
+          return false;
         }
         m_touch[k] = 1;
+        return true;
+  };
+  // The law and the loads of a touching candidate k with geometry g.
+  auto evaluate = [&](int k, const ContactGeometry& g, int c) {
+        Pair& pair = m_pairs[k];
+        const HotBody& A = m_hot[pair.a];
+        const HotBody& B = m_hot[pair.b];
+        const BodyId a = pair.a;
         ContactKinematics kin;
         kin.normal = g.normal;
         kin.overlap = g.overlap;
@@ -605,19 +613,31 @@ void DemWorld::computePairLoads() {
   // thread. The few bodies whose pairs span two chunks are summed by the gather afterwards.
   const int chunks = static_cast<int>(m_chunk_begin.size()) - 1;
   constexpr int kPrefetch = 8;
+  // Blocks of candidates: the geometry of the whole block first (short independent tests, about
+  // half of which fail on a loose bed), then the law for the touching ones in pair order. The
+  // branch on touching no longer sits between two laws, and the tests of a block overlap in the
+  // pipeline. The same values in the same order as one pass: bitwise the same loads and sums.
+  constexpr int kBlock = 32;
   auto run_chunk = [&](int c) {
     const double t0 = omp_get_wtime();
     Acc local{0.0, 0};
     const int end = m_chunk_begin[c + 1];
-    for (int k = m_chunk_begin[c]; k < end; ++k) {
-      // Body b of a pair is a neighbour of a a few layers of ids away: a read the hardware cannot
-      // predict. Fetch the record of the pair kPrefetch ahead (both cache lines of it).
-      if (k + kPrefetch < end) {
-        const char* next = reinterpret_cast<const char*>(&m_hot[m_pairs[k + kPrefetch].b]);
-        __builtin_prefetch(next);
-        __builtin_prefetch(next + sizeof(HotBody) - 1);
+    std::array<int, kBlock> touching;
+    std::array<ContactGeometry, kBlock> geo;
+    for (int k0 = m_chunk_begin[c]; k0 < end; k0 += kBlock) {
+      const int k1 = std::min(end, k0 + kBlock);
+      int nt = 0;
+      for (int k = k0; k < k1; ++k) {
+        // Body b of a pair is a neighbour of a a few layers of ids away: a read the hardware
+        // cannot predict. Fetch the record of the pair kPrefetch ahead (both cache lines of it).
+        if (k + kPrefetch < end) {
+          const char* next = reinterpret_cast<const char*>(&m_hot[m_pairs[k + kPrefetch].b]);
+          __builtin_prefetch(next);
+          __builtin_prefetch(next + sizeof(HotBody) - 1);
+        }
+        if (geometry(k, geo[nt])) touching[nt++] = k;
       }
-      local = combine(local, evaluate(k, c));
+      for (int t = 0; t < nt; ++t) local = combine(local, evaluate(touching[t], geo[t], c));
     }
     if (chunks > 1) m_chunk_seconds[c] += omp_get_wtime() - t0;
     return local;
