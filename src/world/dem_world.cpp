@@ -508,9 +508,10 @@ void DemWorld::rebuildCandidates() {
 void DemWorld::computePairLoads() {
   const int nm = m_n_materials;
   const double dt = m_settings.dt;
-  // One pass per pair: geometry at the current positions, kinematics, the contact law, the loads.
-  // A pair that does not touch costs its geometry test only (its history is reset once, when it
-  // separates; its loads are not read by the gather).
+  // Per pair: geometry at the current positions, then (if it touches) kinematics, the contact law
+  // and the loads, in blocks of candidates (see run_chunk). A pair that does not touch costs its
+  // geometry test only (its history is reset once, when it separates; its loads are not read by
+  // the gather).
   struct Acc {
     double max_frac;
     int active;
