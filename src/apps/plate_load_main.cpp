@@ -169,11 +169,15 @@ int main(int argc, char** argv) {
                   "a half of the broadphase after its build\n",
                   r.particle_steps_per_second, r.timed_seconds, r.contacts_per_particle, r.broadphase_runs_timed,
                   r.warmup_seconds, r.candidate_pairs, r.late_insertions);
-      const world::StepTimes& ph = r.timed_phases;
-      const double per = 1e3 / static_cast<double>(std::max(1L, ph.steps));
-      std::printf("bench: per timed step [ms]: rebuild %.3f (%ld rebuilds), pairs %.3f, gather %.3f, integrate %.3f, "
-                  "health %.3f\n",
-                  ph.rebuild * per, ph.rebuilds, ph.pairs * per, ph.gather * per, ph.integrate * per, ph.health * per);
+      auto phases = [](const char* name, const world::StepTimes& ph) {
+        const double per = 1e3 / static_cast<double>(std::max(1L, ph.steps));
+        std::printf("bench: per %s step [ms]: rebuild %.3f (%ld rebuilds), pairs %.3f, gather %.3f, integrate %.3f, "
+                    "health %.3f\n",
+                    name, ph.rebuild * per, ph.rebuilds, ph.pairs * per, ph.gather * per, ph.integrate * per,
+                    ph.health * per);
+      };
+      if (r.warmup_phases.steps > 0) phases("warm-up", r.warmup_phases);
+      phases("timed", r.timed_phases);
       return 0;
     }
     if (*render_cmd) {

@@ -23,6 +23,22 @@ std::vector<std::string> validate(const BenchConfig& c) {
   return pr.items();
 }
 
+namespace {
+world::StepTimes difference(const world::StepTimes& a, const world::StepTimes& b) {
+  world::StepTimes d;
+  d.rebuild = a.rebuild - b.rebuild;
+  d.pairs = a.pairs - b.pairs;
+  d.gather = a.gather - b.gather;
+  d.callbacks = a.callbacks - b.callbacks;
+  d.integrate = a.integrate - b.integrate;
+  d.observers = a.observers - b.observers;
+  d.health = a.health - b.health;
+  d.steps = a.steps - b.steps;
+  d.rebuilds = a.rebuilds - b.rebuilds;
+  return d;
+}
+}  // namespace
+
 BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   Problems pr;
   pr.addAll(validate(c));
@@ -100,15 +116,8 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   const world::StepTimes before = w.stepTimes();
   r.timed_seconds = run(c.steps, "timed");
   const world::StepTimes& after = w.stepTimes();
-  r.timed_phases.rebuild = after.rebuild - before.rebuild;
-  r.timed_phases.pairs = after.pairs - before.pairs;
-  r.timed_phases.gather = after.gather - before.gather;
-  r.timed_phases.callbacks = after.callbacks - before.callbacks;
-  r.timed_phases.integrate = after.integrate - before.integrate;
-  r.timed_phases.observers = after.observers - before.observers;
-  r.timed_phases.health = after.health - before.health;
-  r.timed_phases.steps = after.steps - before.steps;
-  r.timed_phases.rebuilds = after.rebuilds - before.rebuilds;
+  r.warmup_phases = before;
+  r.timed_phases = difference(after, before);
   r.broadphase_runs_timed = w.broadphaseRuns() - runs0;
   r.late_insertions = w.broadphaseLateInsertions();
   r.particle_steps_per_second = r.particles * static_cast<double>(c.steps) / r.timed_seconds;

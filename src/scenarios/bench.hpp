@@ -31,6 +31,7 @@ struct BenchResult {
   int candidate_pairs = 0;            ///< candidate pairs of the last rebuild (the Verlet list)
   long broadphase_runs_timed = 0;     ///< broadphase rebuilds during the timed steps
   long late_insertions = 0;           ///< bodies the broadphase inserted one by one (whole run)
+  world::StepTimes warmup_phases;     ///< wall time per phase of the warm-up steps [s]
   world::StepTimes timed_phases;      ///< wall time per phase of the timed steps [s]
 };
 

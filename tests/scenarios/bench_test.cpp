@@ -55,3 +55,21 @@ TEST(Bench, RejectsASphereCrossingTheFloorByMoreThanTheHealthThreshold) {
   }
   fs::remove(p);
 }
+
+TEST(Bench, ReportsTheWarmUpAndTheTimedPhasesSeparately) {
+  // A sphere falling from 0.03 m above the floor: the warm-up's 2000 steps (0.02 s, 2 mm of fall)
+  // and the timed 200 are counted apart, and so are their rebuilds (the sphere moves half a skin,
+  // 1.25 mm, during the warm-up).
+  const fs::path p = writePacking("phases", "0.05 0.05 0.04 0.01\n");
+  scenarios::BenchConfig c = shortBench(p);
+  c.warmup = 2000;
+  c.steps = 200;
+  const scenarios::BenchResult r = scenarios::runBench(c);
+  EXPECT_EQ(r.warmup_phases.steps, 2000);
+  EXPECT_EQ(r.timed_phases.steps, 200);
+  EXPECT_GT(r.warmup_phases.rebuilds, 1);  // the first list, then at least one half-skin rebuild
+  EXPECT_GE(r.timed_phases.rebuilds, 0);
+  EXPECT_GT(r.warmup_phases.pairs, 0.0);
+  EXPECT_GT(r.timed_phases.integrate, 0.0);
+  fs::remove(p);
+}
