@@ -492,12 +492,21 @@ void DemWorld::rebuildCandidates() {
       m_contact_torque[i].setZero();
       continue;
     }
-    const int c0 = chunk_of_pair(m_inc[e0]);
-    m_chunk_of[i] = c0 == chunk_of_pair(m_inc[e1 - 1]) ? c0 : kSpansChunks;
+    m_chunk_of[i] = chunk_of_pair(m_inc[e0]);
   }
+  // A body whose pairs span chunks: the chunk of its first pair sums those of its pairs it holds
+  // in place (its sum starts from zero, in pair order), and the gather goes on from there with the
+  // pairs of the later chunks, in pair order: the same sequence of additions as one thread's.
   m_spanning.clear();
-  for (int i = 0; i < n; ++i)
-    if (m_chunk_of[i] == kSpansChunks) m_spanning.push_back(i);
+  m_span_from.clear();
+  for (int i = 0; i < n; ++i) {
+    const int e0 = m_inc_start[i], e1 = m_inc_start[i + 1];
+    if (e0 == e1 || m_chunk_of[i] == chunk_of_pair(m_inc[e1 - 1])) continue;
+    const int later = m_chunk_begin[m_chunk_of[i] + 1];  // the first pair beyond its first chunk
+    m_spanning.push_back(i);
+    m_span_from.push_back(static_cast<int>(
+        std::lower_bound(m_inc.begin() + e0, m_inc.begin() + e1, later) - m_inc.begin()));
+  }
   m_pos_at_rebuild = m_pos;
   m_rot_at_rebuild = m_rot;
   m_hot_valid = false;  // until the pair loop has evaluated the new list
@@ -586,8 +595,8 @@ void DemWorld::computePairLoads() {
           case ContactModel::Kind::None: break;
         }
         m_pair_force[k] = load.force;
-        // The loads go straight onto each body whose pairs all lie in this chunk; only a body
-        // the gather sums (its pairs span chunks) reads its torque from memory afterwards.
+        // The loads go straight onto each body whose first pair lies in this chunk; a body whose
+        // pairs go on into later chunks gets theirs from the gather, which reads their torques.
         const Vec3 torque_b = (g.point - B.pos).cross(load.force) + load.moment;
         const Vec3 torque_a = (g.point - A.pos).cross(-load.force) - load.moment;
         const BodyId b = pair.b;
@@ -608,10 +617,10 @@ void DemWorld::computePairLoads() {
   };
   const auto combine = [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; };
   // The pair range is cut into m_chunk_begin's contiguous chunks, one task each (one chunk when
-  // serial). A pair's loads go straight onto each of its bodies whose pairs all lie in this chunk
-  // (m_chunk_of, set at the rebuild), in ascending pair order: the order in which the gather sums
-  // a body's pairs (its incidence list is sorted by pair), so the sums are bitwise those of one
-  // thread. The few bodies whose pairs span two chunks are summed by the gather afterwards.
+  // serial). A pair's loads go straight onto each of its bodies whose first pair lies in this
+  // chunk (m_chunk_of, set at the rebuild), in ascending pair order: the order of the body's
+  // incidence list (sorted by pair), so the sums are bitwise those of one thread. For the few
+  // bodies whose pairs go on into later chunks, the gather adds the rest afterwards, in order.
   const int chunks = static_cast<int>(m_chunk_begin.size()) - 1;
   constexpr int kPrefetch = 8;
   // Blocks of candidates: the geometry of the whole block first (short independent tests, about
@@ -670,13 +679,14 @@ ContactGeometry DemWorld::geometryOf(const HotBody& A, const HotBody& B, BodyId 
 void DemWorld::gatherForces() {
   const int n = bodyCount();
   const Vec3 g = m_settings.gravity;
-  // Bodies whose pairs lie in several chunks of the pair loop sum them here, in pair order. They
-  // cluster (the walls and the spheres along them, near a chunk boundary), so they are split
-  // evenly over the threads first; then every body adds gravity and its persistent force.
+  // Bodies whose pairs lie in several chunks of the pair loop add here, in pair order, the pairs
+  // beyond their first chunk to what that chunk summed. They cluster (the walls and the spheres
+  // along them, near a chunk boundary), so they are split evenly over the threads first; then
+  // every body adds gravity and its persistent force.
   const auto sum_spanning = [&](int s) {
     const int i = m_spanning[s];
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (int e = m_inc_start[i]; e < m_inc_start[i + 1]; ++e) {
+    Vec3 f = m_contact_force[i], t = m_contact_torque[i];
+    for (int e = m_span_from[s]; e < m_inc_start[i + 1]; ++e) {
       const int k = m_inc[e];
       if (!m_touch[k]) continue;
       if (m_inc_is_b[e]) {

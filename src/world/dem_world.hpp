@@ -355,14 +355,16 @@ class DemWorld {
   mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
   StepTimes m_times;
   // Pair-loop chunks [m_chunk_begin[c], m_chunk_begin[c+1]) and, per body, the chunk whose task
-  // sums its loads (kNoChunk: no pairs; kSpansChunks: its pairs span chunks, the gather sums them).
-  static constexpr int kNoChunk = -2, kSpansChunks = -1;
+  // sums its loads in place: that of its first pair (kNoChunk: no pairs). Those of its pairs in
+  // later chunks, if any, the gather adds (m_spanning).
+  static constexpr int kNoChunk = -2;
   std::vector<int> m_chunk_begin{0, 0};
   // Wall time each chunk's task took since the last rebuild [s]: the next rebuild cuts the list
   // where the measured cost is shared equally (see rebuildCandidates).
   std::vector<double> m_chunk_seconds;
   std::vector<int> m_chunk_of;
-  std::vector<int> m_spanning;  // the bodies with kSpansChunks, ascending: the gather splits them evenly
+  std::vector<int> m_spanning;   // the bodies whose pairs span chunks, ascending: the gather splits them evenly
+  std::vector<int> m_span_from;  // per such body, its first incidence entry beyond its first chunk
   bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
   bool m_nonfinite = false;      // set by integrate: a position or velocity is not finite
   int m_active_contacts = 0;

@@ -237,9 +237,12 @@ TEST(DemWorld, SameInputSameStateForAnyThreadCount) {
       for (int d = 0; d < 3; ++d) state.push_back(w.position(i)[d]);
     return state;
   };
-  const auto one = run(1), again = run(1), two = run(2);
+  // Two and three threads: the spheres on the floor (body 0, its pairs first) whose other pairs
+  // lie in later chunks have their sums begun by one chunk and finished by the gather.
+  const auto one = run(1), again = run(1), two = run(2), three = run(3);
   EXPECT_EQ(std::memcmp(one.data(), again.data(), one.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(one.data(), three.data(), one.size() * sizeof(double)), 0);
 }
 
 TEST(BurgersSupport, BallOnSupportedBoxSettlesToTheStaticDeflection) {
