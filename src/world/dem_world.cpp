@@ -78,7 +78,6 @@ BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, Material
   m_angacc.push_back(Vec3::Zero());
   m_rot.push_back(q.normalized());
   m_force.push_back(Vec3::Zero());
-  m_torque.push_back(Vec3::Zero());
   m_contact_force.push_back(Vec3::Zero());
   m_contact_torque.push_back(Vec3::Zero());
   m_persistent_force.push_back(Vec3::Zero());
@@ -532,6 +531,9 @@ void DemWorld::computePairLoads() {
   m_hot.resize(static_cast<size_t>(n_bodies));
   m_hot_rot.resize(static_cast<size_t>(n_bodies));
   m_restored_normal.clear();
+  // Last step's callback torques: a body with pairs has its sums cleared below, one without here.
+  for (const BodyId i : m_torqued) m_contact_torque[i].setZero();
+  m_torqued.clear();
   // A body without candidate pairs (most of a loose bed while it falls) is read by no pair: its
   // record is not written (outputs read the records of pairs only).
   parallelFor(n_bodies, m_settings.threads, m_settings.parallel_threshold, [&](int i) {
@@ -702,7 +704,6 @@ void DemWorld::gatherForces() {
   };
   const auto total = [&](int i) {
     m_force[i] = (m_mass[i] * g + m_persistent_force[i]) + m_contact_force[i];
-    m_torque[i] = m_contact_torque[i];
   };
   parallelForThen(static_cast<int>(m_spanning.size()), n, m_settings.threads, m_settings.parallel_threshold,
                   sum_spanning, total);
@@ -739,7 +740,7 @@ void DemWorld::integrate() {
         if (m_kind[i] == ShapeKind::Sphere) {
           // A sphere's orientation enters no force: only its angular velocity is integrated.
           if (m_inv_inertia_sphere[i] > 0.0) {
-            const Vec3 t = m_inv_inertia_sphere[i] * m_torque[i];
+            const Vec3 t = m_inv_inertia_sphere[i] * m_contact_torque[i];
             const Vec3 alpha = free_dofs ? t : Vec3(t.cwiseProduct(m_dofs[i].angular));
             m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
             m_angacc[i] = alpha;
@@ -750,7 +751,7 @@ void DemWorld::integrate() {
             const Mat3 I_w = R * m_inertia_body[i] * R.transpose();
             const Mat3 Iinv_w = R * m_inv_inertia_body[i] * R.transpose();
             const Vec3& w = m_angvel_half[i];
-            Vec3 alpha = Iinv_w * (m_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
+            Vec3 alpha = Iinv_w * (m_contact_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
             alpha = alpha.cwiseProduct(m_dofs[i].angular);
             m_angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
             m_angacc[i] = alpha;

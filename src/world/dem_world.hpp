@@ -214,7 +214,12 @@ class DemWorld {
 
   // --- forces (valid inside callbacks; reset every step) --------------------------------
   void addForce(BodyId i, const Vec3& f) { m_force[i] += f; }   ///< [N]
-  void addTorque(BodyId i, const Vec3& t) { m_torque[i] += t; } ///< [N m]
+  /// [N m]. Kept with the contact torque (the integration reads that sum); a body without pairs
+  /// has it cleared at the next step.
+  void addTorque(BodyId i, const Vec3& t) {
+    m_contact_torque[i] += t;
+    m_torqued.push_back(i);
+  }
   /// A force added every step until changed (e.g. the tiles' geostatic balance) [N].
   void setPersistentForce(BodyId i, const Vec3& f) { m_persistent_force[i] = f; }
   const Vec3& persistentForce(BodyId i) const { return m_persistent_force[i]; }
@@ -300,7 +305,10 @@ class DemWorld {
   std::vector<MaterialId> m_material;
   std::vector<Vec3> m_pos, m_pos_prev, m_vel_half, m_acc, m_angvel_half, m_angacc;
   std::vector<Quat> m_rot;
-  std::vector<Vec3> m_force, m_torque, m_contact_force, m_contact_torque, m_persistent_force;
+  // m_force: the total force of the step. m_contact_torque: the contact torque, plus what the
+  // callbacks add (the total torque the integration reads; no copy of it is made).
+  std::vector<Vec3> m_force, m_contact_force, m_contact_torque, m_persistent_force;
+  std::vector<BodyId> m_torqued;  // bodies given a callback torque this step (cleared at the next)
   std::vector<double> m_mass, m_inv_mass, m_radius, m_bound_radius;
   std::vector<Vec3> m_half;
   std::vector<Mat3> m_inertia_body, m_inv_inertia_body;

@@ -165,6 +165,22 @@ TEST(DemWorld, BlockedDegreesOfFreedomDoNotMove) {
   EXPECT_TRUE(w.orientation(id).isApprox(Quat::Identity(), 0.0));
 }
 
+TEST(DemWorld, ACallbackTorqueActsOnTheStepItIsAddedInOnly) {
+  // A constant torque added every step to a sphere without contacts: the angular velocity grows
+  // linearly, (N - 1/2) dt tau / I after N steps (the first kick is half a step); a torque left
+  // over from the step before would make it grow quadratically.
+  DemWorld w(settings(1e-4));
+  const BodyId b = addBall(w, Vec3(0, 0, 1.0), 0.05);
+  const Vec3 tau(0.0, 0.0, 2e-3);
+  w.addCallback([b, tau](DemWorld& wd) { wd.addTorque(b, tau); });
+  const int n = 500;
+  stepOk(w, n);
+  const double r = 0.05, I = 0.4 * w.mass(b) * r * r;
+  const double expected = (n - 0.5) * 1e-4 * tau.z() / I;
+  EXPECT_NEAR(w.angularVelocity(b).z(), expected, 1e-12 * expected);
+  EXPECT_EQ(w.angularVelocity(b).x(), 0.0);
+}
+
 TEST(DemWorld, SkinSizeDoesNotChangeTheResult) {
   // The neighbour skin only decides how often Bullet's broadphase runs; the physics must be
   // bitwise the same for a tiny and a large skin.
