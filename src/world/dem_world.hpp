@@ -215,7 +215,8 @@ class DemWorld {
   // --- forces (valid inside callbacks; reset every step) --------------------------------
   void addForce(BodyId i, const Vec3& f) { m_force[i] += f; }   ///< [N]
   /// [N m]. Kept with the contact torque (the integration reads that sum); a body without pairs
-  /// has it cleared at the next step.
+  /// has it cleared at the next step. From one thread at a time, as the callbacks run (the bodies
+  /// are listed for that clearing).
   void addTorque(BodyId i, const Vec3& t) {
     m_contact_torque[i] += t;
     m_torqued.push_back(i);
