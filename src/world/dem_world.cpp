@@ -482,6 +482,11 @@ void DemWorld::rebuildCandidates() {
                             (m_chunk_begin.begin() + 1));
   };
   m_chunk_of.resize(static_cast<size_t>(n));
+  // A body whose pairs span chunks: the chunk of its first pair sums those of its pairs it holds
+  // in place (its sum starts from zero, in pair order), and the gather goes on from there with the
+  // pairs of the later chunks, in pair order: the same sequence of additions as one thread's.
+  m_spanning.clear();
+  m_span_from.clear();
   for (int i = 0; i < n; ++i) {
     const int e0 = m_inc_start[i], e1 = m_inc_start[i + 1];
     if (e0 == e1) {
@@ -491,17 +496,10 @@ void DemWorld::rebuildCandidates() {
       m_contact_torque[i].setZero();
       continue;
     }
-    m_chunk_of[i] = chunk_of_pair(m_inc[e0]);
-  }
-  // A body whose pairs span chunks: the chunk of its first pair sums those of its pairs it holds
-  // in place (its sum starts from zero, in pair order), and the gather goes on from there with the
-  // pairs of the later chunks, in pair order: the same sequence of additions as one thread's.
-  m_spanning.clear();
-  m_span_from.clear();
-  for (int i = 0; i < n; ++i) {
-    const int e0 = m_inc_start[i], e1 = m_inc_start[i + 1];
-    if (e0 == e1 || m_chunk_of[i] == chunk_of_pair(m_inc[e1 - 1])) continue;
-    const int later = m_chunk_begin[m_chunk_of[i] + 1];  // the first pair beyond its first chunk
+    const int c0 = chunk_of_pair(m_inc[e0]);
+    m_chunk_of[i] = c0;
+    if (c0 == chunk_of_pair(m_inc[e1 - 1])) continue;
+    const int later = m_chunk_begin[c0 + 1];  // the first pair beyond its first chunk
     m_spanning.push_back(i);
     m_span_from.push_back(static_cast<int>(
         std::lower_bound(m_inc.begin() + e0, m_inc.begin() + e1, later) - m_inc.begin()));
