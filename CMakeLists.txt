@@ -46,6 +46,7 @@ add_subdirectory(src/reference)
 add_subdirectory(src/world)
 add_subdirectory(src/io)
 add_subdirectory(src/scenarios)
+add_subdirectory(src/bench)
 add_subdirectory(src/render)
 add_subdirectory(src/apps)
 

@@ -9,6 +9,7 @@
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 
+#include "io/packing_file.hpp"
 #include "scenarios/packing.hpp"
 
 #include <exception>
@@ -20,7 +21,7 @@ extern btScalar gDbvtMargin;  // Bullet's global fattening of the tree's leaves 
 
 namespace {
 
-using subgrade::scenarios::Sphere;
+using subgrade::Sphere;
 
 const char* const kPacking = "assets/bench/packing_14k_L0.5.txt";
 constexpr double kHalfSkin = 0.001;  // [m], the world's default verlet_distance / 2
@@ -35,7 +36,7 @@ void aabb(const Sphere& q, btVector3& lo, btVector3& hi) {
 void runRebuilds(benchmark::State& state, btBroadphaseInterface& bp) {
   std::vector<Sphere> s;
   try {
-    s = subgrade::scenarios::readPackingFile(kPacking);
+    s = subgrade::io::readPackingFile(kPacking);
   } catch (const std::exception& e) {
     state.SkipWithError((std::string(e.what()) + " (run from the repository root)").c_str());
     return;

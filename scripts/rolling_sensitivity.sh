@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sensitivity of the plate load test (quick preset, fixed bottom) to the specimen preparation and
-# the rolling resistance (issue 7): 2 preparations x 3 bending-cap coefficients eta of the
+# the rolling resistance: 2 preparations x 3 bending-cap coefficients eta of the
 # Yade-type rolling law, plus the epsd2 law for reference. Prints a Markdown table
 # (README "Sensitivity"). Every run is an ordinary plate-load run; rerun any line by hand.
 # Usage: scripts/rolling_sensitivity.sh [BUILD_DIR] [OUT_DIR] [PARALLEL_RUNS]

@@ -1,4 +1,4 @@
-# Yade 2023.02a script: the quick plate-load scene with the recipe of issue 12, a measuring
+# Yade 2023.02a script: the quick plate-load scene with the recipe of the cross-check, a measuring
 # instrument for the cross-check with subgrade (never a dependency of the project).
 #
 #   yade -n -x bench/yade/plate_load_yade.py ETA OUT.csv [T_END [smoke]]

@@ -1,11 +1,12 @@
 // make-packing: writes a loose, non-overlapping sphere packing file ("x y z r" per line, SI units)
-// for the benchmark of issue 4 (14,000 spheres in L = 0.5 m, 56,000 in L = 1.0 m).
+// for the peer benchmark (14,000 spheres in L = 0.5 m, 56,000 in L = 1.0 m).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <string>
 
 #include "core/error.hpp"
+#include "io/packing_file.hpp"
 #include "io/checkpoint.hpp"
 #include "scenarios/packing.hpp"
 #include "world/dem_world.hpp"
@@ -57,14 +58,14 @@ int main(int argc, char** argv) {
   }
 
   if (!from_checkpoint.empty()) {
-    std::vector<sc::Sphere> spheres;
+    std::vector<subgrade::Sphere> spheres;
     try {
       const subgrade::io::Checkpoint ck = subgrade::io::readCheckpoint(from_checkpoint);
       for (const auto& b : ck.world.bodies)
         if (b.kind == static_cast<std::uint8_t>(subgrade::world::ShapeKind::Sphere))
           spheres.push_back({b.position, b.radius});
       if (spheres.empty()) throw subgrade::InputError({from_checkpoint + ": the checkpoint holds no spheres"});
-      sc::writePackingFile(out, spheres);
+      subgrade::io::writePackingFile(out, spheres);
     } catch (const subgrade::InputError& e) {
       for (const auto& msg : e.problems()) std::fprintf(stderr, "make-packing: %s\n", msg.c_str());
       return 2;
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
   const auto spheres = sc::generateLoosePacking(p);
   const auto t1 = Clock::now();
   try {
-    sc::writePackingFile(out, spheres);
+    subgrade::io::writePackingFile(out, spheres);
   } catch (const subgrade::IoError& e) {
     std::fprintf(stderr, "make-packing: %s\n", e.what());
     return 1;

@@ -12,8 +12,8 @@
 #include "apps/guarded_main.hpp"
 #include "core/error.hpp"
 #include "render/figures.hpp"
-#include "scenarios/bench.hpp"
-#include "scenarios/plate_load.hpp"
+#include "bench/bench_scene.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   app.add_flag("--check", check, "validate the configuration, the plate mesh and the scene, then exit writing nothing");
   app.footer(keysHelp());
 
-  scenarios::BenchConfig bench;
+  bench::BenchConfig bench;
   auto* bench_cmd = app.add_subcommand(
       "bench",
       "Peer benchmark: a packing file (x y z r per line, SI) in [0,L]^2 with frictionless walls and a rigid "
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
   }
   return apps::guardedMain("plate-load", [&] {
     if (*bench_cmd) {
-      const auto r = scenarios::runBench(bench, stderr);
+      const auto r = bench::runBench(bench, stderr);
       std::printf("bench: %d particles, L = %g m, %d thread(s), dt = %g s, W = %ld, T = %ld\n", r.particles, bench.box,
                   bench.threads, bench.dt, bench.warmup, bench.steps);
       std::printf("bench: %.4g particle-steps/s (timed %.2f s), %.2f contacts per particle, %ld broadphase runs "

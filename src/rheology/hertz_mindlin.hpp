@@ -95,7 +95,7 @@ struct HertzMindlinPair {
   double eta = 0.0;  ///< YadeMindlin bending cap coefficient [-]; 0 = no cap
   /// R* of a sphere of radius R on a flat face (box, facet) is face_radius_factor R: 1 is the
   /// true Hertz sphere-plane value (the default); Yade's convention is 0.5 on a box, 2/3 on a
-  /// facet (issue 12's switch). Not used between two spheres.
+  /// facet (the switch for the cross-check with Yade). Not used between two spheres.
   double face_radius_factor = 1.0;
   // Derived constants for the hot path (filled by makeHertzMindlinPair; 0 if built by hand).
   double kn_coef = 0.0;  ///< (4/3) E*: Fn_elastic = kn_coef a delta [Pa]

@@ -7,12 +7,11 @@ subgrade_warnings(subgrade_din18134)
 add_library(subgrade_scenarios STATIC
   packing.cpp
   soft_contact.cpp
-  plate_load_config.cpp
   materials.cpp
-  bench.cpp
-  plate_load.cpp
-  plate_load_run.cpp
-  plate_load_din.cpp
+  plate_load/config.cpp
+  plate_load/plate_load.cpp
+  plate_load/run.cpp
+  plate_load/din.cpp
 )
 target_link_libraries(subgrade_scenarios
   PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io subgrade_din18134

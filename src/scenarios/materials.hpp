@@ -2,7 +2,7 @@
 /// Contact models between the materials of a granular scene (Hertz-Mindlin for every pair).
 #include <vector>
 
-#include "scenarios/plate_load_config.hpp"
+#include "scenarios/plate_load/config.hpp"
 #include "world/dem_world.hpp"
 
 namespace subgrade::scenarios {

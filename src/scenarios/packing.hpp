@@ -1,7 +1,6 @@
 #pragma once
-/// Loose, non-overlapping sphere packings (the granular layer of paper §2.3 before settling, and
-/// the benchmark packings of issue 4) and the packing file format: one sphere per line "x y z r"
-/// [m].
+/// Loose, non-overlapping sphere packings: the granular layer of paper §2.3 before settling, and
+/// the benchmark packings (their file format is io/packing_file.hpp).
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -9,15 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/sphere.hpp"
 #include "core/types.hpp"
 
 namespace subgrade::scenarios {
-
-/// A sphere: centre [m] and radius [m].
-struct Sphere {
-  Vec3 center = Vec3::Zero();  ///< centre [m]
-  double radius = 0.0;         ///< radius [m]
-};
 
 /// A jittered cubic lattice of spheres with random radii, filled layer by layer from the bottom.
 struct LoosePackingParams {
@@ -60,15 +54,5 @@ std::vector<Sphere> generateLoosePacking(const LoosePackingParams& p);
 /// centres < r_i + r_j - tolerance), sorted; O(N) expected with a hashed cell grid.
 std::vector<std::pair<int, int>> findOverlaps(const std::vector<Sphere>& spheres,
                                               double tolerance = 0.0);
-
-/// Writes a packing file: '#' header lines, then "x y z r" per sphere [m] with 17 significant
-/// digits (reads back bit-identical). Written to a temporary file and renamed, so a failure
-/// leaves no partial file. Throws IoError when the file cannot be written.
-void writePackingFile(const std::filesystem::path& path, const std::vector<Sphere>& spheres);
-
-/// Reads a packing file: blank lines and lines starting with '#' are skipped, every other line
-/// must be exactly four finite numbers "x y z r" [m] with r > 0. Throws IoError when the file
-/// cannot be read, InputError listing every bad line (number and content) or an empty packing.
-std::vector<Sphere> readPackingFile(const std::filesystem::path& path);
 
 }  // namespace subgrade::scenarios

@@ -7,5 +7,5 @@ add_library(subgrade_world STATIC
 )
 target_link_libraries(subgrade_world
   PUBLIC subgrade_core subgrade_rheology
-  PRIVATE PkgConfig::BULLET OpenMP::OpenMP_CXX)
+  PRIVATE PkgConfig::BULLET subgrade_parallel)
 subgrade_warnings(subgrade_world)

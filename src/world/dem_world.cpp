@@ -12,7 +12,7 @@
 #include "core/mesh.hpp"
 #include "world/bullet/collision_adapter.hpp"
 #include "world/contact_geometry.hpp"
-#include "world/parallel.hpp"
+#include "core/parallel.hpp"
 
 namespace subgrade::world {
 

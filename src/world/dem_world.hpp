@@ -4,13 +4,13 @@
 /// This header includes no Bullet header.
 #include <cstddef>
 #include <cstdint>
-#include <new>
 #include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/aligned.hpp"
 #include "core/types.hpp"
 #include "rheology/contact_types.hpp"
 #include "rheology/hertz_mindlin.hpp"
@@ -23,21 +23,6 @@ struct TriangleMesh;
 }
 
 namespace subgrade::world {
-
-/// Allocator of cache-line-aligned arrays: records read at random places (a pair's body b) then
-/// span as few lines as their size allows (a 96-byte record two, not three).
-template <class T>
-struct CacheAligned {
-  using value_type = T;
-  static constexpr std::align_val_t kAlign{64};
-  CacheAligned() = default;
-  template <class U>
-  CacheAligned(const CacheAligned<U>&) noexcept {}
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
-  void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, n * sizeof(T), kAlign); }
-  template <class U>
-  bool operator==(const CacheAligned<U>&) const noexcept { return true; }
-};
 
 namespace bullet {
 class CollisionAdapter;

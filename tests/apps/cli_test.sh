@@ -28,7 +28,7 @@ expect 2 "foundation.k1" -- "$pl" --preset tiny --set foundation.k1=-5 --out "$t
 expect 2 "tiles_nx" -- "$pl" --preset tiny --set geometry.tiles_nx=0 --out "$tmp/out"
 expect 2 "nonexistent" -- "$pl" --preset tiny --set plate.mesh=/nonexistent/plate.obj --out "$tmp/out"
 expect 2 "unknown: allowed paper, quick, tiny" -- "$pl" --preset nosuch --out "$tmp/out"
-# Rolling law and specimen preparation (issue 7): one line each, exit 2, nothing written.
+# Rolling law and specimen preparation: one line each, exit 2, nothing written.
 expect 2 "materials.eta \[-\] = -0.1 is invalid" -- "$pl" --preset tiny --set materials.eta=-0.1 --out "$tmp/out"
 expect 2 "materials.kr \[N m/rad\] = -5 is invalid" -- "$pl" --preset tiny --set materials.kr=-5 --out "$tmp/out"
 expect 2 "particles.deposition_friction \[-\] = -0.3 is invalid" -- "$pl" --preset tiny --set particles.deposition_friction=-0.3 --out "$tmp/out"
@@ -60,7 +60,7 @@ printf '[particles]\nr_min = "big"\n' > "$tmp/bad.toml"
 expect 2 "r_min" -- "$pl" --config "$tmp/bad.toml" --out "$tmp/out"
 expect 2 "not found" -- "$pl" render --from "$tmp/nothing" --out "$tmp/out"
 expect 2 "nothing.txt" -- "$pl" bench --packing "$tmp/nothing.txt"
-# A time step above the critical one is refused before anything is written (issue 11).
+# A time step above the critical one is refused before anything is written.
 expect 2 "time.dt \[s\] = 0.01 is above the Rayleigh time step" -- "$pl" --preset quick --set time.dt=1e-2 --out "$tmp/out"
 expect 2 "--threads = -1 is invalid" -- "$pl" --preset tiny --threads -1 --out "$tmp/out"
 expect 2 "nothing.ckpt" -- "$pl" --preset tiny --specimen "$tmp/nothing.ckpt" --out "$tmp/out"

@@ -185,7 +185,7 @@ TEST(SoftContactReference, FirstForcePeakMatchesTheValueReportedInIssue2) {
       t_peak = s.t;
     }
   }
-  // Issue 2: about 603 N at t = 0.471 s (measured here: 603.31 N on the 1 ms samples, 603.33 N at
+  // Expected: about 603 N at t = 0.471 s (measured here: 603.31 N on the 1 ms samples, 603.33 N at
   // 1 us); 1 N and one sample interval cover "about".
   EXPECT_NEAR(peak, 603.0, 1.0);
   EXPECT_NEAR(t_peak, 0.471, 1.01e-3);

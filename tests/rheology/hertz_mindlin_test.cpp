@@ -1,4 +1,4 @@
-// Hertz-Mindlin contact law against closed forms (issue 4 §1).
+// Hertz-Mindlin contact law against closed forms.
 #include "rheology/hertz_mindlin.hpp"
 
 #include <gtest/gtest.h>
@@ -270,7 +270,7 @@ TEST(HertzMindlin, HeadOnCollisionReboundsWithTheInputRestitution) {
     const HertzMindlinPair p = makeHertzMindlinPair(particleMaterial(), particleMaterial(), e);
     for (double v : {1.0, 0.1}) {
       const double measured = headOnRestitution(p, v);
-      // Issue 4: within 1 %; the law and the alpha map are exact, the residual is the O(dt)
+      // Within 1 %: the law and the alpha map are exact, the residual is the O(dt)
       // half-step lag of the dashpot velocity (measured <= 4e-5 at 3000 steps per contact).
       EXPECT_NEAR(measured / e, 1.0, 0.01) << "e " << e << " v " << v;
       if (e == 1.0) {
@@ -300,7 +300,7 @@ TEST(HertzMindlin, SphereRestingOnFlatFaceHasHertzStaticOverlap) {
   const double measured = kRadius - z;
   std::printf("[ static overlap ] expected %.6e m, measured %.6e m (rel. err %.2e)\n", expected,
               measured, measured / expected - 1.0);
-  EXPECT_NEAR(measured / expected, 1.0, 0.01);  // issue 4: 1 %; residual oscillation is far smaller
+  EXPECT_NEAR(measured / expected, 1.0, 0.01);  // 1 %: residual oscillation is far smaller
 }
 
 TEST(HertzMindlin, RollingSphereStopsAtTheEnergyBalanceDistance) {

@@ -10,12 +10,13 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/packing_file.hpp"
 
 namespace {
 
 using subgrade::Vec3;
 using subgrade::scenarios::LoosePackingParams;
-using subgrade::scenarios::Sphere;
+using subgrade::Sphere;
 namespace fs = std::filesystem;
 namespace sc = subgrade::scenarios;
 
@@ -36,7 +37,7 @@ fs::path writeText(const std::string& name, const std::string& text) {
   return p;
 }
 
-// The benchmark packing of issue 4: 56,000 spheres in a 1.0 m x 1.0 m footprint.
+// The peer-benchmark packing: 56,000 spheres in a 1.0 m x 1.0 m footprint.
 LoosePackingParams benchmarkParams(int count, double l) {
   LoosePackingParams p;
   p.count = count;
@@ -141,11 +142,11 @@ TEST(LoosePacking, FullJitterWithoutGapStillKeepsSpheresApart) {
 TEST(LoosePacking, SameSeedSameBytesOtherSeedOtherPacking) {
   const LoosePackingParams p = benchmarkParams(14000, 0.5);
   const fs::path a = tempPath("a.txt"), b = tempPath("b.txt"), c = tempPath("c.txt");
-  sc::writePackingFile(a, sc::generateLoosePacking(p));
-  sc::writePackingFile(b, sc::generateLoosePacking(p));
+  subgrade::io::writePackingFile(a, sc::generateLoosePacking(p));
+  subgrade::io::writePackingFile(b, sc::generateLoosePacking(p));
   LoosePackingParams q = p;
   q.seed = 43;
-  sc::writePackingFile(c, sc::generateLoosePacking(q));
+  subgrade::io::writePackingFile(c, sc::generateLoosePacking(q));
   const std::string bytes = readBytes(a);
   EXPECT_GT(bytes.size(), 14000u * 40u);
   EXPECT_EQ(bytes, readBytes(b));
@@ -240,9 +241,9 @@ TEST(PackingFile, RoundTripsBitForBit) {
   p.count = 500;
   const auto spheres = sc::generateLoosePacking(p);
   const fs::path f = tempPath("roundtrip.txt");
-  sc::writePackingFile(f, spheres);
+  subgrade::io::writePackingFile(f, spheres);
   EXPECT_FALSE(fs::exists(fs::path(f.string() + ".tmp")));
-  const auto back = sc::readPackingFile(f);
+  const auto back = subgrade::io::readPackingFile(f);
   ASSERT_EQ(back.size(), spheres.size());
   for (std::size_t i = 0; i < back.size(); ++i) {
     EXPECT_EQ(back[i].center, spheres[i].center);
@@ -254,7 +255,7 @@ TEST(PackingFile, RoundTripsBitForBit) {
 TEST(PackingFile, AcceptsCommentsBlankLinesTabsAndCrLf) {
   const fs::path f = writeText(
       "comments.txt", "# header\n\n  # indented comment\n1 2 3 0.5\r\n\t-1e-3\t+2.5 0 1e-2\n");
-  const auto s = sc::readPackingFile(f);
+  const auto s = subgrade::io::readPackingFile(f);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].center, Vec3(1, 2, 3));
   EXPECT_EQ(s[0].radius, 0.5);
@@ -266,7 +267,7 @@ TEST(PackingFile, AcceptsCommentsBlankLinesTabsAndCrLf) {
 TEST(PackingFile, MissingFileIsAnIoError) {
   const fs::path f = tempPath("does_not_exist.txt");
   try {
-    sc::readPackingFile(f);
+    subgrade::io::readPackingFile(f);
     FAIL() << "no exception";
   } catch (const subgrade::IoError& e) {
     EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
@@ -275,7 +276,7 @@ TEST(PackingFile, MissingFileIsAnIoError) {
 
 TEST(PackingFile, UnwritableTargetIsAnIoError) {
   const fs::path f = tempPath("no_such_dir") / "out.txt";
-  EXPECT_THROW(sc::writePackingFile(f, {Sphere{Vec3::Zero(), 1.0}}), subgrade::IoError);
+  EXPECT_THROW(subgrade::io::writePackingFile(f, {Sphere{Vec3::Zero(), 1.0}}), subgrade::IoError);
 }
 
 TEST(PackingFile, EveryMalformedLineIsReportedWithNumberAndContent) {
@@ -292,7 +293,7 @@ TEST(PackingFile, EveryMalformedLineIsReportedWithNumberAndContent) {
                                "1,0 2 3 0.01\n");
   const std::string w = "packing file '" + f.string() + "' line ";
   try {
-    sc::readPackingFile(f);
+    subgrade::io::readPackingFile(f);
     FAIL() << "no exception";
   } catch (const subgrade::InputError& e) {
     const std::vector<std::string> expected = {
@@ -311,7 +312,7 @@ TEST(PackingFile, EveryMalformedLineIsReportedWithNumberAndContent) {
 
 TEST(PackingFile, EmptyPackingIsAnInputError) {
   const fs::path f = writeText("empty.txt", "# nothing here\n\n");
-  EXPECT_THROW(sc::readPackingFile(f), subgrade::InputError);
+  EXPECT_THROW(subgrade::io::readPackingFile(f), subgrade::InputError);
   fs::remove(f);
 }
 

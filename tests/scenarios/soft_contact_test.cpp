@@ -1,5 +1,5 @@
 // The soft-contact validation (paper §2.2, Fig. 5) shortened to 0..2 s: the same acceptance
-// tolerances as the full command (issue 2 §4) over the first three contact episodes.
+// tolerances as the full command over the first three contact episodes.
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"

@@ -1,4 +1,4 @@
-// Hertz-Mindlin with rolling resistance through the world (issue 7 §4): the radius conventions of
+// Hertz-Mindlin with rolling resistance through the world: the radius conventions of
 // the Yade-type rolling cap on a sphere-face and a sphere-sphere contact, against hand values.
 #include <gtest/gtest.h>
 
@@ -122,7 +122,7 @@ TEST(RollingResistance, TwoEqualSpheresCapTheMomentWithTheMeanRadius) {
 
 TEST(HertzFaceRadius, SphereOnABoxRestsAtTheHertzOverlapOfItsFaceRadius) {
   // A sphere resting on a box under gravity settles at the static Hertz overlap of R* = factor R:
-  // factor 1 (the true sphere-plane value, the default) and 0.5 (Yade's box convention, issue 12),
+  // factor 1 (the true sphere-plane value, the default) and 0.5 (Yade's box convention),
   // deeper by 2^(1/3) = 1.26. A world that ignored the factor, or applied it between two spheres'
   // radii, would sit at the other overlap.
   const double g = 10.0;

@@ -101,7 +101,7 @@ TEST(DemWorld, ElasticBounceConservesEnergyOver20Bounces) {
     max_rel = std::max(max_rel, std::abs(energy() / e0 - 1.0));
     ASSERT_LT(w.time(), 20.0) << "the ball stopped bouncing";
   }
-  // Issue 2: within 0.1 % over 20 bounces. Leapfrog's energy error is bounded, O((omega dt)^2).
+  // Acceptance: within 0.1 % over 20 bounces. Leapfrog's energy error is bounded, O((omega dt)^2).
   EXPECT_LT(max_rel, 1e-3);
   // And the ball rebounds to its initial height after every bounce (elastic contact, no
   // damping). Measured: within 7e-7 m (the leapfrog's bounded energy error, sampled at dt: the

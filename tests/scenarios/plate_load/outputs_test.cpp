@@ -1,4 +1,4 @@
-// Issue 11 on the tiny preset: results of another configuration are never overwritten, the settled
+// On the tiny preset: results of another configuration are never overwritten, the settled
 // specimen is reused when only what acts after t_ref changes, the time step is checked before a
 // run, and the ParaView series reads back.
 #include <gtest/gtest.h>
@@ -17,8 +17,8 @@
 #include "io/mesh_loader.hpp"
 #include "io/vtk_xml.hpp"
 #include "scenarios/materials.hpp"
-#include "scenarios/plate_load.hpp"
-#include "plate_load_test_support.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;

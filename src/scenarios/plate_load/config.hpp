@@ -82,7 +82,7 @@ struct PlateLoadConfig {
   std::string rolling_model = "yade";
   /// Hertz radius of a sphere on a flat face (tile, wall, plate facet): "hertz" (R, the true
   /// sphere-plane value; default) or "yade" (Yade's refR convention: R/2 on a box, 2R/3 on a
-  /// facet, softer contacts; for the cross-check with Yade, issue 12).
+  /// facet, softer contacts; for the cross-check with Yade).
   std::string face_radius = "hertz";
   double kr = 0.0;   ///< [materials] yade bending stiffness [N m/rad]; 0 = kt Rbar^2 per contact
   double ktw = 0.0;  ///< [materials] yade twisting stiffness [N m/rad]; 0 = kt Rbar^2 per contact

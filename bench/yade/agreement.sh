@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# subgrade's side of the cross-check with Yade (issue 12): the quick scene with the recipe of the
+# subgrade's side of the cross-check with Yade: the quick scene with the recipe of the
 # Yade runs (frictionless deposition, friction 0.577 from t_plate, Yade's rolling law with
 # krot = ktwist = 298 N m/rad, plate vertical only), eta = 0.05 and 0.5, and the variants that
 # switch one difference at a time. Prints a Markdown table of the plate settlement at 17.4 kN
 # (t = 3.75 s) and at the end of the hold.
-# Usage: scripts/yade_agreement.sh [BUILD_DIR] [OUT_DIR] [PARALLEL_RUNS]
+# Usage: bench/yade/agreement.sh [BUILD_DIR] [OUT_DIR] [PARALLEL_RUNS]
 set -euo pipefail
 build=${1:-build} out=${2:-out/yade-agreement} jobs=${3:-1}
 pl="$build/plate-load"
-[ -x "$pl" ] || { echo "yade_agreement: $pl not found (build first)" >&2; exit 2; }
+[ -x "$pl" ] || { echo "yade agreement: $pl not found (build first)" >&2; exit 2; }
 mkdir -p "$out"
 base="particles.deposition_friction=0 particles.deposition_rolling_friction=0 materials.rolling_model=yade plate.dofs=vertical"
 cases=(
@@ -26,7 +26,7 @@ run_case() {
   for s in $sets; do args+=(--set "$s"); done
   [ -f "$out/$name/fixed/summary.json" ] && return 0
   "$pl" --preset quick --scenario fixed --no-render --threads 1 --out "$out/$name" "${args[@]}" \
-    > "$out/$name.log" 2>&1 || echo "yade_agreement: $name failed (see $out/$name.log)" >&2
+    > "$out/$name.log" 2>&1 || echo "yade agreement: $name failed (see $out/$name.log)" >&2
 }
 export -f run_case
 export pl out

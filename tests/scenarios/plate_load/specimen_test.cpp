@@ -1,4 +1,4 @@
-// Specimen preparation of the plate load test (issue 7 §1) on the tiny preset: the deposition
+// Specimen preparation of the plate load test on the tiny preset: the deposition
 // parameters act while the layer falls, the materials' own from t_plate on, and the reported
 // layer statistics agree with an independent count from the geometry.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "io/mesh_loader.hpp"
-#include "scenarios/plate_load.hpp"
-#include "plate_load_test_support.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;

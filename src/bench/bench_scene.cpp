@@ -1,4 +1,4 @@
-#include "scenarios/bench.hpp"
+#include "bench/bench_scene.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -6,10 +6,11 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "io/packing_file.hpp"
 #include "scenarios/materials.hpp"
 #include "scenarios/packing.hpp"
 
-namespace subgrade::scenarios {
+namespace subgrade::bench {
 
 std::vector<std::string> validate(const BenchConfig& c) {
   Problems pr;
@@ -43,7 +44,7 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   Problems pr;
   pr.addAll(validate(c));
   pr.throwIfAny();
-  const std::vector<Sphere> spheres = readPackingFile(c.packing);
+  const std::vector<Sphere> spheres = io::readPackingFile(c.packing);
   double r_min = kInf, z_top = 0.0;
   // A settled bed touches the floor and the walls: a sphere may cross them by up to the health
   // check's overlap limit (a fraction of its radius), as it may overlap its neighbours (the first
@@ -74,21 +75,21 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   ws.domain_min = Vec3(-0.2 * c.box, -0.2 * c.box, -0.2 * c.box);
   ws.domain_max = Vec3(1.2 * c.box, 1.2 * c.box, z_top + 0.2 * c.box);
   world::DemWorld w(ws);
-  MaterialConfig particle;  // Table 1: rho 2650, E 1 GPa, nu 0.25, mu 0.577; mu_r 0.1
-  MaterialConfig walls{0.0, 210.0e9, 0.25, 0.0, 0.0};
-  setGranularContactModels(w, particle, particle, particle, walls, 0.5);
+  scenarios::MaterialConfig particle;  // Table 1: rho 2650, E 1 GPa, nu 0.25, mu 0.577; mu_r 0.1
+  scenarios::MaterialConfig walls{0.0, 210.0e9, 0.25, 0.0, 0.0};
+  scenarios::setGranularContactModels(w, particle, particle, particle, walls, 0.5);
   world::BoxDef floor;
   floor.position = Vec3(0.5 * c.box, 0.5 * c.box, -0.05);
   floor.half_extents = Vec3(0.5 * c.box, 0.5 * c.box, 0.05);
-  floor.material = kTiles;  // the particles' material
+  floor.material = scenarios::kTiles;  // the particles' material
   w.addBox(floor);
-  addSquareFunnel(w, c.box, -0.1, z_top + 0.1, 0.1);
+  scenarios::addSquareFunnel(w, c.box, -0.1, z_top + 0.1, 0.1);
   for (const Sphere& s : spheres) {
     world::SphereDef d;
     d.position = s.center;
     d.radius = s.radius;
     d.density = particle.density;
-    d.material = kParticles;
+    d.material = scenarios::kParticles;
     w.addSphere(d);
   }
   BenchResult r;
@@ -126,4 +127,4 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
   return r;
 }
 
-}  // namespace subgrade::scenarios
+}  // namespace subgrade::bench

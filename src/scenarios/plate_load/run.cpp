@@ -26,7 +26,7 @@
 #include "rheology/burgers.hpp"
 #include "rheology/hertz_mindlin.hpp"
 #include "scenarios/materials.hpp"
-#include "scenarios/plate_load.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace fs = std::filesystem;
 

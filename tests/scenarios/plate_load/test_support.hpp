@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "scenarios/plate_load.hpp"
-#include "scenarios/plate_load_config.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
+#include "scenarios/plate_load/config.hpp"
 
 namespace subgrade::scenarios::testing {
 

@@ -1,4 +1,4 @@
-#include "scenarios/plate_load_config.hpp"
+#include "scenarios/plate_load/config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -509,7 +509,7 @@ TEST(PlateLoadConfig, FingerprintIsStableAndChangesWithAnyValue) {
 }  // namespace
 
 TEST(PlateLoadConfig, ValidateBoundsAbsurdlyLargeSizesAndParticleCounts) {
-  // Tried from outside (issue 10): these aborted the program (exit 134) in the packing's assert.
+  // Tried from outside: these aborted the program (exit 134) in the packing's assert.
   PlateLoadConfig c;
   c.layer_thickness = 1e308;
   auto problems = sc::validate(c);

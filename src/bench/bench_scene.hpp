@@ -1,5 +1,5 @@
 #pragma once
-/// The peer benchmark of issue 4: a packing file in a box [0, L]^2 with frictionless vertical
+/// The peer benchmark against LIGGGHTS: a packing file in a box [0, L]^2 with frictionless vertical
 /// walls and a rigid floor at z = 0 of the particles' material; Table 1 particles, restitution 0.5,
 /// rolling friction 0.1, g = 10 m/s^2, dt = 1e-5 s; W warm-up steps, then T timed steps.
 #include <filesystem>
@@ -8,7 +8,7 @@
 
 #include "world/dem_world.hpp"
 
-namespace subgrade::scenarios {
+namespace subgrade::bench {
 
 struct BenchConfig {
   std::filesystem::path packing;  ///< `x y z r` per line, SI units
@@ -38,4 +38,4 @@ struct BenchResult {
 /// Runs the benchmark; progress lines go to `progress` if not null.
 BenchResult runBench(const BenchConfig& c, std::FILE* progress = nullptr);
 
-}  // namespace subgrade::scenarios
+}  // namespace subgrade::bench

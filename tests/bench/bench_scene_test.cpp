@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "scenarios/bench.hpp"
+#include "bench/bench_scene.hpp"
 
 using namespace subgrade;
 namespace fs = std::filesystem;
@@ -18,8 +18,8 @@ fs::path writePacking(const std::string& name, const std::string& lines) {
   return p;
 }
 
-scenarios::BenchConfig shortBench(const fs::path& packing) {
-  scenarios::BenchConfig c;
+bench::BenchConfig shortBench(const fs::path& packing) {
+  bench::BenchConfig c;
   c.packing = packing;
   c.box = 0.1;
   c.warmup = 0;
@@ -35,7 +35,7 @@ TEST(Bench, AcceptsASettledBedTouchingTheFloorWallsAndEachOther) {
   const fs::path p = writePacking("settled",
                                   "0.0095 0.05 0.0095 0.01\n"
                                   "0.0288 0.05 0.0099 0.01\n");
-  const scenarios::BenchResult r = scenarios::runBench(shortBench(p));
+  const bench::BenchResult r = bench::runBench(shortBench(p));
   EXPECT_EQ(r.particles, 2);
   // Both touch the floor and each other from the first step; the first also touches a wall.
   EXPECT_DOUBLE_EQ(r.contacts_per_particle, 2.0 * 4 / 2);
@@ -46,7 +46,7 @@ TEST(Bench, AcceptsASettledBedTouchingTheFloorWallsAndEachOther) {
 TEST(Bench, RejectsASphereCrossingTheFloorByMoreThanTheHealthThreshold) {
   const fs::path p = writePacking("sunk", "0.05 0.05 0.0075 0.01\n");  // 25 % of r below z = 0
   try {
-    (void)scenarios::runBench(shortBench(p));
+    (void)bench::runBench(shortBench(p));
     FAIL() << "a sphere 25 % into the floor was accepted";
   } catch (const InputError& e) {
     ASSERT_FALSE(e.problems().empty());
@@ -61,10 +61,10 @@ TEST(Bench, ReportsTheWarmUpAndTheTimedPhasesSeparately) {
   // and the timed 200 are counted apart, and so are their rebuilds (the sphere moves half a skin,
   // 1.25 mm, during the warm-up).
   const fs::path p = writePacking("phases", "0.05 0.05 0.04 0.01\n");
-  scenarios::BenchConfig c = shortBench(p);
+  bench::BenchConfig c = shortBench(p);
   c.warmup = 2000;
   c.steps = 200;
-  const scenarios::BenchResult r = scenarios::runBench(c);
+  const bench::BenchResult r = bench::runBench(c);
   EXPECT_EQ(r.warmup_phases.steps, 2000);
   EXPECT_EQ(r.timed_phases.steps, 200);
   EXPECT_GT(r.warmup_phases.rebuilds, 1);  // the first list, then at least one half-skin rebuild

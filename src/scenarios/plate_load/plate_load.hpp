@@ -12,7 +12,7 @@
 #include "core/mesh.hpp"
 #include "io/checkpoint.hpp"
 #include "scenarios/din18134.hpp"
-#include "scenarios/plate_load_config.hpp"
+#include "scenarios/plate_load/config.hpp"
 #include "world/burgers_support.hpp"
 #include "world/dem_world.hpp"
 

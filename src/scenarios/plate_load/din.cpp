@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/output_file.hpp"
-#include "scenarios/plate_load.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
 

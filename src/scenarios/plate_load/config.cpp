@@ -1,4 +1,4 @@
-#include "scenarios/plate_load_config.hpp"
+#include "scenarios/plate_load/config.hpp"
 
 #include <toml++/toml.h>
 

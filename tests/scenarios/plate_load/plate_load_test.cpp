@@ -1,5 +1,5 @@
 // The plate-load test on the tiny preset (a 0.5 m box, ~330 coarse particles, shortened timeline):
-// the qualitative acceptance of issue 4, checkpoint/resume identity, bad input.
+// the qualitative behaviour of the paper's test, checkpoint/resume identity, bad input.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -14,8 +14,8 @@
 
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
-#include "scenarios/plate_load.hpp"
-#include "plate_load_test_support.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;

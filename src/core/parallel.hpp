@@ -7,7 +7,7 @@
 
 #include <array>
 
-namespace subgrade::world {
+namespace subgrade {
 
 inline constexpr int kMaxThreads = 256;
 
@@ -65,4 +65,4 @@ T parallelReduce(int n, int threads, int min_n, T init, F&& f, Op&& op) {
   return acc;
 }
 
-}  // namespace subgrade::world
+}  // namespace subgrade

@@ -1,4 +1,4 @@
-#include "scenarios/plate_load.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/sphere.hpp"
 #include "io/output_file.hpp"
 #include "io/vtk_writer.hpp"
 #include "io/vtk_xml.hpp"
@@ -20,8 +21,6 @@
 namespace subgrade::scenarios {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-double sphereVolume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 }  // namespace
 
 const char* scenarioName(PlateScenario s) { return s == PlateScenario::Fixed ? "fixed" : "viscoelastic"; }

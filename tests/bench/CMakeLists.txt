@@ -1,0 +1,3 @@
+subgrade_test(bench_scene_test
+  SOURCES bench_scene_test.cpp
+  LIBS subgrade_bench)

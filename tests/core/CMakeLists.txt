@@ -1,0 +1,3 @@
+subgrade_test(core_test
+  SOURCES mesh_test.cpp parallel_test.cpp
+  LIBS subgrade_core subgrade_parallel)
