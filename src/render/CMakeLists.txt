@@ -6,6 +6,11 @@ add_library(subgrade_render STATIC
   text.cpp
   canvas.cpp
   result_files.cpp
+  figure_parts.cpp
+  figure_soft_contact.cpp
+  figure_section.cpp
+  figure_load_settlement.cpp
+  figure_overview.cpp
   figures.cpp
 )
 target_link_libraries(subgrade_render
