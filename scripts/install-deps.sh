@@ -14,6 +14,7 @@ pkgs=(
   libcli11-dev           # command lines
   nlohmann-json3-dev     # summary.json / scene.json
   libgtest-dev libbenchmark-dev  # tests and benchmarks
+  clang-format           # the format check of the suite (scripts/check-format.sh)
 )
 missing=()
 for p in "${pkgs[@]}"; do
