@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "apps/exit_codes.hpp"
 #include "apps/guarded_main.hpp"
 #include "core/error.hpp"
 #include "render/figures.hpp"
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-render", no_render, "do not render figures");
   app.add_flag("--check", check, "validate the configuration, the plate mesh and the scene, then exit writing nothing");
-  app.footer(keysHelp());
+  app.footer(keysHelp() + apps::exitStatusHelp(true));
 
   bench::BenchConfig bench;
   auto* bench_cmd = app.add_subcommand(
@@ -152,13 +153,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--soft-contact-csv", render_sc, "soft_contact.csv for Fig. 5");
   render_cmd->add_option("--out", render_out, "where the figures go")->capture_default_str();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "plate-load: %s (see --help)\n", e.what());
-    return 2;
-  }
+  if (const auto status = apps::parseCommandLine(app, argc, argv, "plate-load", " (see --help)"))
+    return *status;
   return apps::guardedMain("plate-load", [&] {
     if (*bench_cmd) {
       const auto r = bench::runBench(bench, stderr);
@@ -178,7 +174,7 @@ int main(int argc, char** argv) {
       };
       if (r.warmup_phases.steps > 0) phases("warm-up", r.warmup_phases);
       phases("timed", r.timed_phases);
-      return 0;
+      return apps::kExitSuccess;
     }
     if (*render_cmd) {
       if (render_from.empty() && render_sc.empty())
@@ -186,7 +182,7 @@ int main(int argc, char** argv) {
       if (!render_sc.empty() && !fs::exists(render_sc))
         throw InputError({"render: --soft-contact-csv " + render_sc + " does not exist"});
       for (const auto& p : renderAll(render_from, render_sc, render_out)) std::printf("wrote %s\n", p.c_str());
-      return 0;
+      return apps::kExitSuccess;
     }
     // The simulation.
     scenarios::PlateLoadConfig cfg;
@@ -220,7 +216,7 @@ int main(int argc, char** argv) {
       std::printf("plate-load: %s is valid: %d particles, dt = %.4g s, %.4g steps to t_end\n",
                   config_file.empty() ? file.c_str() : config_file.c_str(), info.layer.particles, info.dt,
                   cfg.t_end / info.dt);
-      return 0;
+      return apps::kExitSuccess;
     }
     if (info.interrupted) {
       std::fprintf(stderr,
@@ -228,7 +224,7 @@ int main(int argc, char** argv) {
                    "plate-load: resume with: %s\n",
                    g_interrupt == SIGTERM ? "SIGTERM" : "SIGINT", info.interrupted_at, info.checkpoint.c_str(),
                    resumeCommand(argc, argv).c_str());
-      return 128 + static_cast<int>(g_interrupt);
+      return apps::exitInterrupted(static_cast<int>(g_interrupt));
     }
     std::printf("plate-load (%s): %d particles, layer %.4f m thick, porosity %.3f, coordination number %.2f, "
                 "dt = %.4g s\n",
@@ -257,6 +253,6 @@ int main(int argc, char** argv) {
       malloc_trim(0);
       for (const auto& p : renderAll(out_dir, soft_contact_csv, renders)) std::printf("  wrote %s\n", p.c_str());
     }
-    return 0;
+    return apps::kExitSuccess;
   });
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "apps/exit_codes.hpp"
 #include "apps/guarded_main.hpp"
 #include "io/output_file.hpp"
 #include "scenarios/soft_contact.hpp"
@@ -24,13 +25,9 @@ int main(int argc, char** argv) {
   app.add_option("--dt", cfg.dt, "DEM time step [s]")->capture_default_str();
   app.add_option("--t-end", cfg.t_end, "simulated time [s]")->capture_default_str();
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "soft-contact: %s (see --help)\n", e.what());
-    return 2;
-  }
+  app.footer(apps::exitStatusHelp(false));
+  if (const auto status = apps::parseCommandLine(app, argc, argv, "soft-contact", " (see --help)"))
+    return *status;
   return apps::guardedMain("soft-contact", [&] {
     {
       const auto problems = scenarios::validate(cfg);
@@ -68,6 +65,6 @@ int main(int argc, char** argv) {
     std::printf("  DEM throughput           %.3g steps/s (%ld steps in %.2f s, 1 thread)\n",
                 static_cast<double>(dem.steps) / dem.wall_seconds, dem.steps, dem.wall_seconds);
     std::printf("  wrote %s\n", csv.c_str());
-    return 0;
+    return apps::kExitSuccess;
   });
 }
