@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "apps/exit_codes.hpp"
+#include "apps/guarded_main.hpp"
 #include "core/error.hpp"
 #include "io/packing_file.hpp"
 #include "io/checkpoint.hpp"
@@ -46,81 +48,61 @@ int main(int argc, char** argv) {
   app.add_option("--from-checkpoint", from_checkpoint,
                  "instead of a loose lattice, write the spheres of a plate-load checkpoint (e.g. "
                  "OUT/settled.ckpt: the settled bed, floor at z = 0, walls at 0 and L) for `plate-load bench`");
-  app.footer(
-      "Exit status: 0 written, 2 bad input (nothing written), 1 the file could not be written.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "make-packing: %s\n", e.what());
-    return 2;
-  }
-
-  if (!from_checkpoint.empty()) {
-    std::vector<subgrade::Sphere> spheres;
-    try {
+  app.footer(subgrade::apps::exitStatusHelp(false));
+  if (const auto status = subgrade::apps::parseCommandLine(app, argc, argv, "make-packing"))
+    return *status;
+  return subgrade::apps::guardedMain("make-packing", [&] {
+    if (!from_checkpoint.empty()) {
+      std::vector<subgrade::Sphere> spheres;
       const subgrade::io::Checkpoint ck = subgrade::io::readCheckpoint(from_checkpoint);
       for (const auto& b : ck.world.bodies)
         if (b.kind == static_cast<std::uint8_t>(subgrade::world::ShapeKind::Sphere))
           spheres.push_back({b.position, b.radius});
-      if (spheres.empty()) throw subgrade::InputError({from_checkpoint + ": the checkpoint holds no spheres"});
+      if (spheres.empty())
+        throw subgrade::InputError({from_checkpoint + ": the checkpoint holds no spheres"});
       subgrade::io::writePackingFile(out, spheres);
-    } catch (const subgrade::InputError& e) {
-      for (const auto& msg : e.problems()) std::fprintf(stderr, "make-packing: %s\n", msg.c_str());
-      return 2;
-    } catch (const subgrade::IoError& e) {
-      std::fprintf(stderr, "make-packing: %s\n", e.what());
-      return 1;
+      std::printf("wrote %s: %zu spheres of the checkpoint %s\n", out.c_str(), spheres.size(),
+                  from_checkpoint.c_str());
+      return subgrade::apps::kExitSuccess;
     }
-    std::printf("wrote %s: %zu spheres of the checkpoint %s\n", out.c_str(), spheres.size(), from_checkpoint.c_str());
-    return 0;
-  }
 
-  p.count = count;
-  p.box_min = subgrade::Vec3::Zero();
-  p.box_max = subgrade::Vec3(box, box, height);
-  std::vector<std::string> problems;
-  if (height_opt->count() == 0) {
-    if (count <= 0)
-      problems.push_back("--count = " + std::to_string(count) +
-                         " needs --height; give a count >= 1 or a height");
-    // Validate the footprint with a one-layer region first: the height is derived from it.
-    sc::LoosePackingParams footprint = p;
-    footprint.count = 0;
-    footprint.box_max.z() = footprint.box_min.z() + 2.0 * sc::latticeSpacing(p);
-    const auto fp = sc::validate(footprint);
-    problems.insert(problems.end(), fp.begin(), fp.end());
-    if (problems.empty()) p.box_max.z() = sc::requiredHeight(p);
-  }
-  if (problems.empty()) problems = sc::validate(p);
-  if (!problems.empty()) {
-    for (const auto& msg : problems) std::fprintf(stderr, "make-packing: %s\n", msg.c_str());
-    return 2;
-  }
+    p.count = count;
+    p.box_min = subgrade::Vec3::Zero();
+    p.box_max = subgrade::Vec3(box, box, height);
+    std::vector<std::string> problems;
+    if (height_opt->count() == 0) {
+      if (count <= 0)
+        problems.push_back("--count = " + std::to_string(count) +
+                           " needs --height; give a count >= 1 or a height");
+      // Validate the footprint with a one-layer region first: the height is derived from it.
+      sc::LoosePackingParams footprint = p;
+      footprint.count = 0;
+      footprint.box_max.z() = footprint.box_min.z() + 2.0 * sc::latticeSpacing(p);
+      const auto fp = sc::validate(footprint);
+      problems.insert(problems.end(), fp.begin(), fp.end());
+      if (problems.empty()) p.box_max.z() = sc::requiredHeight(p);
+    }
+    if (problems.empty()) problems = sc::validate(p);
+    if (!problems.empty()) throw subgrade::InputError(problems);
 
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const auto spheres = sc::generateLoosePacking(p);
-  const auto t1 = Clock::now();
-  try {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const auto spheres = sc::generateLoosePacking(p);
+    const auto t1 = Clock::now();
     subgrade::io::writePackingFile(out, spheres);
-  } catch (const subgrade::IoError& e) {
-    std::fprintf(stderr, "make-packing: %s\n", e.what());
-    return 1;
-  }
-  const auto t2 = Clock::now();
-  const auto cells = sc::latticeCells(p);
-  const int layers =
-      static_cast<int>((spheres.size() + cells[0] * cells[1] - 1) / (cells[0] * cells[1]));
-  double top = 0.0;
-  for (const auto& s : spheres) top = std::max(top, s.center.z() + s.radius);
-  const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-  std::printf(
-      "wrote %s: %zu spheres, r in [%g, %g] m, region [0, %g] x [0, %g] x [0, %.6g] m, lattice "
-      "spacing %.6g m, %d x %d cells per layer, %d layers used, top of the highest sphere %.6g m; "
-      "generated in %.1f ms, written in %.1f ms\n",
-      out.c_str(), spheres.size(), p.r_min, p.r_max, box, box, p.box_max.z(), sc::latticeSpacing(p),
-      cells[0], cells[1], layers, top, ms(t1 - t0), ms(t2 - t1));
-  return 0;
+    const auto t2 = Clock::now();
+    const auto cells = sc::latticeCells(p);
+    const int layers =
+        static_cast<int>((spheres.size() + cells[0] * cells[1] - 1) / (cells[0] * cells[1]));
+    double top = 0.0;
+    for (const auto& s : spheres) top = std::max(top, s.center.z() + s.radius);
+    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    std::printf(
+        "wrote %s: %zu spheres, r in [%g, %g] m, region [0, %g] x [0, %g] x [0, %.6g] m, lattice "
+        "spacing %.6g m, %d x %d cells per layer, %d layers used, top of the highest sphere "
+        "%.6g m; generated in %.1f ms, written in %.1f ms\n",
+        out.c_str(), spheres.size(), p.r_min, p.r_max, box, box, p.box_max.z(),
+        sc::latticeSpacing(p), cells[0], cells[1], layers, top, ms(t1 - t0), ms(t2 - t1));
+    return subgrade::apps::kExitSuccess;
+  });
 }
