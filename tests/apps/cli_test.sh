@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Bad input on the command lines: one clear message, exit status 2, nothing written.
-# Usage: cli_test.sh SOFT_CONTACT PLATE_LOAD
+# Usage: cli_test.sh SOFT_CONTACT PLATE_LOAD [MAKE_PACKING [RENDER_FIGURES]] (by default the last
+# two are looked for beside PLATE_LOAD).
 set -u
 sc=$1 pl=$2
+mp=${3:-$(dirname "$pl")/make-packing} rf=${4:-$(dirname "$pl")/render-figures}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0 passes=0
@@ -35,17 +37,18 @@ expect 2 "particles.deposition_friction \[-\] = -0.3 is invalid" -- "$pl" --pres
 expect 2 "materials.rolling_model \[-\] = \"yad\" is invalid: allowed yade, epsd2 or none" -- "$pl" --preset tiny --set materials.rolling_model=yad --out "$tmp/out"
 expect 2 "--scenario" -- "$pl" --preset tiny --scenario rubber --out "$tmp/out"
 # The DIN 18134 protocol's parameters: exactly one line each.
-expect1() {  # expect1 PATTERN -- command...: status 2, one line on stderr matching PATTERN, nothing written
-  local pattern=$1; shift 2
+expect_lines() {  # expect_lines N PATTERN -- command...: status 2, N lines on stderr, one matching PATTERN, nothing written
+  local lines=$1 pattern=$2; shift 3
   local err
   err=$("$@" 2>&1 >/dev/null); local got=$?
-  if [ "$got" -ne 2 ] || [ "$(grep -c . <<<"$err")" -ne 1 ] || ! grep -qE -- "$pattern" <<<"$err" || [ -e "$tmp/out" ]; then
-    echo "FAIL: $* -> status $got (want 2, one line), stderr: $err"; fails=$((fails + 1))
+  if [ "$got" -ne 2 ] || [ "$(grep -c . <<<"$err")" -ne "$lines" ] || ! grep -qE -- "$pattern" <<<"$err" || [ -e "$tmp/out" ]; then
+    echo "FAIL: $* -> status $got (want 2, $lines line(s)), stderr: $err"; fails=$((fails + 1))
   else
     passes=$((passes + 1))
   fi
   rm -rf "$tmp/out"
 }
+expect1() { expect_lines 1 "$@"; }  # expect1 PATTERN -- command...: status 2, one line matching PATTERN
 din="--set loading.protocol=din18134"
 expect1 "loading.protocol \[-\] = \"astm\" is invalid: allowed ramp or din18134" -- "$pl" --preset tiny --set loading.protocol=astm --out "$tmp/out"
 expect1 "loading.din_steps \[-\] = 2 is invalid" -- "$pl" --preset tiny $din --set loading.din_steps=2 --out "$tmp/out"
@@ -106,6 +109,43 @@ if "$pl" --preset tiny "${short[@]}" --scenario fixed --threads 1 --out "$tmp/ru
 else
   echo "FAIL: plate-load without the soft-contact CSV does not say that Fig. 5 was skipped: $(cat "$tmp/err")"
   fails=$((fails + 1))
+fi
+# make-packing and render-figures: bad input and I/O failures get one line naming the program,
+# exit 2, and nothing written.
+: > "$tmp/afile"
+expect1 "^make-packing: .*--bogus" -- "$mp" --bogus --out "$tmp/out"
+expect1 "^make-packing: --out is required" -- "$mp" --count 10
+expect1 "^make-packing: --count = -5 needs --height" -- "$mp" --count -5 --out "$tmp/out"
+expect1 "^make-packing: .*count" -- "$mp" --count -5 --height 0.1 --out "$tmp/out"
+expect1 "^make-packing: .*r_min" -- "$mp" --count 10 --r-min 0.05 --r-max 0.01 --out "$tmp/out"
+expect1 "^make-packing: .*nothing.ckpt" -- "$mp" --from-checkpoint "$tmp/nothing.ckpt" --out "$tmp/out"
+expect1 "^make-packing: cannot write packing file '$tmp/afile/out'" -- "$mp" --count 10 --out "$tmp/afile/out"
+expect1 "^render-figures: .*--bogus" -- "$rf" --bogus --out "$tmp/out"
+expect1 "^render-figures: --out is required" -- "$rf" --plate-load "$tmp/nothing"
+expect1 "^render-figures: nothing to render" -- "$rf" --out "$tmp/out"
+expect1 "^render-figures: $tmp/nothing: results folder not found" -- "$rf" --plate-load "$tmp/nothing" --out "$tmp/out"
+printf 't,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.001,0,0,abc,0,0,0\n' > "$tmp/bad.csv"
+expect1 "^render-figures: .*bad.csv.*'R_dem'" -- "$rf" --soft-contact "$tmp/bad.csv" --out "$tmp/out"
+# Every input is checked before anything is drawn: the problems of both are listed.
+expect_lines 2 "^render-figures: $tmp/nothing: results folder not found" -- \
+  "$rf" --soft-contact "$tmp/bad.csv" --plate-load "$tmp/nothing" --out "$tmp/out"
+printf 't,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.001,0,0,1,0,0,1\n' > "$tmp/good.csv"
+expect1 "^render-figures: cannot create the output folder $tmp/afile/out" -- \
+  "$rf" --soft-contact "$tmp/good.csv" --out "$tmp/afile/out"
+# Every executable's --help lists the shared exit statuses; plate-load adds the interruptions.
+for exe in "$sc" "$pl" "$mp" "$rf"; do
+  help=$("$exe" --help); got=$?
+  if [ "$got" -eq 0 ] && grep -q "^Exit status:" <<<"$help" && grep -qE "^  0 +success" <<<"$help" &&
+     grep -qE "^  2 +bad input" <<<"$help" && grep -qE "^  3 +the run failed" <<<"$help"; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL: $exe --help (status $got) does not list the exit statuses"; fails=$((fails + 1))
+  fi
+done
+if "$pl" --help | grep -qE "^  130 +interrupted by SIGINT" && "$pl" --help | grep -qE "^  143 +interrupted by SIGTERM"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --help does not list the interruption statuses"; fails=$((fails + 1))
 fi
 # --help lists every parameter with its unit.
 if "$pl" --help | grep -q "particles.r_min  *\[m\]" && "$pl" --help | grep -q "foundation.c2  *\[N s/m\]"; then
