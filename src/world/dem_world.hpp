@@ -10,12 +10,17 @@
 #include <utility>
 #include <vector>
 
-#include "core/aligned.hpp"
 #include "core/types.hpp"
 #include "rheology/contact_types.hpp"
 #include "rheology/hertz_mindlin.hpp"
 #include "rheology/linear_contact.hpp"
+#include "world/body_store.hpp"
+#include "world/candidate_list.hpp"
 #include "world/contact_geometry.hpp"
+#include "world/contact_model.hpp"
+#include "world/health.hpp"
+#include "world/pair_loop.hpp"
+#include "world/pair_partition.hpp"
 #include "world/world_state.hpp"
 
 namespace subgrade {
@@ -27,20 +32,6 @@ namespace subgrade::world {
 namespace bullet {
 class CollisionAdapter;
 }
-
-enum class ShapeKind : std::uint8_t { Sphere, Box, Mesh };
-
-using MaterialId = int;
-
-/// Which degrees of freedom a body may use: 1 free, 0 blocked, per world axis.
-struct DofMask {
-  Vec3 linear = Vec3::Ones();   ///< translation factors along x, y, z [-]
-  Vec3 angular = Vec3::Ones();  ///< rotation factors about x, y, z [-]
-  static DofMask free() { return {}; }
-  static DofMask fixed() { return {Vec3::Zero(), Vec3::Zero()}; }
-  /// Translation along z only, no rotation (tiles, the soft-contact box).
-  static DofMask verticalOnly() { return {Vec3(0, 0, 1), Vec3::Zero()}; }
-};
 
 struct SphereDef {
   Vec3 position = Vec3::Zero();          ///< centre [m]
@@ -70,26 +61,6 @@ struct MeshDef {
   double bounding_radius = 0.0;        ///< largest vertex distance from the origin [m]
   MaterialId material = 0;
   DofMask dofs = DofMask::free();
-};
-
-/// How two materials interact.
-struct ContactModel {
-  enum class Kind : std::uint8_t { None, Linear, HertzMindlin };
-  Kind kind = Kind::None;
-  rheology::LinearContactParams linear;
-  rheology::HertzMindlinPair hertz;
-  static ContactModel makeLinear(const rheology::LinearContactParams& p) {
-    ContactModel m;
-    m.kind = Kind::Linear;
-    m.linear = p;
-    return m;
-  }
-  static ContactModel makeHertz(const rheology::HertzMindlinPair& p) {
-    ContactModel m;
-    m.kind = Kind::HertzMindlin;
-    m.hertz = p;
-    return m;
-  }
 };
 
 struct WorldSettings {
@@ -198,40 +169,39 @@ class DemWorld {
   long stepCount() const { return m_steps; }
 
   // --- forces (valid inside callbacks; reset every step) --------------------------------
-  void addForce(BodyId i, const Vec3& f) { m_force[i] += f; }   ///< [N]
+  void addForce(BodyId i, const Vec3& f) { m_bodies.force[i] += f; }   ///< [N]
   /// [N m]. Kept with the contact torque (the integration reads that sum); a body without pairs
   /// has it cleared at the next step. From one thread at a time, as the callbacks run (the bodies
   /// are listed for that clearing).
   void addTorque(BodyId i, const Vec3& t) {
-    m_contact_torque[i] += t;
-    m_torqued.push_back(i);
+    m_bodies.contact_torque[i] += t;
+    m_bodies.torqued.push_back(i);
   }
   /// A force added every step until changed (e.g. the tiles' geostatic balance) [N].
-  void setPersistentForce(BodyId i, const Vec3& f) { m_persistent_force[i] = f; }
-  const Vec3& persistentForce(BodyId i) const { return m_persistent_force[i]; }
+  void setPersistentForce(BodyId i, const Vec3& f) { m_bodies.persistent_force[i] = f; }
 
   // --- state ----------------------------------------------------------------------------
-  int bodyCount() const { return static_cast<int>(m_kind.size()); }
-  ShapeKind kind(BodyId i) const { return m_kind[i]; }
-  const Vec3& position(BodyId i) const { return m_pos[i]; }        ///< at time() [m]
+  int bodyCount() const { return m_bodies.size(); }
+  ShapeKind kind(BodyId i) const { return m_bodies.kind[i]; }
+  const Vec3& position(BodyId i) const { return m_bodies.pos[i]; }        ///< at time() [m]
   /// Body to world. A sphere's stays the identity: no force depends on it, so it is not
   /// integrated (its angular velocity is).
-  const Quat& orientation(BodyId i) const { return m_rot[i]; }
+  const Quat& orientation(BodyId i) const { return m_bodies.rot[i]; }
   /// Velocity at time() predicted from the last acceleration (what contact laws use) [m/s].
-  Vec3 velocity(BodyId i) const { return m_vel_half[i] + 0.5 * m_settings.dt * m_acc[i]; }
+  Vec3 velocity(BodyId i) const { return m_bodies.vel_half[i] + 0.5 * m_settings.dt * m_bodies.acc[i]; }
   /// Position at forceTime() [m].
-  const Vec3& positionAtForces(BodyId i) const { return m_pos_prev[i]; }
+  const Vec3& positionAtForces(BodyId i) const { return m_bodies.pos_prev[i]; }
   /// Velocity-Verlet velocity at forceTime() [m/s].
-  Vec3 velocityAtForces(BodyId i) const { return m_vel_half[i] - 0.5 * m_settings.dt * m_acc[i]; }
-  Vec3 angularVelocity(BodyId i) const { return m_angvel_half[i]; }  ///< at time() - dt/2 [rad/s]
+  Vec3 velocityAtForces(BodyId i) const { return m_bodies.vel_half[i] - 0.5 * m_settings.dt * m_bodies.acc[i]; }
+  Vec3 angularVelocity(BodyId i) const { return m_bodies.angvel_half[i]; }  ///< at time() - dt/2 [rad/s]
   /// Total force of the last step (gravity, contacts, persistent, callbacks) [N].
-  const Vec3& force(BodyId i) const { return m_force[i]; }
+  const Vec3& force(BodyId i) const { return m_bodies.force[i]; }
   /// Sum of contact forces on the body at the last step [N].
-  const Vec3& contactForce(BodyId i) const { return m_contact_force[i]; }
-  double mass(BodyId i) const { return m_mass[i]; }  ///< [kg]
-  double radius(BodyId i) const { return m_radius[i]; }  ///< sphere radius, or 0 [m]
-  const Vec3& halfExtents(BodyId i) const { return m_half[i]; }  ///< boxes [m]
-  const DofMask& dofs(BodyId i) const { return m_dofs[i]; }
+  const Vec3& contactForce(BodyId i) const { return m_bodies.contact_force[i]; }
+  double mass(BodyId i) const { return m_bodies.mass[i]; }  ///< [kg]
+  double radius(BodyId i) const { return m_bodies.radius[i]; }  ///< sphere radius, or 0 [m]
+  const Vec3& halfExtents(BodyId i) const { return m_bodies.half[i]; }  ///< boxes [m]
+  const DofMask& dofs(BodyId i) const { return m_bodies.dofs[i]; }
   void setPosition(BodyId i, const Vec3& x);  ///< teleport (set-up only) [m]
   void setVelocity(BodyId i, const Vec3& v);  ///< [m/s]
   void setDofs(BodyId i, const DofMask& d);  ///< also requests a candidate rebuild at the next step
@@ -241,9 +211,9 @@ class DemWorld {
   /// Contacts (overlap > 0) of the last force evaluation; geometry recomputed at its poses. After
   /// restoreState and before the next step: the restored pairs with their normals only.
   std::vector<ContactInfo> contacts() const;
-  int activeContactCount() const { return m_active_contacts; }
+  int activeContactCount() const { return m_pair_loop.activeContacts(); }
   /// Candidate pairs of the last rebuild: every pair that can touch before the next one.
-  int candidatePairCount() const { return static_cast<int>(m_pairs.size()); }
+  int candidatePairCount() const { return static_cast<int>(m_candidates.size()); }
   /// Sum of the contact force magnitudes of the last force evaluation (no allocation) [N].
   double contactForceMagnitudeSum() const;
   long broadphaseRuns() const;
@@ -263,10 +233,6 @@ class DemWorld {
   void restoreState(const WorldState& s);
 
  private:
-  struct Pair {
-    BodyId a, b;
-    rheology::ContactHistory history;
-  };
   void prepareCandidates();
   void computePairLoads();
   void gatherForces();
@@ -278,7 +244,9 @@ class DemWorld {
   void registerWithBroadphase(BodyId i);
   void rebuildCandidates();
   bool needsRebuild() const;
-  double estimateCriticalTimeStep(BodyId& worst) const;
+  /// Geometry of candidate pair k at the last force evaluation (requires m_pair_loop.valid()).
+  ContactGeometry pairGeometry(size_t k) const { return m_pair_loop.pairGeometry(m_candidates, k, m_bodies, *m_collision); }
+  HealthInputs healthInputs() const;
   BodyId pushBody(ShapeKind kind, const Vec3& x, const Quat& q, MaterialId mat, const DofMask& d);
 
   WorldSettings m_settings;
@@ -286,89 +254,22 @@ class DemWorld {
   long m_steps = 0;
   bool m_started = false;
 
-  // Hot data, indexed by body id.
-  std::vector<ShapeKind> m_kind;
-  std::vector<MaterialId> m_material;
-  std::vector<Vec3> m_pos, m_pos_prev, m_vel_half, m_acc, m_angvel_half, m_angacc;
-  std::vector<Quat> m_rot;
-  // m_force: the total force of the step. m_contact_torque: the contact torque, plus what the
-  // callbacks add (the total torque the integration reads; no copy of it is made).
-  std::vector<Vec3> m_force, m_contact_force, m_contact_torque, m_persistent_force;
-  std::vector<BodyId> m_torqued;  // bodies given a callback torque this step (cleared at the next)
-  std::vector<double> m_mass, m_inv_mass, m_radius, m_bound_radius;
-  std::vector<Vec3> m_half;
-  std::vector<Mat3> m_inertia_body, m_inv_inertia_body;
-  std::vector<Mat3> m_inv_inertia_free;  // inverse inertia with every rotation free, fixed at creation
-  std::vector<double> m_inv_inertia_sphere;  // spheres: the scalar 1/I, 0 if no rotation is free
-  std::vector<DofMask> m_dofs;
-  std::vector<std::uint8_t> m_dof_free;  // 1 if every factor of m_dofs is 1
-  std::vector<Vec3> m_pos_at_rebuild;
-  std::vector<Quat> m_rot_at_rebuild;
+  // The parts of the step, each with one job (members, not heap objects: no indirection in the
+  // hot loops).
+  BodyStore m_bodies;             // per body: shape, mass, state, forces
+  ContactModelTable m_models;     // per material pair: the contact law
+  CandidateList m_candidates;     // the pairs that can touch, their histories and incidence
+  PairPartition m_partition;      // the pair loop's chunks and each body's owner chunk
+  PairLoop m_pair_loop;           // geometry, laws and loads per pair; the gather
+  HealthCheck m_health;           // non-finite state, overlap, critical time step
 
-  // Contacts: candidate pairs sorted by (a, b), their history, and the last evaluation.
-  std::vector<Pair, CacheAligned<Pair>> m_pairs, m_pairs_old;
-  std::vector<std::pair<BodyId, BodyId>> m_candidates;
-  // Per body, what the pair loop reads, packed (refreshed at the start of every pair loop).
-  struct HotBody {
-    Vec3 pos;        // [m]
-    double radius;   // [m], 0 for non-spheres
-    Vec3 vel;        // predicted at the force time [m/s]
-    double mass;     // [kg], kInf if immovable
-    Vec3 angvel;     // predicted at the force time [rad/s]
-    MaterialId material;
-    ShapeKind kind;
-  };
-  std::vector<HotBody, CacheAligned<HotBody>> m_hot;
-  // Orientation of each non-sphere at the last force evaluation (a sphere's is not used).
-  std::vector<Quat> m_hot_rot;
-  // m_hot and m_hot_rot hold the last force evaluation of the current pairs (false after a
-  // restore, until the next step). A pair's normal, overlap and point are not stored by the pair
-  // loop (56 B of writes per touching pair and step, which only outputs read): pairGeometry
-  // recomputes them from these, bitwise, when asked.
-  bool m_hot_valid = false;
-  /// Geometry of a pair of bodies a (A) and B at the last force evaluation: the pair loop's call.
-  ContactGeometry geometryOf(const HotBody& A, const HotBody& B, BodyId a) const;
-  /// Geometry of candidate pair k at the last force evaluation (requires m_hot_valid).
-  ContactGeometry pairGeometry(size_t k) const { return geometryOf(m_hot[m_pairs[k].a], m_hot[m_pairs[k].b], m_pairs[k].a); }
   // The normals a restored checkpoint carried, per pair, until the next step (captureState
   // writes them back unchanged).
   std::vector<Vec3> m_restored_normal;
-  // 1 if the pair touched at the last evaluation; carried over rebuilds with the history, so a
-  // pair's history is reset once, when it separates, and untouched pairs cost no writes.
-  std::vector<std::uint8_t> m_touch, m_touch_old;
-  std::vector<Vec3> m_pair_force;                  // on b [N], written while the pair touches
-  std::vector<Vec3> m_pair_torque_a, m_pair_torque_b;  // about each body's centre [N m]
   bool m_pairs_need_rebuild = true;
-  // Incidence (CSR): for body i, pairs m_inc[m_inc_start[i] .. m_inc_start[i+1]), sign in m_inc_sign.
-  std::vector<int> m_inc_start, m_inc;
-  std::vector<std::uint8_t> m_inc_is_b;
-  std::vector<int> m_inc_fill;  // scratch for building the incidence lists and the candidate sort
-  std::vector<int> m_bucket;    // scratch: the candidates of body a start at m_bucket[a] in the sort
-  std::vector<std::pair<BodyId, BodyId>> m_sorted_candidates;  // scratch: the broadphase's pairs, sorted
-  std::vector<std::uint8_t> m_keep;  // scratch: the filter's verdict per sorted candidate
-  mutable std::vector<double> m_scratch_k, m_scratch_lambda;  // critical time step estimate
-  StepTimes m_times;
-  // Pair-loop chunks [m_chunk_begin[c], m_chunk_begin[c+1]) and, per body, the chunk whose task
-  // sums its loads in place: that of its first pair (kNoChunk: no pairs). Those of its pairs in
-  // later chunks, if any, the gather adds (m_spanning).
-  static constexpr int kNoChunk = -2;
-  std::vector<int> m_chunk_begin{0, 0};
-  // Wall time each chunk's task took since the last rebuild [s]: the next rebuild cuts the list
-  // where the measured cost is shared equally (see rebuildCandidates).
-  std::vector<double> m_chunk_seconds;
-  std::vector<int> m_chunk_of;
-  std::vector<int> m_spanning;   // the bodies whose pairs span chunks, ascending: the gather splits them evenly
-  std::vector<int> m_span_from;  // per such body, its first incidence entry beyond its first chunk
   bool m_skin_exceeded = false;  // set by integrate: some body moved half a skin since the rebuild
   bool m_nonfinite = false;      // set by integrate: a position or velocity is not finite
-  int m_active_contacts = 0;
-  double m_max_overlap_fraction = 0.0;
-  int m_max_overlap_pair = -1;
-
-  std::vector<ContactModel> m_models;  // n_materials^2
-  int m_n_materials = 0;
-  std::vector<std::unique_ptr<TriangleMesh>> m_meshes;
-  std::vector<int> m_mesh_index;  // per body, -1 unless a mesh
+  StepTimes m_times;
 
   std::vector<std::unique_ptr<PreIntegrationCallback>> m_callbacks;
   std::vector<std::function<void(const DemWorld&)>> m_observers;

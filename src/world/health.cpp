@@ -1,0 +1,102 @@
+#include "world/health.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "world/critical_time_step.hpp"
+#include "world/dem_world.hpp"
+#include "world/integrator.hpp"
+
+namespace subgrade::world {
+
+double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& worst) const {
+  // Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2 (translation, with the
+  // rotation coupling of a tangential spring on a sphere: 1/m + r^2/I = 3.5/m).
+  const BodyStore& b = in.bodies;
+  const CandidateList::Pairs& pairs = in.list.pairs();
+  const std::vector<std::uint8_t>& touch = in.list.touch();
+  const int n = b.size();
+  std::vector<double>& k_body = m_k_body;
+  std::vector<double>& lambda = m_lambda;
+  k_body.assign(static_cast<size_t>(n), 0.0);  // reuses capacity: no allocation once sized
+  lambda.assign(static_cast<size_t>(n), 0.0);
+  const bool evaluated = in.pair_loop.valid();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (!touch[k]) continue;
+    const BodyId a = pairs[k].a, bb = pairs[k].b;
+    const ContactModel& model = in.models.at(b.material[a], b.material[bb]);
+    double R_star = 0.0, overlap = 0.0;
+    if (model.kind == ContactModel::Kind::HertzMindlin) {
+      const double ra = b.kind[a] == ShapeKind::Sphere ? b.radius[a] : kInf;
+      R_star = hertzEffectiveRadius(model.hertz, ra, b.radius[bb]);
+      // Not yet evaluated (after a restore): no overlap known, no Hertz stiffness counted.
+      overlap = evaluated ? in.pair_loop.pairGeometry(in.list, k, b, *in.collision).overlap : 0.0;
+    }
+    const double kc = criticalStiffness(model, R_star, overlap);
+    for (int side = 0; side < 2; ++side) {
+      const BodyId i = side ? bb : a, j = side ? a : bb;
+      if (b.inv_mass[i] == 0.0) continue;
+      lambda[i] += kc / b.mass[i];
+      if (b.inv_mass[j] > 0.0) lambda[i] += kc / std::sqrt(b.mass[i] * b.mass[j]);
+    }
+  }
+  for (const auto& cb : in.callbacks) cb->addStiffness(k_body);
+  double lmax = 0.0;
+  worst = kNoBody;
+  for (int i = 0; i < n; ++i) {
+    if (b.inv_mass[i] == 0.0) continue;
+    const double l = lambda[i] + k_body[i] / b.mass[i];
+    if (l > lmax) {
+      lmax = l;
+      worst = i;
+    }
+  }
+  return criticalTimeStep(lmax);
+}
+
+StepReport HealthCheck::check(const HealthInputs& in) const {
+  StepReport r;
+  const WorldSettings& s = in.settings;
+  const int n = in.bodies.size();
+  if (in.nonfinite) {  // flagged by integrate; find the first such body
+    for (int i = 0; i < n; ++i) {
+      if (!isFiniteBody(in.bodies, i)) {
+        r.status = StepReport::Status::NonFinite;
+        r.body = i;
+        r.message = "body " + std::to_string(i) + ": position or velocity is not finite at t = " +
+                    formatValue(in.time) + " s; likely cause: time step dt = " + formatValue(s.dt) +
+                    " s above the critical one, or a non-finite force from a callback";
+        return r;
+      }
+    }
+  }
+  const double max_overlap_fraction = in.pair_loop.maxOverlapFraction();
+  if (max_overlap_fraction > s.max_overlap_fraction) {
+    r.status = StepReport::Status::ExcessiveOverlap;
+    r.value = max_overlap_fraction;
+    r.message = "an overlap reached " + formatValue(std::round(max_overlap_fraction * 1000) / 10) +
+                " % of the smaller radius (limit " + formatValue(s.max_overlap_fraction * 100) +
+                " %) at t = " + formatValue(in.force_time) +
+                " s; likely cause: time step too large for the impact speed, or a load beyond what "
+                "the contact stiffness can carry";
+    return r;
+  }
+  const int every = s.critical_dt_interval;
+  if (every > 0 && (in.steps % every == 1 || every == 1)) {
+    BodyId worst = kNoBody;
+    const double dt_crit = estimateCriticalTimeStep(in, worst);
+    if (s.dt > dt_crit) {
+      r.status = StepReport::Status::TimeStepTooLarge;
+      r.body = worst;
+      r.value = dt_crit;
+      r.message = "time step dt = " + formatValue(s.dt) + " s is above the critical time step " +
+                  formatValue(dt_crit) + " s (stiffest body " + std::to_string(worst) + " at t = " +
+                  formatValue(in.force_time) + " s); reduce dt below the critical value";
+      return r;
+    }
+  }
+  return r;
+}
+
+}  // namespace subgrade::world
