@@ -161,73 +161,8 @@ struct DinResult {
 DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::Reading>& readings,
                           const std::filesystem::path& dir);
 
-/// What a whole run did, for summary.json.
-struct PlateLoadRunInfo {
-  LayerInfo layer;
-  double dt = 0.0, dt_rayleigh = 0.0;  ///< [s]
-  double settle_wall_seconds = 0.0;
-  world::StepTimes settle_phases;  ///< wall time per step phase of the settling (zero if reused)
-  struct Scenario {
-    std::string name;
-    double wall_seconds = 0.0;
-    world::StepTimes phases;  ///< wall time per step phase of the loading
-    long steps = 0;
-    double particle_steps_per_second = 0.0;
-    TimeSeriesRow final_row;
-    double expected_tiles_force = 0.0;      ///< weight of particles and plate plus F_max [N]
-    double hold_mean_tiles_force = 0.0;     ///< tiles_force_z averaged over the second half of the hold [N]
-    double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
-    double settlement_at_F_max = 0.0;       ///< plate settlement when F_max is first reached [m]
-    double creep_end_of_hold = 0.0;         ///< plate settlement over the last 0.5 s of the hold [m]
-    bool stopped_early = false;             ///< --stop-at reached or interrupted: resumable
-    bool din = false;                       ///< protocol din18134: `din` holds its result
-    DinResult din_result;
-  };
-  std::vector<Scenario> scenarios;
-  /// The settled.ckpt whose specimen was reused (this folder's or --specimen); empty: settled here.
-  std::filesystem::path specimen_from;
-  bool interrupted = false;        ///< PlateLoadRunOptions::interrupt was raised: stopped with a checkpoint
-  double interrupted_at = 0.0;     ///< simulated time of that checkpoint [s]
-  std::filesystem::path checkpoint;  ///< the checkpoint written when interrupted
-};
-
-struct PlateLoadRunOptions {
-  std::filesystem::path out_dir = "out/plate-load";
-  std::vector<PlateScenario> scenarios{PlateScenario::Fixed, PlateScenario::Viscoelastic};
-  bool resume = false;       ///< continue from the checkpoints in out_dir when they match
-  double stop_at = 0.0;      ///< stop (with a checkpoint) at this simulated time [s]; 0 = run to t_end
-  /// Replace the results of another configuration in out_dir (without it such a run is refused).
-  bool force = false;
-  /// A settled.ckpt to start from (it must hold the same specimen); empty = out_dir's or settle.
-  std::filesystem::path specimen;
-  std::FILE* progress = stderr;
-  /// Raised (e.g. by a SIGINT/SIGTERM handler) to stop after the current step with a checkpoint
-  /// that --resume continues from; nullptr = never.
-  const volatile std::sig_atomic_t* interrupt = nullptr;
-  bool check_only = false;  ///< validate everything (config, mesh, scene) and return without writing
-};
-
-/// Settles (or reuses a settled.ckpt of the same specimen: out_dir's or opt.specimen), runs each
-/// scenario from the same settled state, writes every output and the ParaView series. Throws
-/// InputError / IoError before anything is written for bad input, a time step above the critical
-/// one (timeStepProblems), an opt.specimen of another specimen, or an out_dir holding the results
-/// of another configuration (unless opt.force); std::runtime_error for an unhealthy step.
-PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt);
-
-/// The time step checked before a run (cfg valid): the dt used (time.dt, or time.dt_fraction x
-/// the Rayleigh step) must not exceed the Rayleigh time step of particles.r_min, nor the critical
-/// step the health check's Gershgorin estimate gives for one contact of an r_min particle with a
-/// particle, a tile, the plate or a wall at the overlap limit (WorldSettings::max_overlap_fraction
-/// of r_min), nor, when `foundation` (a viscoelastic scenario runs), that of a tile on its Burgers
-/// support. One problem per limit exceeded, with the value, the limit and the recommended dt.
-std::vector<std::string> timeStepProblems(const PlateLoadConfig& cfg, bool foundation);
-
-/// The settled specimen's key: configFingerprint() with every [loading], [foundation] and
-/// [output] key at its default, so that a run changing only those reuses a settled.ckpt.
-std::string specimenFingerprint(const PlateLoadConfig& cfg);
-
-/// Coefficient of variation (std / mean) of the tile forces whose centres lie under the plate.
-double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres, const Vec3& plate_centre,
-                        double plate_radius);
-
 }  // namespace subgrade::scenarios
+
+// The run API (runPlateLoad, its options and what it reports) is declared in run.hpp; included
+// here so that a caller of the scene sees it too.
+#include "scenarios/plate_load/run.hpp"
