@@ -11,6 +11,14 @@ add_library(subgrade_scenarios STATIC
   plate_load/config.cpp
   plate_load/plate_load.cpp
   plate_load/run.cpp
+  plate_load/preflight.cpp
+  plate_load/output_folder.cpp
+  plate_load/checkpoint_files.cpp
+  plate_load/time_series_csv.cpp
+  plate_load/frame_series.cpp
+  plate_load/stepper.cpp
+  plate_load/scenario_run.cpp
+  plate_load/metrics.cpp
   plate_load/din.cpp
 )
 target_link_libraries(subgrade_scenarios

@@ -1,0 +1,42 @@
+// timeseries.csv: the writer and the reader of the resume copy.
+#include "scenarios/plate_load/time_series_csv.hpp"
+
+#include <string>
+
+#include "core/error.hpp"
+#include "io/csv_reader.hpp"
+#include "io/output_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace subgrade::scenarios {
+
+void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& rows, bool exact) {
+  io::OutputFile f(file);
+  std::string header;
+  for (const char* c : kTimeSeriesColumns) header += (header.empty() ? "" : ",") + std::string(c);
+  f.printf("%s\n", header.c_str());
+  const char* fmt = exact ? "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
+                          : "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g\n";
+  for (const auto& r : rows)
+    f.printf(fmt, r.t, r.F, r.plate_settlement, r.tiles_force_z, r.tiles_mean_uz, r.tiles_max_uz, r.kinetic_energy,
+             r.unbalanced_force);
+  f.commit();
+}
+
+std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
+  static const std::vector<std::string> kColumns(kTimeSeriesColumns.begin(), kTimeSeriesColumns.end());
+  Problems pr;
+  auto cols = io::readNumericCsv(file, kColumns, pr, {.allow_non_finite = true, .allow_empty = true});
+  pr.throwIfAny();
+  std::vector<TimeSeriesRow> rows(cols["t"].size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    TimeSeriesRow& r = rows[k];
+    double* fields[] = {&r.t, &r.F, &r.plate_settlement, &r.tiles_force_z, &r.tiles_mean_uz, &r.tiles_max_uz,
+                        &r.kinetic_energy, &r.unbalanced_force};
+    for (std::size_t c = 0; c < kColumns.size(); ++c) *fields[c] = cols[kColumns[c]][k];
+  }
+  return rows;
+}
+
+}  // namespace subgrade::scenarios
