@@ -9,6 +9,8 @@ add_library(subgrade_scenarios STATIC
   soft_contact.cpp
   materials.cpp
   plate_load/config.cpp
+  plate_load/config_keys.cpp
+  plate_load/config_validate.cpp
   plate_load/plate_load.cpp
   plate_load/run.cpp
   plate_load/din.cpp

@@ -28,7 +28,7 @@ void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particle
 void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, GranularPhase phase) {
   if (phase == GranularPhase::Material) {
     setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution, rollingParams(c),
-                             c.face_radius == "yade");
+                             c.face_radius == FaceRadius::Yade);
     return;
   }
   // Deposition: the same elastic constants, the preparation's friction and (epsd2) rolling
@@ -43,7 +43,7 @@ void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, Gra
   rheology::RollingParams r;
   r.model = rheology::RollingModel::Epsd2;
   setGranularContactModels(w, deposit(c.particles), deposit(c.tiles), deposit(c.plate_material), c.walls,
-                           c.restitution, r, c.face_radius == "yade");
+                           c.restitution, r, c.face_radius == FaceRadius::Yade);
 }
 
 std::vector<BodyId> addSquareFunnel(world::DemWorld& w, double L, double z_bottom, double z_top, double thickness) {

@@ -31,13 +31,48 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rheology/burgers.hpp"
 #include "rheology/hertz_mindlin.hpp"
 
 namespace subgrade::scenarios {
+
+/// loading.protocol: how the plate is loaded from t_ref on.
+enum class LoadingProtocol {
+  Ramp,     ///< "ramp": the paper's, linear to F_max in ramp_time, held to t_end
+  Din18134  ///< "din18134": the load cycles of DIN 18134 (scenarios/din18134.hpp)
+};
+
+/// plate.dofs: the degrees of freedom of the plate.
+enum class PlateDofs {
+  Guided,   ///< "guided": vertical translation and free tilt, as under a jack with a ball seat
+  Free,     ///< "free": all six
+  Vertical  ///< "vertical": vertical translation only
+};
+
+/// materials.face_radius: the Hertz radius of a sphere on a flat face (tile, wall, plate facet).
+enum class FaceRadius {
+  Hertz,  ///< "hertz": R, the true sphere-plane value
+  Yade    ///< "yade": Yade's refR convention, R/2 on a box and 2R/3 on a facet (softer contacts)
+};
+
+/// The name config files use for a choice ("ramp", "din18134").
+const char* loadingProtocolName(LoadingProtocol p);
+/// The name config files use for a choice ("guided", "free", "vertical").
+const char* plateDofsName(PlateDofs d);
+/// The name config files use for a choice ("hertz", "yade").
+const char* faceRadiusName(FaceRadius f);
+
+/// The protocol named by loading.protocol ("ramp", "din18134"), or nullopt.
+std::optional<LoadingProtocol> parseLoadingProtocol(std::string_view name);
+/// The degrees of freedom named by plate.dofs ("guided", "free", "vertical"), or nullopt.
+std::optional<PlateDofs> parsePlateDofs(std::string_view name);
+/// The convention named by materials.face_radius ("hertz", "yade"), or nullopt.
+std::optional<FaceRadius> parseFaceRadius(std::string_view name);
 
 /// One material of Table 1.
 struct MaterialConfig {
@@ -79,11 +114,11 @@ struct PlateLoadConfig {
   double restitution = 0.5;
   /// [materials] rolling_model: "yade" (Yade's Hertz-Mindlin with moments: kr, ktw, eta), "epsd2"
   /// (LIGGGHTS: the materials' rolling_friction) or "none" [-]
-  std::string rolling_model = "yade";
+  rheology::RollingModel rolling_model = rheology::RollingModel::YadeMindlin;
   /// Hertz radius of a sphere on a flat face (tile, wall, plate facet): "hertz" (R, the true
   /// sphere-plane value; default) or "yade" (Yade's refR convention: R/2 on a box, 2R/3 on a
-  /// facet, softer contacts; for the cross-check with Yade).
-  std::string face_radius = "hertz";
+  /// facet, softer contacts; for the cross-check with Yade) [-].
+  FaceRadius face_radius = FaceRadius::Hertz;
   double kr = 0.0;   ///< [materials] yade bending stiffness [N m/rad]; 0 = kt Rbar^2 per contact
   double ktw = 0.0;  ///< [materials] yade twisting stiffness [N m/rad]; 0 = kt Rbar^2 per contact
   double eta = 0.3;  ///< [materials] yade bending cap coefficient, |Mr| <= eta Rbar Fn [-]; 0 = no cap
@@ -93,8 +128,8 @@ struct PlateLoadConfig {
   double plate_mass = 10.0;                     ///< prescribed mass [kg]
   double plate_diameter = 0.3;                  ///< checked against the mesh [m]
   /// Degrees of freedom of the plate: "guided" (vertical translation and free tilt, as under a
-  /// jack with a ball seat; not in the paper), "free" (all six), "vertical" (vertical only).
-  std::string plate_dofs = "guided";
+  /// jack with a ball seat; not in the paper), "free" (all six), "vertical" (vertical only) [-].
+  PlateDofs plate_dofs = PlateDofs::Guided;
 
   // [foundation]: per-tile Burgers parameters, or bedding moduli times the tile's top area.
   double k1 = 12500.0;  ///< Maxwell spring [N/m]
@@ -118,8 +153,8 @@ struct PlateLoadConfig {
   // [loading]
   /// "ramp" (the paper's: linear to F_max in ramp_time, held to t_end) or "din18134" (load
   /// cycles of DIN 18134 on the nominal stress F / (pi (diameter/2)^2); the schedule sets the end
-  /// of the run, F_max, ramp_time and t_end are not used).
-  std::string protocol = "ramp";
+  /// of the run, F_max, ramp_time and t_end are not used) [-].
+  LoadingProtocol protocol = LoadingProtocol::Ramp;
   double F_max = 17715.0;   ///< ramp: final plate load (250 kPa on 0.3 m) [N]
   double ramp_time = 1.78;  ///< ramp: time from the start of loading to F_max [s]
   double t_end = 5.0;       ///< ramp: end of the hold [s]
@@ -163,13 +198,22 @@ struct PlateLoadConfig {
 /// rolling_friction >= 0, restitution in [0.01, 1] (Hertz-Mindlin damping needs e >= 0.01),
 /// bedding moduli NaN (unset) or finite (kb1, kb2 > 0; cb1, cb2 > 0 or negative = off), the
 /// per-tile Burgers parameters of tileBurgersParams() by rheology::validate (prefix
-/// "foundation."), 0 < t_plate < t_ref; protocol "ramp" or "din18134"; ramp: t_ref < t_end,
+/// "foundation."), 0 < t_plate < t_ref; ramp: t_ref < t_end,
 /// t_end >= t_ref + ramp_time (F_max is reached); din18134 (scenarios/din18134.hpp): din_steps
 /// >= 3, din_hold, din_change_time, din_preload, din_failure_settlement > 0, din_sigma_max >
 /// din_preload and each of its steps (din_sigma_max / din_steps, / 4) above the preload;
 /// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
-/// plate.mesh non-empty. Does not open the mesh file (the scene builder does).
+/// plate.mesh non-empty. Does not open the mesh file (the scene builder does), and does not depend
+/// on the machine: hostProblems() compares the particle count with this machine's memory. The
+/// choices (loading.protocol, plate.dofs, materials.face_radius, materials.rolling_model) are
+/// enums, checked where they are parsed (loadPlateLoadConfig, applyOverride).
 std::vector<std::string> validate(const PlateLoadConfig& c);
+
+/// What this machine cannot run (c valid): the particle count estimatedParticleCount() gives
+/// must fit its physical memory at the measured bytes per particle (about 8 kB, 18 kB with
+/// output.scenario_jobs = 2). Checked before a run, beside validate(); empty when the memory is
+/// unknown or the count already exceeds validate()'s machine-independent limit.
+std::vector<std::string> hostProblems(const PlateLoadConfig& c);
 
 /// One configuration key, for --help listings and the README.
 struct ConfigKeyInfo {
@@ -185,23 +229,32 @@ std::vector<ConfigKeyInfo> configKeys();
 /// Reads a TOML file over `base` (keys absent from the file keep base's values). Throws IoError
 /// naming the path when the file cannot be read; InputError for a TOML syntax error
 /// ("FILE:line:column: ..." with toml++'s description) or, listing every problem of the file at
-/// once, for unknown keys or sections (with the nearest known key as a suggestion) and values of
-/// the wrong type or out of an integer's range. Does not call validate().
+/// once, for unknown keys or sections (with the nearest known key as a suggestion), values of
+/// the wrong type or out of an integer's range, and a choice's name it does not allow ("KEY [-] =
+/// "NAME" in FILE:line:column is invalid: allowed ..."). Does not call validate().
 PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoadConfig base = {});
 
 /// Applies one command-line override "key=value" (e.g. "loading.F_max=10000",
 /// "plate.mesh=assets/plate.obj"; spaces around key and value are ignored). Numbers are parsed
 /// strictly (the whole text, std::from_chars; "inf" and "nan" are accepted so that validate()
 /// rejects them with the key's range). Throws InputError for a missing '=', an unknown key (with
-/// a suggestion) or a value that does not parse as the key's type; `c` is then unchanged.
+/// a suggestion), a value that does not parse as the key's type, or a choice's name it does not
+/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp or din18134"); `c` is then
+/// unchanged.
 void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 
 /// Applies every override in order; throws one InputError listing the problems of all of them
 /// (then `c` is unchanged).
 void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments);
 
-/// The rolling law named by materials.rolling_model ("yade", "epsd2", "none"), or nullopt.
-std::optional<rheology::RollingModel> parseRollingModel(const std::string& name);
+/// c with every key of the listed sections ("output", "loading", ...; a section also covers its
+/// sub-tables: "materials" covers "materials.plate") copied from PlateLoadConfig{}, member by
+/// member through the key table, so keys added to those sections later are reset too.
+PlateLoadConfig withSectionsReset(const PlateLoadConfig& c, std::span<const std::string_view> sections);
+
+/// The rolling law named by materials.rolling_model ("yade", "epsd2", "none"), or nullopt; the
+/// names are rheology::rollingModelName's.
+std::optional<rheology::RollingModel> parseRollingModel(std::string_view name);
 
 /// The rolling parameters of the material phase (t >= t_plate): model, kr, ktw, eta.
 rheology::RollingParams rollingParams(const PlateLoadConfig& c);

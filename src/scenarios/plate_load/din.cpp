@@ -12,7 +12,7 @@
 namespace subgrade::scenarios {
 
 namespace {
-bool isDin(const PlateLoadConfig& c) { return c.protocol == "din18134"; }
+bool isDin(const PlateLoadConfig& c) { return c.protocol == LoadingProtocol::Din18134; }
 
 std::string kPa(double sigma) {
   char buf[32];

@@ -126,9 +126,11 @@ void PlateLoadSimulation::placePlate() {
   for (const Vec3& v : m_mesh.vertices) md.bounding_radius = std::max(md.bounding_radius, v.norm());
   md.material = kPlate;
   // A plate load test's jack holds the plate centred and its ball seat lets it tilt ("guided").
-  if (m_cfg.plate_dofs == "free") md.dofs = world::DofMask::free();
-  else if (m_cfg.plate_dofs == "vertical") md.dofs = world::DofMask::verticalOnly();
-  else md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()};
+  switch (m_cfg.plate_dofs) {
+    case PlateDofs::Free: md.dofs = world::DofMask::free(); break;
+    case PlateDofs::Vertical: md.dofs = world::DofMask::verticalOnly(); break;
+    case PlateDofs::Guided: md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()}; break;
+  }
   m_plate = w.addMesh(md);
 }
 
@@ -147,7 +149,7 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
       w.addCallback([this](world::DemWorld& wd) { applyRelease(wd); });
     }
   }
-  if (m_cfg.protocol == "din18134") {
+  if (m_cfg.protocol == LoadingProtocol::Din18134) {
     m_schedule = din18134::schedule(dinProtocol(m_cfg));
     // The settlement is read at the end of each hold: the first step whose force time reaches it
     // (within half a step: the reading times are not multiples of dt).

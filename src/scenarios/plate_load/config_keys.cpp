@@ -1,0 +1,437 @@
+// The table of configuration keys (config_keys.hpp) and the TOML text of their values.
+#include "scenarios/plate_load/config_keys.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <map>
+#include <type_traits>
+
+#include "core/error.hpp"
+#include "rheology/hertz_mindlin.hpp"
+
+namespace subgrade::scenarios {
+
+namespace {
+
+// The values of each choice, in the order the messages list them.
+constexpr LoadingProtocol kProtocols[] = {LoadingProtocol::Ramp, LoadingProtocol::Din18134};
+constexpr PlateDofs kPlateDofs[] = {PlateDofs::Guided, PlateDofs::Free, PlateDofs::Vertical};
+constexpr FaceRadius kFaceRadii[] = {FaceRadius::Hertz, FaceRadius::Yade};
+constexpr rheology::RollingModel kRollingModels[] = {
+    rheology::RollingModel::YadeMindlin, rheology::RollingModel::Epsd2, rheology::RollingModel::None};
+
+const char* nameOf(LoadingProtocol v) { return loadingProtocolName(v); }
+const char* nameOf(PlateDofs v) { return plateDofsName(v); }
+const char* nameOf(FaceRadius v) { return faceRadiusName(v); }
+const char* nameOf(rheology::RollingModel v) { return rheology::rollingModelName(v); }
+
+template <class E, std::size_t N>
+std::optional<E> parseChoice(const E (&values)[N], std::string_view name) {
+  for (const E v : values)
+    if (name == nameOf(v)) return v;
+  return std::nullopt;
+}
+
+template <class E, std::size_t N>
+std::string allowedText(const E (&values)[N]) {
+  std::string s;
+  for (std::size_t i = 0; i < N; ++i) s += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(nameOf(values[i]));
+  return s;
+}
+
+template <class E>
+constexpr bool kIsChoice = std::is_same_v<E, LoadingProtocol> || std::is_same_v<E, PlateDofs> ||
+                           std::is_same_v<E, FaceRadius> || std::is_same_v<E, rheology::RollingModel>;
+
+template <class E>
+const auto& choiceValues() {
+  if constexpr (std::is_same_v<E, LoadingProtocol>) return kProtocols;
+  else if constexpr (std::is_same_v<E, PlateDofs>) return kPlateDofs;
+  else if constexpr (std::is_same_v<E, FaceRadius>) return kFaceRadii;
+  else return kRollingModels;
+}
+
+}  // namespace
+
+const char* loadingProtocolName(LoadingProtocol p) {
+  switch (p) {
+    case LoadingProtocol::Ramp: return "ramp";
+    case LoadingProtocol::Din18134: return "din18134";
+  }
+  return "?";
+}
+const char* plateDofsName(PlateDofs d) {
+  switch (d) {
+    case PlateDofs::Guided: return "guided";
+    case PlateDofs::Free: return "free";
+    case PlateDofs::Vertical: return "vertical";
+  }
+  return "?";
+}
+const char* faceRadiusName(FaceRadius f) {
+  switch (f) {
+    case FaceRadius::Hertz: return "hertz";
+    case FaceRadius::Yade: return "yade";
+  }
+  return "?";
+}
+std::optional<LoadingProtocol> parseLoadingProtocol(std::string_view name) { return parseChoice(kProtocols, name); }
+std::optional<PlateDofs> parsePlateDofs(std::string_view name) { return parseChoice(kPlateDofs, name); }
+std::optional<FaceRadius> parseFaceRadius(std::string_view name) { return parseChoice(kFaceRadii, name); }
+std::optional<rheology::RollingModel> parseRollingModel(std::string_view name) {
+  return parseChoice(kRollingModels, name);
+}
+
+namespace detail {
+
+FieldKind kindOf(const Binding& b) {
+  return std::visit(
+      [](const auto& p) {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, int PlateLoadConfig::*>) return FieldKind::Int;
+        else if constexpr (std::is_same_v<P, std::uint64_t PlateLoadConfig::*>) return FieldKind::UInt64;
+        else if constexpr (std::is_same_v<P, std::string PlateLoadConfig::*>) return FieldKind::String;
+        else if constexpr (std::is_same_v<P, double PlateLoadConfig::*> || std::is_same_v<P, MaterialField>)
+          return FieldKind::Double;  // a plain double or a material's double
+        else return FieldKind::Choice;
+      },
+      b.field);
+}
+
+double* doubleRef(const Binding& b, PlateLoadConfig& c) {
+  if (const auto* p = std::get_if<double PlateLoadConfig::*>(&b.field)) return &(c.**p);
+  const auto& m = std::get<MaterialField>(b.field);
+  return &((c.*m.first).*m.second);
+}
+double doubleValue(const Binding& b, const PlateLoadConfig& c) {
+  if (const auto* p = std::get_if<double PlateLoadConfig::*>(&b.field)) return c.**p;
+  const auto& m = std::get<MaterialField>(b.field);
+  return (c.*m.first).*m.second;
+}
+
+std::string choiceName(const Binding& b, const PlateLoadConfig& c) {
+  return std::visit(
+      [&c](const auto& p) -> std::string {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_member_object_pointer_v<P>) {
+          using E = std::remove_cvref_t<decltype(c.*p)>;
+          if constexpr (kIsChoice<E>) return nameOf(c.*p);
+        }
+        SUBGRADE_ASSERT(false, "choiceName of a key that is not a choice");
+        return {};
+      },
+      b.field);
+}
+
+bool setChoice(const Binding& b, PlateLoadConfig& c, std::string_view name) {
+  return std::visit(
+      [&c, name](const auto& p) {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_member_object_pointer_v<P>) {
+          using E = std::remove_cvref_t<decltype(c.*p)>;
+          if constexpr (kIsChoice<E>) {
+            const std::optional<E> v = parseChoice(choiceValues<E>(), name);
+            if (v) c.*p = *v;
+            return v.has_value();
+          }
+        }
+        SUBGRADE_ASSERT(false, "setChoice of a key that is not a choice");
+        return false;
+      },
+      b.field);
+}
+
+std::string choicesAllowed(const Binding& b) {
+  return std::visit(
+      [](const auto& p) -> std::string {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_member_object_pointer_v<P>) {
+          using E = std::remove_cvref_t<decltype(PlateLoadConfig{}.*p)>;
+          if constexpr (kIsChoice<E>) return allowedText(choiceValues<E>());
+        }
+        SUBGRADE_ASSERT(false, "choicesAllowed of a key that is not a choice");
+        return {};
+      },
+      b.field);
+}
+
+void copyField(const Binding& b, PlateLoadConfig& dst, const PlateLoadConfig& src) {
+  std::visit(
+      [&dst, &src](const auto& p) {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, MaterialField>) (dst.*p.first).*p.second = (src.*p.first).*p.second;
+        else dst.*p = src.*p;
+      },
+      b.field);
+}
+
+namespace {
+
+struct MaterialBinding {
+  const char* section;
+  const char* who;  // subject of the description
+  MaterialConfig PlateLoadConfig::*member;
+  bool has_density;
+  const char* paper[4];  // Table 1's density, young, poisson, friction
+};
+
+std::vector<Binding> makeBindings() {
+  using C = PlateLoadConfig;
+  std::vector<Binding> b;
+  auto add = [&b](const char* key, const char* unit, const char* description, FieldPtr f) {
+    b.push_back(Binding{key, unit, description, f});
+  };
+
+  add("geometry.box_size", "[m]",
+      "inner side L of the square funnel of frictionless walls (paper: 1.0)", &C::box_size);
+  add("geometry.tiles_nx", "[-]", "bottom tiles along x; footprint box_size / tiles_nx (paper: 40)",
+      &C::tiles_nx);
+  add("geometry.tiles_ny", "[-]", "bottom tiles along y; footprint box_size / tiles_ny (paper: 40)",
+      &C::tiles_ny);
+  add("geometry.tile_height", "[m]", "height of each bottom tile (paper: 0.05)", &C::tile_height);
+  add("geometry.wall_thickness", "[m]", "thickness of the rigid walls (not in the paper)",
+      &C::wall_thickness);
+
+  add("particles.r_min", "[m]", "smallest radius; radii uniform in [r_min, r_max] (paper: 0.008)",
+      &C::r_min);
+  add("particles.r_max", "[m]", "largest particle radius (paper: 0.012)", &C::r_max);
+  add("particles.layer_thickness", "[m]",
+      "target settled layer thickness, sets the particle count (paper: about 0.4)",
+      &C::layer_thickness);
+  add("particles.porosity_estimate", "[-]", "porosity assumed to size the particle count",
+      &C::porosity_estimate);
+  add("particles.seed", "[-]", "random seed of the loose packing", &C::seed);
+  add("particles.deposition_friction", "[-]",
+      "Coulomb coefficient of the particles' contacts while the layer is deposited (t < t_plate; "
+      "not in the paper; 0: frictionless deposition, a dense specimen)",
+      &C::deposition_friction);
+  add("particles.deposition_rolling_friction", "[-]",
+      "rolling resistance while the layer is deposited: epsd2 mu_r, whatever materials.rolling_model "
+      "(not in the paper; 0: none)",
+      &C::deposition_rolling_friction);
+
+  add("materials.restitution", "[-]",
+      "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);
+  add("materials.rolling_model", "[-]",
+      "rolling/twisting law from t_plate on: yade (Yade's Mindlin with moments, kr ktw eta) | epsd2 "
+      "(LIGGGHTS, mu_r = rolling_friction) | none",
+      &C::rolling_model);
+  add("materials.face_radius", "[-]",
+      "Hertz radius of a sphere on a tile, wall or plate facet: hertz (R, the true value; default) | yade "
+      "(Yade's R/2 on boxes, 2R/3 on facets)",
+      &C::face_radius);
+  add("materials.kr", "[N m/rad]", "yade: bending stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
+      &C::kr);
+  add("materials.ktw", "[N m/rad]", "yade: twisting stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
+      &C::ktw);
+  add("materials.eta", "[-]",
+      "yade: bending moment cap eta Rbar |Fn|, Rbar = (Ra+Rb)/2 or R on a face; 0 = no cap (not in the paper)",
+      &C::eta);
+  const MaterialBinding materials[] = {
+      {"materials.particles", "particles", &C::particles, true, {"2650", "1.0e9", "0.25", "0.577"}},
+      {"materials.tiles", "bottom tiles", &C::tiles, true, {"2650", "1.0e9", "0.25", "0.577"}},
+      {"materials.plate",
+       "steel plate",
+       &C::plate_material,
+       true,
+       {"7800", "210e9", "0.25", "none, the particles' 0.577"}},
+      {"materials.walls", "walls", &C::walls, false, {"-", "210e9", "0.25", "0.000"}},
+  };
+  for (const auto& m : materials) {
+    const std::string s = m.section;
+    const std::string who = m.who;
+    auto paper = [&m](int i) { return std::string(" (Table 1: ") + m.paper[i] + ")"; };
+    if (m.has_density) {
+      b.push_back({s + ".density", "[kg/m^3]", who + ": density rho" + paper(0),
+                   MaterialField{m.member, &MaterialConfig::density}});
+    }
+    b.push_back({s + ".young", "[Pa]", who + ": Young's modulus E" + paper(1),
+                 MaterialField{m.member, &MaterialConfig::young}});
+    b.push_back({s + ".poisson", "[-]", who + ": Poisson's ratio nu" + paper(2),
+                 MaterialField{m.member, &MaterialConfig::poisson}});
+    b.push_back({s + ".friction", "[-]", who + ": Coulomb coefficient mu = tan(phi)" + paper(3),
+                 MaterialField{m.member, &MaterialConfig::friction}});
+    b.push_back({s + ".rolling_friction", "[-]",
+                 who + ": epsd2 rolling/twisting resistance coefficient mu_r (not in the paper)",
+                 MaterialField{m.member, &MaterialConfig::rolling_friction}});
+  }
+
+  add("plate.mesh", "[path]", "closed triangle mesh of the plate, centred, axis z", &C::plate_mesh);
+  add("plate.mass", "[kg]", "prescribed plate mass (paper: 10)", &C::plate_mass);
+  add("plate.diameter", "[m]", "plate diameter, checked against the mesh (paper: 0.3)",
+      &C::plate_diameter);
+  add("plate.dofs", "[-]", "guided (vertical + tilt, as under a jack; default) | free | vertical",
+      &C::plate_dofs);
+
+  add("foundation.k1", "[N/m]", "per-tile Maxwell spring; inf = rigid (paper: 12500)", &C::k1);
+  add("foundation.c1", "[N s/m]", "per-tile Maxwell dashpot; negative = off (paper: off)", &C::c1);
+  add("foundation.k2", "[N/m]", "per-tile Kelvin-Voigt spring (paper: 6250)", &C::k2);
+  add("foundation.c2", "[N s/m]",
+      "per-tile Kelvin-Voigt dashpot; negative = branch off (paper: 12500)", &C::c2);
+  add("foundation.release_time", "[s]",
+      "the layer's weight is handed over to the supports linearly over this time from t_ref; 0 = the "
+      "paper's sudden release (the layer rings on its supports; not in the paper)",
+      &C::release_time);
+  add("foundation.kb1", "[N/m^3]",
+      "bedding modulus, k1 = kb1 x tile top area; nan = unset (paper's values imply 2e7)", &C::kb1);
+  add("foundation.kb2", "[N/m^3]",
+      "bedding modulus, k2 = kb2 x tile top area; nan = unset (paper's values imply 1e7)", &C::kb2);
+  add("foundation.cb1", "[N s/m^3]",
+      "bedding damping, c1 = cb1 x tile top area; negative = off, nan = unset", &C::cb1);
+  add("foundation.cb2", "[N s/m^3]",
+      "bedding damping, c2 = cb2 x tile top area; negative = off, nan = unset (implied 2e7)",
+      &C::cb2);
+
+  add("loading.protocol", "[-]",
+      "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2)", &C::protocol);
+  add("loading.F_max", "[N]", "ramp: final vertical plate load (paper: 17715 = 250 kPa on 0.3 m)",
+      &C::F_max);
+  add("loading.ramp_time", "[s]", "ramp: from the start of loading (t_ref) to F_max (paper: 1.78)",
+      &C::ramp_time);
+  add("loading.t_end", "[s]", "ramp: end of the hold at F_max (din18134: set by the schedule)",
+      &C::t_end);
+  add("loading.din_preload", "[Pa]",
+      "din18134: preload stress on the plate, settlement zeroed there (DIN: 0.01 MN/m^2)",
+      &C::din_preload);
+  add("loading.din_sigma_max", "[Pa]",
+      "din18134: top stress of the first loading (paper: 250 kPa; DIN 18134: 0.5 MN/m^2)",
+      &C::din_sigma_max);
+  add("loading.din_steps", "[-]",
+      "din18134: equal load steps of the first loading, >= 3 (DIN 18134: at least 6)",
+      &C::din_steps);
+  add("loading.din_change_time", "[s]", "din18134: linear change of the load to each step",
+      &C::din_change_time);
+  add("loading.din_hold", "[s]",
+      "din18134: hold of each step; the settlement is read at its end (on site: minutes)",
+      &C::din_hold);
+  add("loading.din_failure_settlement", "[m]",
+      "din18134: settlement since the preload that counts as the layer failing (10 % of 0.3 m)",
+      &C::din_failure_settlement);
+
+  add("time.gravity", "[m/s^2]", "gravitational acceleration, downward (paper: 10)", &C::gravity);
+  add("time.t_plate", "[s]", "the plate is placed on the layer", &C::t_plate);
+  add("time.t_ref", "[s]",
+      "reference positions stored, foundation switched, loading starts (paper: 2)", &C::t_ref);
+  add("time.dt", "[s]", "time step; 0 = dt_fraction x Rayleigh time step of r_min", &C::dt);
+  add("time.dt_fraction", "[-]", "fraction of the Rayleigh time step used when dt = 0",
+      &C::dt_fraction);
+  add("time.verlet_distance", "[m]", "neighbour skin; 0 = 0.25 r_min", &C::verlet_distance);
+
+  add("output.sample_interval", "[s]", "simulated time between rows of timeseries.csv",
+      &C::sample_interval);
+  add("output.checkpoint_interval", "[s]", "simulated time between checkpoints; 0 = only at t_ref",
+      &C::checkpoint_interval);
+  add("output.vtk_interval", "[s]",
+      "simulated time between ParaView frames (settling/, <scenario>/ *.pvd); 0 = none",
+      &C::vtk_interval);
+  add("output.progress_interval", "[s]", "wall-clock time between progress lines on stderr",
+      &C::progress_interval);
+  add("output.threads", "[-]", "OpenMP threads", &C::threads);
+  add("output.scenario_jobs", "[-]",
+      "scenarios at once: 2 = side by side, threads split between them (faster; about twice the peak "
+      "memory: paper preset 997 MB against 464 MB), 1 = one after the other",
+      &C::scenario_jobs);
+  return b;
+}
+
+}  // namespace
+
+const std::vector<Binding>& bindings() {
+  static const std::vector<Binding> table = makeBindings();
+  return table;
+}
+
+std::string sectionOf(const std::string& key) { return key.substr(0, key.rfind('.')); }
+std::string leafOf(const std::string& key) { return key.substr(key.rfind('.') + 1); }
+
+const Binding* findBinding(const std::string& key) {
+  static const std::map<std::string, const Binding*> index = [] {
+    std::map<std::string, const Binding*> m;
+    for (const auto& b : bindings()) m.emplace(b.key, &b);
+    return m;
+  }();
+  auto it = index.find(key);
+  return it == index.end() ? nullptr : it->second;
+}
+
+const std::vector<std::string>& sections() {
+  static const std::vector<std::string> list = [] {
+    std::vector<std::string> s;
+    for (const auto& b : bindings()) {
+      std::string sec = sectionOf(b.key);
+      if (std::find(s.begin(), s.end(), sec) == s.end()) s.push_back(sec);
+    }
+    return s;
+  }();
+  return list;
+}
+bool isSection(const std::string& path) {
+  const auto& s = sections();
+  return std::find(s.begin(), s.end(), path) != s.end();
+}
+
+const std::string& unitOf(const std::string& key) {
+  const Binding* b = findBinding(key);
+  SUBGRADE_ASSERT(b != nullptr, "validate() names a key that is not in the bindings table");
+  return b->unit;
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Value text in TOML syntax.
+
+std::string tomlDouble(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact round trip
+  std::string s(buf, res.ptr);
+  // "1e+09" -> "1e9", "5e-05" -> "5e-5": the same value, easier to read.
+  if (const auto e = s.find('e'); e != std::string::npos) {
+    std::string exponent = s.substr(e + 1);
+    const bool negative = exponent.front() == '-';
+    exponent.erase(0, exponent.find_first_not_of("+-0"));
+    if (exponent.empty()) exponent = "0";
+    s = s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+  }
+  // Keep doubles floats in TOML ("2650.0", not the integer "2650") so the file shows the type.
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string tomlString(const std::string& v) {
+  std::string s = "\"";
+  for (const char ch : v) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      s += '\\';
+      s += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\u%04X", static_cast<unsigned>(u));
+      s += esc;
+    } else {
+      s += ch;
+    }
+  }
+  return s + "\"";
+}
+
+std::string valueText(const Binding& b, const PlateLoadConfig& c) {
+  switch (kindOf(b)) {
+    case FieldKind::Double:
+      return tomlDouble(doubleValue(b, c));
+    case FieldKind::Int:
+      return std::to_string(c.*std::get<int PlateLoadConfig::*>(b.field));
+    case FieldKind::UInt64:
+      return std::to_string(c.*std::get<std::uint64_t PlateLoadConfig::*>(b.field));
+    case FieldKind::String:
+      return tomlString(c.*std::get<std::string PlateLoadConfig::*>(b.field));
+    case FieldKind::Choice:
+      return tomlString(choiceName(b, c));
+  }
+  return {};
+}
+
+}  // namespace detail
+
+}  // namespace subgrade::scenarios

@@ -1,0 +1,72 @@
+#pragma once
+/// The table of configuration keys, shared by the files of the config (config.cpp: loading,
+/// overrides, TOML text; config_validate.cpp: units in messages): one row per key, the single
+/// source of truth for loading, overrides, listing, validation messages (units), resetting
+/// sections and the fingerprint. Internal to scenarios/plate_load.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "scenarios/plate_load/config.hpp"
+
+namespace subgrade::scenarios::detail {
+
+/// A material's double: the material member, then its field.
+using MaterialField = std::pair<MaterialConfig PlateLoadConfig::*, double MaterialConfig::*>;
+/// The member a key binds.
+using FieldPtr =
+    std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*, std::uint64_t PlateLoadConfig::*,
+                 std::string PlateLoadConfig::*, MaterialField, LoadingProtocol PlateLoadConfig::*,
+                 PlateDofs PlateLoadConfig::*, FaceRadius PlateLoadConfig::*,
+                 rheology::RollingModel PlateLoadConfig::*>;
+
+/// One configuration key.
+struct Binding {
+  std::string key;          ///< "section.name"
+  std::string unit;         ///< "[m]"
+  std::string description;  ///< one line
+  FieldPtr field;           ///< the member it sets
+};
+
+/// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum.
+enum class FieldKind { Double, Int, UInt64, String, Choice };
+
+FieldKind kindOf(const Binding& b);  ///< the kind of the bound member
+double* doubleRef(const Binding& b, PlateLoadConfig& c);          ///< Double keys only
+double doubleValue(const Binding& b, const PlateLoadConfig& c);  ///< Double keys only
+
+/// The name of a Choice key's value ("ramp").
+std::string choiceName(const Binding& b, const PlateLoadConfig& c);
+/// Sets a Choice key from its name; false (c unchanged) for a name it does not allow.
+bool setChoice(const Binding& b, PlateLoadConfig& c, std::string_view name);
+/// The names a Choice key allows, in words: "ramp or din18134", "yade, epsd2 or none".
+std::string choicesAllowed(const Binding& b);
+
+/// Copies the bound member from src to dst (the value itself, not its text).
+void copyField(const Binding& b, PlateLoadConfig& dst, const PlateLoadConfig& src);
+
+/// Every key in file order.
+const std::vector<Binding>& bindings();
+/// The row of a "section.name" key, or nullptr.
+const Binding* findBinding(const std::string& key);
+/// Sections in file order; "materials" also stands for its sub-tables' parent.
+const std::vector<std::string>& sections();
+/// Whether a dotted path is a section ("materials.plate").
+bool isSection(const std::string& path);
+/// The unit of a key that must exist ("[m]").
+const std::string& unitOf(const std::string& key);
+
+std::string sectionOf(const std::string& key);  ///< "materials.plate" of "materials.plate.young"
+std::string leafOf(const std::string& key);     ///< "young" of "materials.plate.young"
+
+/// A double in TOML syntax, shortest exact round trip, always with a '.', 'e', "inf" or "nan".
+std::string tomlDouble(double v);
+/// A TOML basic string, quotes and escapes included.
+std::string tomlString(const std::string& v);
+/// The value of a key in TOML syntax.
+std::string valueText(const Binding& b, const PlateLoadConfig& c);
+
+}  // namespace subgrade::scenarios::detail
