@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "apps/guarded_main.hpp"
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 #include "scenarios/soft_contact.hpp"
 
 namespace fs = std::filesystem;
@@ -44,9 +45,9 @@ int main(int argc, char** argv) {
     const auto cmp = scenarios::compare(dem, ref, cfg);
 
     io::makeDirectories(out_dir);
-    const fs::path csv = fs::path(out_dir) / "soft_contact.csv";
+    const fs::path csv = fs::path(out_dir) / io::SoftContactCsv::file;
     io::OutputFile f(csv);
-    f.printf("t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n");
+    f.printf("%s\n", io::csvHeader(io::SoftContactCsv::columns).c_str());
     for (size_t i = 0; i < dem.rows.size() && i < ref.samples.size(); ++i) {
       const auto& d = dem.rows[i];
       const auto& r = ref.samples[i];

@@ -8,6 +8,7 @@ add_library(subgrade_io STATIC
   checkpoint.cpp
   csv_reader.cpp
   packing_file.cpp
+  result_schema.cpp
 )
 target_link_libraries(subgrade_io PUBLIC subgrade_core subgrade_rheology subgrade_world PRIVATE assimp::assimp)
 subgrade_warnings(subgrade_io)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/csv_reader.hpp"
+#include "io/result_schema.hpp"
 
 namespace subgrade::render {
 
@@ -22,13 +23,19 @@ constexpr int kMaxListed = 5;
 
 bool isInteger(double v) { return std::abs(v - std::round(v)) == 0.0 && std::abs(v) < 1e15; }
 
+using Columns = std::map<std::string, std::vector<double>>;
+
+// A column that readNumericCsv was asked for (it is there when the file read without problems).
+const std::vector<double>& column(const Columns& cols, std::string_view name) { return cols.at(std::string(name)); }
+
 }  // namespace
 
 SoftContactSeries readSoftContactCsv(const fs::path& csv) {
   Problems problems;
-  auto cols = io::readNumericCsv(csv, {"t", "x_dem", "y_dem", "R_dem", "x_ref", "y_ref", "R_ref"}, problems);
+  using Csv = io::SoftContactCsv;
+  const Columns cols = io::readNumericCsv(csv, io::columnNames(Csv::columns), problems);
   if (problems.empty()) {
-    const auto& t = cols["t"];
+    const auto& t = column(cols, Csv::t);
     for (std::size_t k = 1; k < t.size(); ++k) {
       if (!(t[k] > t[k - 1])) {
         problems.add(csv.string() + ": column 't' must increase, but row " + std::to_string(k + 1) + " has t = " +
@@ -39,7 +46,8 @@ SoftContactSeries readSoftContactCsv(const fs::path& csv) {
     if (t.size() < 2) problems.add(csv.string() + ": needs at least two rows to draw curves");
   }
   problems.throwIfAny();
-  return {cols["t"], cols["x_dem"], cols["y_dem"], cols["R_dem"], cols["x_ref"], cols["y_ref"], cols["R_ref"]};
+  return {column(cols, Csv::t),     column(cols, Csv::x_dem), column(cols, Csv::y_dem), column(cols, Csv::R_dem),
+          column(cols, Csv::x_ref), column(cols, Csv::y_ref), column(cols, Csv::R_ref)};
 }
 
 namespace {
@@ -135,18 +143,20 @@ SceneInfo readScene(const fs::path& path, Problems& problems) {
 namespace {
 
 void readLoadSettlement(const fs::path& dir, LoadSettlementResult& out, Problems& problems) {
-  const fs::path csv = dir / "load_settlement.csv";
-  auto c = io::readNumericCsv(csv, {"cycle", "branch", "sigma", "settlement", "t"}, problems);
+  using Csv = io::LoadSettlementCsv;
+  const fs::path csv = dir / Csv::file;
+  const Columns c = io::readNumericCsv(csv, io::columnNames(Csv::columns), problems);
   if (!c.empty()) {
-    for (std::size_t k = 0; k < c["cycle"].size(); ++k) {
-      const double cy = c["cycle"][k], br = c["branch"][k];
+    const auto &cycle = column(c, Csv::cycle), &branch = column(c, Csv::branch);
+    for (std::size_t k = 0; k < cycle.size(); ++k) {
+      const double cy = cycle[k], br = branch[k];
       if (!(cy == 1.0 || cy == 2.0) || !(br == 0.0 || br == 1.0)) {
         problems.add(csv.string() + ": line " + std::to_string(k + 2) + ": cycle " + formatValue(cy) + ", branch " +
                      formatValue(br) + " (allowed cycle 1 or 2, branch 0 or 1)");
         break;
       }
-      out.readings.push_back({static_cast<int>(cy), static_cast<int>(br), c["sigma"][k], c["settlement"][k],
-                              c["t"][k]});
+      out.readings.push_back({static_cast<int>(cy), static_cast<int>(br), column(c, Csv::sigma)[k],
+                              column(c, Csv::settlement)[k], column(c, Csv::t)[k]});
     }
   }
   const fs::path ev = dir / "ev.json";
@@ -213,19 +223,21 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
                  "' does not match its folder '" + folder + "'");
   }
 
-  const fs::path pcsv = dir / "particles.csv";
-  auto p = io::readNumericCsv(pcsv, {"id", "x", "y", "z", "r", "ux", "uy", "uz", "vx", "vy", "vz"}, problems);
+  using Pcsv = io::ParticlesCsv;
+  const fs::path pcsv = dir / Pcsv::file;
+  const Columns p = io::readNumericCsv(pcsv, io::columnNames(Pcsv::columns), problems);
   if (!p.empty()) {
-    const std::size_t n = p["id"].size();
+    const auto col = [&p](std::string_view name) -> const std::vector<double>& { return column(p, name); };
+    const std::size_t n = col(Pcsv::id).size();
     out.particles.resize(n);
     int bad_r = 0;
     for (std::size_t k = 0; k < n; ++k) {
       auto& q = out.particles[k];
-      q.id = static_cast<long>(p["id"][k]);
-      q.x = {p["x"][k], p["y"][k], p["z"][k]};
-      q.r = p["r"][k];
-      q.u = {p["ux"][k], p["uy"][k], p["uz"][k]};
-      q.v = {p["vx"][k], p["vy"][k], p["vz"][k]};
+      q.id = static_cast<long>(col(Pcsv::id)[k]);
+      q.x = {col(Pcsv::x)[k], col(Pcsv::y)[k], col(Pcsv::z)[k]};
+      q.r = col(Pcsv::r)[k];
+      q.u = {col(Pcsv::ux)[k], col(Pcsv::uy)[k], col(Pcsv::uz)[k]};
+      q.v = {col(Pcsv::vx)[k], col(Pcsv::vy)[k], col(Pcsv::vz)[k]};
       if (!(q.r > 0.0) && bad_r++ == 0) {
         problems.add(pcsv.string() + ": line " + std::to_string(k + 2) + ": radius r = " + formatValue(q.r) +
                      " must be positive");
@@ -233,14 +245,16 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
     }
   }
 
-  const fs::path tcsv = dir / "tiles.csv";
-  auto t = io::readNumericCsv(tcsv, {"i", "j", "x", "y", "Fz", "uz"}, problems);
+  using Tcsv = io::TilesCsv;
+  const fs::path tcsv = dir / Tcsv::file;
+  const Columns t = io::readNumericCsv(tcsv, io::columnNames(Tcsv::columns), problems);
   if (!t.empty()) {
-    const std::size_t n = t["i"].size();
+    const auto col = [&t](std::string_view name) -> const std::vector<double>& { return column(t, name); };
+    const std::size_t n = col(Tcsv::i).size();
     std::set<std::pair<int, int>> seen;
     int bad = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const double i = t["i"][k], jj = t["j"][k];
+      const double i = col(Tcsv::i)[k], jj = col(Tcsv::j)[k];
       const bool in_range = isInteger(i) && isInteger(jj) && i >= 0 && jj >= 0 &&
                             (!scene_ok || (i < out.scene.tiles_nx && jj < out.scene.tiles_ny));
       if (!in_range) {
@@ -250,7 +264,8 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
         }
         continue;
       }
-      TileRecord r{static_cast<int>(i), static_cast<int>(jj), t["x"][k], t["y"][k], t["Fz"][k], t["uz"][k]};
+      TileRecord r{static_cast<int>(i), static_cast<int>(jj), col(Tcsv::x)[k], col(Tcsv::y)[k], col(Tcsv::Fz)[k],
+                   col(Tcsv::uz)[k]};
       if (!seen.insert({r.i, r.j}).second && bad++ < kMaxListed) {
         problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile (" + std::to_string(r.i) + ", " +
                      std::to_string(r.j) + ") appears twice");
@@ -263,7 +278,7 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
                    std::to_string(out.scene.tiles_nx) + " x " + std::to_string(out.scene.tiles_ny));
     }
   }
-  if (fs::exists(dir / "load_settlement.csv")) {
+  if (fs::exists(dir / io::LoadSettlementCsv::file)) {
     out.has_load_settlement = true;
     readLoadSettlement(dir, out.load_settlement, problems);
   }

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
@@ -91,8 +92,8 @@ DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::
 
   io::makeDirectories(dir);
   {
-    io::OutputFile f(dir / "load_settlement.csv");
-    f.printf("cycle,branch,sigma,settlement,t\n");
+    io::OutputFile f(dir / io::LoadSettlementCsv::file);
+    f.printf("%s\n", io::csvHeader(io::LoadSettlementCsv::columns).c_str());
     for (const auto& q : readings) f.printf("%d,%d,%.9g,%.9g,%.9g\n", q.cycle, q.branch, q.sigma, q.settlement, q.t);
     f.commit();
   }

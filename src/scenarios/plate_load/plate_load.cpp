@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/sphere.hpp"
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 #include "io/vtk_writer.hpp"
 #include "io/vtk_xml.hpp"
 #include "rheology/hertz_mindlin.hpp"
@@ -361,7 +362,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
     tile_h[k] = w.halfExtents(m_tiles[k]);
   }
-  writeCsvRows(dir / "tiles.csv", "i,j,x,y,Fz,uz", [&](io::OutputFile& f) {
+  writeCsvRows(dir / io::TilesCsv::file, io::csvHeader(io::TilesCsv::columns), [&](io::OutputFile& f) {
     for (size_t k = 0; k < m_tiles.size(); ++k)
       f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
                static_cast<int>(k) / m_cfg.tiles_nx, tile_c[k].x(), tile_c[k].y(), fz[k], uz[k]);
@@ -376,7 +377,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     rad[k] = w.radius(i);
     dmag[k] = disp[k].norm();
   }
-  writeCsvRows(dir / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz", [&](io::OutputFile& f) {
+  writeCsvRows(dir / io::ParticlesCsv::file, io::csvHeader(io::ParticlesCsv::columns), [&](io::OutputFile& f) {
     for (int k = 0; k < m_n_particles; ++k)
       f.printf("%d,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", m_first_particle + k, pos[k].x(), pos[k].y(),
                pos[k].z(), rad[k], disp[k].x(), disp[k].y(), disp[k].z(), vel[k].x(), vel[k].y(), vel[k].z());

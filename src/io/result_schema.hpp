@@ -1,0 +1,87 @@
+#pragma once
+/// The columns of the CSV result files, in file order, shared by the code that writes them and
+/// the code that reads them back (render/result_files, the resumed time series): a column renamed
+/// here is renamed for both. Each file's struct names its columns; `columns` is the header order.
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace subgrade::io {
+
+/// timeseries.csv of a plate-load scenario: one row per output.sample_interval.
+struct TimeSeriesCsv {
+  static constexpr std::string_view file = "timeseries.csv";
+  static constexpr std::string_view t = "t";                                 ///< force time [s]
+  static constexpr std::string_view F = "F";                                 ///< plate load, downward [N]
+  static constexpr std::string_view plate_settlement = "plate_settlement";   ///< since t_ref, positive down [m]
+  static constexpr std::string_view tiles_force_z = "tiles_force_z";         ///< on the tiles, positive down [N]
+  static constexpr std::string_view tiles_mean_uz = "tiles_mean_uz";         ///< since t_ref, negative down [m]
+  static constexpr std::string_view tiles_max_uz = "tiles_max_uz";           ///< largest |uz|, signed [m]
+  static constexpr std::string_view kinetic_energy = "kinetic_energy";       ///< of all bodies [J]
+  static constexpr std::string_view unbalanced_force = "unbalanced_force";   ///< mean net / mean contact force [-]
+  static constexpr std::array<std::string_view, 8> columns = {
+      t, F, plate_settlement, tiles_force_z, tiles_mean_uz, tiles_max_uz, kinetic_energy, unbalanced_force};
+};
+
+/// tiles.csv of a plate-load scenario: one row per bottom tile.
+struct TilesCsv {
+  static constexpr std::string_view file = "tiles.csv";
+  static constexpr std::string_view i = "i";    ///< index along x, 0..tiles_nx-1 [-]
+  static constexpr std::string_view j = "j";    ///< index along y, 0..tiles_ny-1 [-]
+  static constexpr std::string_view x = "x";    ///< centre x [m]
+  static constexpr std::string_view y = "y";    ///< centre y [m]
+  static constexpr std::string_view Fz = "Fz";  ///< vertical force from the layer, positive down [N]
+  static constexpr std::string_view uz = "uz";  ///< vertical displacement since t_ref, negative down [m]
+  static constexpr std::array<std::string_view, 6> columns = {i, j, x, y, Fz, uz};
+};
+
+/// particles.csv of a plate-load scenario: one row per particle.
+struct ParticlesCsv {
+  static constexpr std::string_view file = "particles.csv";
+  static constexpr std::string_view id = "id";  ///< body id [-]
+  static constexpr std::string_view x = "x";    ///< centre x [m]
+  static constexpr std::string_view y = "y";    ///< centre y [m]
+  static constexpr std::string_view z = "z";    ///< centre z [m]
+  static constexpr std::string_view r = "r";    ///< radius [m]
+  static constexpr std::string_view ux = "ux";  ///< displacement since t_ref, x [m]
+  static constexpr std::string_view uy = "uy";  ///< displacement since t_ref, y [m]
+  static constexpr std::string_view uz = "uz";  ///< displacement since t_ref, z [m]
+  static constexpr std::string_view vx = "vx";  ///< velocity x [m/s]
+  static constexpr std::string_view vy = "vy";  ///< velocity y [m/s]
+  static constexpr std::string_view vz = "vz";  ///< velocity z [m/s]
+  static constexpr std::array<std::string_view, 11> columns = {id, x, y, z, r, ux, uy, uz, vx, vy, vz};
+};
+
+/// load_settlement.csv of a din18134 scenario: one row per reading at the end of a hold.
+struct LoadSettlementCsv {
+  static constexpr std::string_view file = "load_settlement.csv";
+  static constexpr std::string_view cycle = "cycle";            ///< 1 first loading and unloading, 2 reloading [-]
+  static constexpr std::string_view branch = "branch";          ///< 0 loading, 1 unloading [-]
+  static constexpr std::string_view sigma = "sigma";            ///< nominal stress under the plate [Pa]
+  static constexpr std::string_view settlement = "settlement";  ///< since the preload, positive down [m]
+  static constexpr std::string_view t = "t";                    ///< time of the reading [s]
+  static constexpr std::array<std::string_view, 5> columns = {cycle, branch, sigma, settlement, t};
+};
+
+/// soft_contact.csv of the soft-contact case: one row per output time, DEM and reference.
+struct SoftContactCsv {
+  static constexpr std::string_view file = "soft_contact.csv";
+  static constexpr std::string_view t = "t";          ///< time [s]
+  static constexpr std::string_view x_dem = "x_dem";  ///< position of m_I, DEM, positive down [m]
+  static constexpr std::string_view y_dem = "y_dem";  ///< position of m_II, DEM, positive down [m]
+  static constexpr std::string_view R_dem = "R_dem";  ///< contact force, DEM [N]
+  static constexpr std::string_view x_ref = "x_ref";  ///< position of m_I, reference [m]
+  static constexpr std::string_view y_ref = "y_ref";  ///< position of m_II, reference [m]
+  static constexpr std::string_view R_ref = "R_ref";  ///< contact force, reference [N]
+  static constexpr std::array<std::string_view, 7> columns = {t, x_dem, y_dem, R_dem, x_ref, y_ref, R_ref};
+};
+
+/// The header line of a CSV with these columns, comma-separated, without the newline.
+std::string csvHeader(std::span<const std::string_view> columns);
+
+/// The columns as readNumericCsv takes them.
+std::vector<std::string> columnNames(std::span<const std::string_view> columns);
+
+}  // namespace subgrade::io
