@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <bit>
 #include <cerrno>
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <set>
+#include <system_error>
 
 #include "core/error.hpp"
 #include "io/output_file.hpp"
@@ -301,6 +303,44 @@ class CheckpointSource {
   std::size_t m_base = 0, m_off = 0, m_len = 0;  // buffer [0, m_len) holds file bytes from m_base
 };
 
+// The tile index K of a version 1 scalar "release_hold_K" (K written by std::to_string: no sign,
+// no leading zero), or nothing for any other name.
+std::optional<std::size_t> releaseHoldIndex(std::string_view name) {
+  constexpr std::string_view kPrefix = "release_hold_";
+  if (name.size() <= kPrefix.size() || name.substr(0, kPrefix.size()) != kPrefix) return std::nullopt;
+  const std::string_view digits = name.substr(kPrefix.size());
+  if (digits.size() > 1 && digits.front() == '0') return std::nullopt;
+  std::size_t k = 0;
+  const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+  if (res.ec != std::errc() || res.ptr != digits.data() + digits.size()) return std::nullopt;
+  return k;
+}
+
+// Version 1 stored the per-tile release hold as the scalars "release_hold_0" ..
+// "release_hold_{n-1}": they become the array kReleaseHoldArray when they are exactly those n
+// names (otherwise they stay scalars, and the reader of the checkpoint finds no array).
+void releaseHoldScalarsToArray(Checkpoint& c) {
+  std::vector<double> values;
+  std::vector<bool> seen;
+  std::size_t found = 0;
+  for (const auto& [name, value] : c.scalars) {
+    const auto k = releaseHoldIndex(name);
+    if (!k) continue;
+    if (*k >= c.scalars.size()) return;  // an index beyond the count: not the n names
+    if (values.size() <= *k) {
+      values.resize(*k + 1);
+      seen.resize(*k + 1, false);
+    }
+    if (seen[*k]) return;
+    seen[*k] = true;
+    values[*k] = value;
+    ++found;
+  }
+  if (found == 0 || found != values.size()) return;
+  std::erase_if(c.scalars, [](const std::pair<std::string, double>& v) { return releaseHoldIndex(v.first).has_value(); });
+  c.arrays.emplace_back(std::string(kReleaseHoldArray), std::move(values));
+}
+
 // Closes the file on every path out of readCheckpoint.
 struct FileCloser {
   std::FILE* f;
@@ -323,6 +363,14 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
     else if (!names.insert(name).second)
       problems.add("scalars[" + std::to_string(i) + "] \"" + name + "\": name used twice");
   }
+  std::set<std::string_view> array_names;
+  for (std::size_t i = 0; i < c.arrays.size(); ++i) {
+    const std::string& name = c.arrays[i].first;
+    if (name.empty())
+      problems.add("arrays[" + std::to_string(i) + "]: the name is empty");
+    else if (!array_names.insert(name).second)
+      problems.add("arrays[" + std::to_string(i) + "] \"" + name + "\": name used twice");
+  }
   if (!problems.empty()) {
     Problems prefixed;
     prefixed.addAll(problems.items(), "checkpoint " + file.string() + ": ");
@@ -337,7 +385,9 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
   const std::size_t supp = 8 + c.support_reference.size() * kSupportRecord;
   std::size_t scal = 8;
   for (const auto& [name, value] : c.scalars) scal += stringSize(name) + 8;
-  const std::size_t payload = 6 * kSectionHead + meta + time + body + pair + supp + scal;
+  std::size_t arry = 8;
+  for (const auto& [name, values] : c.arrays) arry += stringSize(name) + 8 + values.size() * 8;
+  const std::size_t payload = 7 * kSectionHead + meta + time + body + pair + supp + scal + arry;
 
   CheckpointSink out(file);
   // Header; the hash is patched in by commit().
@@ -411,6 +461,14 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c) {
     out.str(name);
     out.f64(value);
   }
+
+  out.section("ARRY", arry);
+  out.u64(c.arrays.size());
+  for (const auto& [name, values] : c.arrays) {
+    out.str(name);
+    out.u64(values.size());
+    for (const double v : values) out.f64(v);
+  }
   SUBGRADE_ASSERT(out.written() == kHeaderSize + payload, "checkpoint payload size");
   out.commit();
 }
@@ -443,8 +501,8 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
            std::to_string(kHeaderSize) + " bytes");
   const std::uint8_t v_lo = in.u8("version"), v_hi = in.u8("version");
   const int version = v_lo | (v_hi << 8);
-  if (version != kCheckpointVersion)
-    in.bad("unsupported format version " + std::to_string(version) + " (this build reads " +
+  if (version != 1 && version != kCheckpointVersion)
+    in.bad("unsupported format version " + std::to_string(version) + " (this build reads 1 and " +
            std::to_string(kCheckpointVersion) + ")");
   std::uint32_t bom = 0;
   for (int i = 0; i < 4; ++i)
@@ -556,8 +614,28 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
     value = in.f64("scalar value");
   }
   in.endSection("SCAL");
+
+  if (version == 1) {
+    releaseHoldScalarsToArray(c);
+  } else {
+    in.beginSection("ARRY");
+    // Smallest record: an empty name (8 bytes) and the length (8 bytes).
+    c.arrays.resize(in.count(16, "array"));
+    for (auto& [name, values] : c.arrays) {
+      name = in.str("array name");
+      values.resize(in.count(8, "array length"));
+      for (double& v : values) v = in.f64("array value");
+    }
+    in.endSection("ARRY");
+  }
   in.expectEnd();
   return c;
+}
+
+const std::vector<double>* findArray(const Checkpoint& c, std::string_view name) {
+  for (const auto& [n, v] : c.arrays)
+    if (n == name) return &v;
+  return nullptr;
 }
 
 std::optional<double> findScalar(const Checkpoint& c, std::string_view name) {

@@ -3,7 +3,7 @@
 /// restored bitwise (every double is copied byte for byte, NaN payloads and -0.0 included), so a
 /// run resumed from a checkpoint continues exactly as the uninterrupted run.
 ///
-/// File layout, version 1 (all integers and doubles little-endian; the header records the byte
+/// File layout, version 2 (all integers and doubles little-endian; the header records the byte
 /// order and the sizes the reader checks):
 ///   header, 40 bytes:
 ///     "SUBGRADE-CKPT" (13 bytes), u8 0 (NUL), u16 format version,
@@ -20,6 +20,10 @@
 ///           twisting_moment, normal (3): 88 bytes
 ///     SUPP  u64 count, then per supported body: reference (3), then per axis x, y, z: s, z, u_prev
 ///     SCAL  u64 count, then per value: name (u64 length + bytes), value
+///     ARRY  u64 count, then per array: name (u64 length + bytes), u64 length, the doubles
+/// Version 1 files (no ARRY section; the per-tile release hold stored as the scalars
+/// "release_hold_0" .. "release_hold_{n-1}") are still read: those scalars become the array
+/// "release_hold" (kReleaseHoldArray), so older checkpoints resume.
 /// Reading checks everything before it allocates: the magic, the version, the byte order and sizes,
 /// the file length against the header, the checksum, then every length against what is left.
 #include <array>
@@ -37,8 +41,12 @@
 
 namespace subgrade::io {
 
-/// Format version this build writes and the only one it reads.
-inline constexpr int kCheckpointVersion = 1;
+/// Format version this build writes; it also reads version 1.
+inline constexpr int kCheckpointVersion = 2;
+
+/// The array that version 1's scalars "release_hold_K" are read into: each tile's holding force
+/// at t_ref [N].
+inline constexpr std::string_view kReleaseHoldArray = "release_hold";
 
 /// Everything a scenario needs to resume: the world, the supports and named scenario values.
 struct Checkpoint {
@@ -49,14 +57,16 @@ struct Checkpoint {
   std::vector<std::array<rheology::BurgersState, 3>>
       support_states;  ///< per supported body, per axis x, y, z [m]
   std::vector<std::pair<std::string, double>> scalars;  ///< named scenario values [SI unit of each]
+  /// named scenario arrays, e.g. one value per tile [SI unit of each]
+  std::vector<std::pair<std::string, std::vector<double>>> arrays;
 };
 
 /// Writes atomically (temporary file renamed on success, nothing left on failure). Throws
 /// InputError (nothing written) if support_reference and support_states differ in size or a
-/// scalar name is empty or repeated; IoError if the file cannot be written.
+/// scalar or array name is empty or repeated; IoError if the file cannot be written.
 void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c);
 
-/// Reads a checkpoint written by writeCheckpoint. Throws IoError naming the path if it cannot be
+/// Reads a checkpoint written by writeCheckpoint (this version or version 1). Throws IoError naming the path if it cannot be
 /// opened or read; InputError naming the path and the problem for a file that is not a
 /// checkpoint, has another version or byte order, is truncated ("truncated at byte N"), is damaged
 /// ("checksum mismatch"), or holds lengths larger than what is left of the file.
@@ -64,6 +74,9 @@ Checkpoint readCheckpoint(const std::filesystem::path& file);
 
 /// The value of the named scalar, or nothing if the checkpoint has none of that name.
 std::optional<double> findScalar(const Checkpoint& c, std::string_view name);
+
+/// The named array, or nullptr if the checkpoint has none of that name (points into c).
+const std::vector<double>* findArray(const Checkpoint& c, std::string_view name);
 
 /// The checkpoint's scalars by name, for looking up many of them (a tile's release hold each):
 /// findScalar is a linear search. Refers to the checkpoint's names: it must outlive the table.

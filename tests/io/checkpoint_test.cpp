@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -109,6 +110,7 @@ Checkpoint makeCheckpoint(std::size_t bodies, std::size_t pairs, std::size_t sup
                {"plate_reference_z", f.next()},
                {"nan", kOdd[0]},
                {"negative_zero", -0.0}};
+  c.arrays = {{"release_hold", {f.next(), kOdd[0], f.next(), -0.0}}, {"empty", {}}};
   return c;
 }
 
@@ -165,6 +167,13 @@ void expectBitwiseEqual(const Checkpoint& a, const Checkpoint& b) {
   for (std::size_t i = 0; i < a.scalars.size(); ++i) {
     EXPECT_EQ(a.scalars[i].first, b.scalars[i].first);
     EXPECT_EQ(bits(a.scalars[i].second), bits(b.scalars[i].second)) << a.scalars[i].first;
+  }
+  ASSERT_EQ(a.arrays.size(), b.arrays.size());
+  for (std::size_t i = 0; i < a.arrays.size(); ++i) {
+    EXPECT_EQ(a.arrays[i].first, b.arrays[i].first);
+    ASSERT_EQ(a.arrays[i].second.size(), b.arrays[i].second.size()) << a.arrays[i].first;
+    for (std::size_t k = 0; k < a.arrays[i].second.size(); ++k)
+      EXPECT_EQ(bits(a.arrays[i].second[k]), bits(b.arrays[i].second[k])) << a.arrays[i].first << "[" << k << "]";
   }
 }
 
@@ -232,11 +241,13 @@ TEST(Checkpoint, FileLayoutIsTheDocumentedOne) {
             subgrade::io::kCheckpointVersion);
   EXPECT_EQ(s.substr(16, 4), "\x04\x03\x02\x01");  // byte-order mark 0x01020304, little-endian
   EXPECT_EQ(s.substr(20, 4), std::string("\x08\x04\x03\x00", 4));
-  // Sizes from the documented records: 6 section heads of 12 bytes, strings as u64 + bytes.
+  // Sizes from the documented records: 7 section heads of 12 bytes, strings as u64 + bytes.
   std::size_t scal = 8;
   for (const auto& [name, v] : c.scalars) scal += 8 + name.size() + 8;
-  const std::size_t payload = 6 * 12 + (8 + c.label.size() + 8 + c.config_fingerprint.size()) + 25 +
-                              (8 + 5 * 233) + (8 + 7 * 88) + (8 + 3 * 96) + scal;
+  std::size_t arry = 8;
+  for (const auto& [name, v] : c.arrays) arry += 8 + name.size() + 8 + 8 * v.size();
+  const std::size_t payload = 7 * 12 + (8 + c.label.size() + 8 + c.config_fingerprint.size()) + 25 +
+                              (8 + 5 * 233) + (8 + 7 * 88) + (8 + 3 * 96) + scal + arry;
   EXPECT_EQ(getU64(s, 24), payload);
   EXPECT_EQ(s.size(), 40 + payload);
   EXPECT_EQ(getU64(s, 32), fnv1a(s, 40));
@@ -246,6 +257,14 @@ TEST(Checkpoint, FileLayoutIsTheDocumentedOne) {
   ASSERT_NE(body, std::string::npos);
   EXPECT_EQ(getU64(s, body + 12), 5u);
   EXPECT_EQ(getU64(s, body + 12 + 8 + 1), bits(c.world.bodies[0].radius));
+  // The arrays close the file: count, then name, length and doubles of each.
+  const std::size_t arrays = s.size() - arry - 12;
+  EXPECT_EQ(s.substr(arrays, 4), "ARRY");
+  EXPECT_EQ(getU64(s, arrays + 4), arry);
+  EXPECT_EQ(getU64(s, arrays + 12), 2u);
+  EXPECT_EQ(s.substr(arrays + 28, 12), "release_hold");
+  EXPECT_EQ(getU64(s, arrays + 40), 4u);
+  EXPECT_EQ(getU64(s, arrays + 48 + 8), bits(c.arrays[0].second[1]));
   fs::remove(p);
 }
 
@@ -296,9 +315,9 @@ TEST(Checkpoint, WrongMagicAndUnsupportedVersionAreNamed) {
   EXPECT_NE(inputErrorOf(p).find("not a subgrade checkpoint"), std::string::npos)
       << inputErrorOf(p);
   bad = good;
-  bad[14] = 2;
+  bad[14] = 3;
   writeBytes(p, bad);
-  EXPECT_NE(inputErrorOf(p).find("unsupported format version 2 (this build reads 1)"),
+  EXPECT_NE(inputErrorOf(p).find("unsupported format version 3 (this build reads 1 and 2)"),
             std::string::npos)
       << inputErrorOf(p);
   fs::remove(p);
@@ -338,6 +357,143 @@ TEST(Checkpoint, HugeLengthsWithAValidChecksumAreRejectedWithoutAllocating) {
   writeBytes(p, bad);
   msg = inputErrorOf(p);
   EXPECT_NE(msg.find("truncated at byte " + std::to_string(good.size())), std::string::npos) << msg;
+  // (e) An array length of 2^61 doubles.
+  const std::size_t arrays = good.rfind("ARRY");
+  ASSERT_NE(arrays, std::string::npos);
+  bad = good;
+  putU64(bad, arrays + 12 + 8 + 8 + 12, 1ull << 61);  // after the count and the name "release_hold"
+  putU64(bad, 32, fnv1a(bad, 40));
+  writeBytes(p, bad);
+  msg = inputErrorOf(p);
+  EXPECT_NE(msg.find("array length count 2305843009213693952"), std::string::npos) << msg;
+  // (f) An array count beyond the section.
+  bad = good;
+  putU64(bad, arrays + 12, 1ull << 40);
+  putU64(bad, 32, fnv1a(bad, 40));
+  writeBytes(p, bad);
+  msg = inputErrorOf(p);
+  EXPECT_NE(msg.find("array count 1099511627776"), std::string::npos) << msg;
+  fs::remove(p);
+}
+
+TEST(Checkpoint, ArraysRoundTripBitwise) {
+  const fs::path p = tempPath("arrays.ckpt");
+  Checkpoint c;
+  Filler f;
+  std::vector<double> hold(1600);
+  for (double& v : hold) v = f.next();
+  c.arrays = {{"release_hold", hold}, {"odd", std::vector<double>(std::begin(kOdd), std::end(kOdd))}, {"none", {}}};
+  c.scalars = {{"release_pending", 0.0}};
+  writeCheckpoint(p, c);
+  const Checkpoint back = readCheckpoint(p);
+  expectBitwiseEqual(c, back);
+  const std::vector<double>* found = subgrade::io::findArray(back, subgrade::io::kReleaseHoldArray);
+  ASSERT_NE(found, nullptr);
+  EXPECT_EQ(found->size(), 1600u);
+  EXPECT_EQ(subgrade::io::findArray(back, "no_such_array"), nullptr);
+  fs::remove(p);
+}
+
+TEST(Checkpoint, DamagedOrTruncatedArraySectionIsRefused) {
+  const fs::path p = tempPath("bad_arrays.ckpt");
+  Checkpoint c;
+  c.arrays = {{"release_hold", {1.0, 2.0, 3.0}}};
+  writeCheckpoint(p, c);
+  const std::string good = readBytes(p);
+  const std::size_t arrays = good.rfind("ARRY");
+  ASSERT_NE(arrays, std::string::npos);
+  // A length one double too long, in a file otherwise consistent (checksum and sizes forged).
+  std::string bad = good;
+  putU64(bad, arrays + 12 + 8 + 8 + 12, 4);
+  putU64(bad, 32, fnv1a(bad, 40));
+  writeBytes(p, bad);
+  std::string msg = inputErrorOf(p);
+  EXPECT_NE(msg.find("truncated at byte"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("array length count 4"), std::string::npos) << msg;
+  // One double too short: the section has bytes left over.
+  bad = good;
+  putU64(bad, arrays + 12 + 8 + 8 + 12, 2);
+  putU64(bad, 32, fnv1a(bad, 40));
+  writeBytes(p, bad);
+  msg = inputErrorOf(p);
+  EXPECT_NE(msg.find("section ARRY has 8 unexpected bytes"), std::string::npos) << msg;
+  // The section cut short (the file's last double dropped, sizes forged to match).
+  bad = good.substr(0, good.size() - 8);
+  putU64(bad, arrays + 4, getU64(good, arrays + 4) - 8);
+  putU64(bad, 24, getU64(good, 24) - 8);
+  putU64(bad, 32, fnv1a(bad, 40));
+  writeBytes(p, bad);
+  msg = inputErrorOf(p);
+  EXPECT_NE(msg.find("truncated at byte"), std::string::npos) << msg;
+  // A version 2 file without its ARRY section.
+  bad = good.substr(0, arrays);
+  putU64(bad, 24, arrays - 40);
+  putU64(bad, 32, fnv1a(bad, 40));
+  writeBytes(p, bad);
+  msg = inputErrorOf(p);
+  EXPECT_NE(msg.find("ARRY"), std::string::npos) << msg;
+  // Bad names are refused at writing, nothing written.
+  fs::remove(p);
+  Checkpoint twice;
+  twice.arrays = {{"a", {1.0}}, {"a", {}}, {"", {}}};
+  try {
+    writeCheckpoint(p, twice);
+    ADD_FAILURE() << "repeated and empty array names were written";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("arrays[1] \"a\": name used twice"), std::string::npos) << what;
+    EXPECT_NE(what.find("arrays[2]: the name is empty"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(p));
+}
+
+// A version 1 file of a checkpoint: the same bytes without the ARRY section (which must hold no
+// arrays), version 1 in the header, the payload length and checksum to match.
+std::string asVersion1(const std::string& v2) {
+  const std::size_t arrays = v2.rfind("ARRY");
+  EXPECT_EQ(arrays, v2.size() - 20);  // head and a zero count
+  std::string v1 = v2.substr(0, arrays);
+  v1[14] = 1;
+  v1[15] = 0;
+  putU64(v1, 24, v1.size() - 40);
+  putU64(v1, 32, fnv1a(v1, 40));
+  return v1;
+}
+
+TEST(Checkpoint, Version1FileIsReadWithItsReleaseHoldAsAnArray) {
+  const fs::path p = tempPath("version1.ckpt");
+  Checkpoint c = makeCheckpoint(3, 4, 2);
+  c.arrays.clear();
+  const double hold[] = {kOdd[2], 1.25, -0.0};
+  c.scalars.emplace_back("release_pending", 0.0);
+  // Version 1 wrote them in tile order; any order converts.
+  c.scalars.emplace_back("release_hold_1", hold[1]);
+  c.scalars.emplace_back("release_hold_0", hold[0]);
+  c.scalars.emplace_back("release_hold_2", hold[2]);
+  c.scalars.emplace_back("din_readings", 0.0);
+  writeCheckpoint(p, c);
+  writeBytes(p, asVersion1(readBytes(p)));
+  const Checkpoint back = readCheckpoint(p);
+  Checkpoint expected = c;
+  std::erase_if(expected.scalars, [](const auto& s) { return s.first.rfind("release_hold_", 0) == 0; });
+  expected.arrays = {{"release_hold", {hold[0], hold[1], hold[2]}}};
+  expectBitwiseEqual(expected, back);
+  ASSERT_EQ(back.scalars.size(), c.scalars.size() - 3);
+  EXPECT_EQ(back.scalars[back.scalars.size() - 2].first, "release_pending");
+
+  // Not the names 0..n-1 (a gap, a leading zero): they stay scalars, and no array is made.
+  Checkpoint gap;
+  gap.scalars = {{"release_hold_0", 1.0}, {"release_hold_2", 2.0}, {"release_hold_01", 3.0}};
+  writeCheckpoint(p, gap);
+  writeBytes(p, asVersion1(readBytes(p)));
+  expectBitwiseEqual(gap, readCheckpoint(p));
+  // A version 1 file of no release hold reads as it was.
+  const Checkpoint plain = makeCheckpoint(1, 1, 0);
+  Checkpoint no_arrays = plain;
+  no_arrays.arrays.clear();
+  writeCheckpoint(p, no_arrays);
+  writeBytes(p, asVersion1(readBytes(p)));
+  expectBitwiseEqual(no_arrays, readCheckpoint(p));
   fs::remove(p);
 }
 

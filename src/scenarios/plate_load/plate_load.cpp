@@ -289,8 +289,7 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
   // The release of the tiles (viscoelastic, release_time > 0): pending, or each tile's hold.
   if (m_support && m_cfg.release_time > 0.0) {
     c.scalars.emplace_back("release_pending", m_release_pending ? 1.0 : 0.0);
-    for (size_t k = 0; k < m_release_hold.size(); ++k)
-      c.scalars.emplace_back("release_hold_" + std::to_string(k), m_release_hold[k]);
+    if (!m_release_hold.empty()) c.arrays.emplace_back(std::string(io::kReleaseHoldArray), m_release_hold);
   }
   // din18134: the readings taken so far (settlement since t_ref and time of each).
   if (!m_schedule.empty()) c.scalars.emplace_back("din_readings", static_cast<double>(m_readings.size()));
@@ -302,7 +301,7 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
 }
 
 void PlateLoadSimulation::restore(const io::Checkpoint& c) {
-  const io::ScalarTable scalars(c);  // 1,600 release holds: one lookup each, not a search each
+  const io::ScalarTable scalars(c);  // the DIN readings: one lookup each, not a search each
   const auto has_plate = scalars.find("has_plate");
   if (has_plate && *has_plate > 0.5 && !hasPlate()) placePlate();
   m_world->restoreState(c.world);
@@ -317,12 +316,12 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
       m_release_pending = *pending > 0.5;
       m_release_hold.clear();
       if (!m_release_pending) {
-        m_release_hold.resize(m_tiles.size());
-        for (size_t k = 0; k < m_tiles.size(); ++k) {
-          const auto f = scalars.find("release_hold_" + std::to_string(k));
-          if (!f) throw InputError({"checkpoint '" + c.label + "' lacks the release hold of tile " + std::to_string(k)});
-          m_release_hold[k] = *f;
-        }
+        const std::vector<double>* hold = io::findArray(c, io::kReleaseHoldArray);
+        if (!hold || hold->size() != m_tiles.size())
+          throw InputError({"checkpoint '" + c.label + "' has " +
+                            (hold ? std::to_string(hold->size()) : std::string("no")) +
+                            " release holds for " + std::to_string(m_tiles.size()) + " tiles"});
+        m_release_hold = *hold;
       }
     }
   }
