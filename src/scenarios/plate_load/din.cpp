@@ -98,7 +98,7 @@ DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::
     f.commit();
   }
   nlohmann::json j = {
-      {"protocol", "din18134"},
+      {"protocol", loadingProtocolName(LoadingProtocol::Din18134)},
       {"units", {{"Ev1", "Pa"}, {"Ev2", "Pa"}, {"a0", "m"}, {"a1", "m/Pa"}, {"a2", "m/Pa^2"}, {"sigma_max", "Pa"},
                  {"permanent_settlement", "m"}}},
       {"plate_radius", r},

@@ -591,7 +591,8 @@ TEST(PlateLoadConfig, HostProblemsCompareTheParticleCountWithThisMachine) {
   // Beyond the ids validate() reports the count, hostProblems() does not repeat it.
   c.box_size = 10.0;
   c.layer_thickness = 10.0;
-  EXPECT_TRUE(anyContains(sc::validate(c), "particles: allowed at most 1000000000 (32-bit body ids"));
+  EXPECT_TRUE(anyContains(sc::validate(c), "particles: allowed at most 1e+09 (32-bit body ids and broadphase handles)"))
+      << joined(sc::validate(c));
   EXPECT_TRUE(sc::hostProblems(c).empty()) << joined(sc::hostProblems(c));
   // The paper's 55,000 particles fit, and an invalid count is validate()'s to report.
   EXPECT_TRUE(sc::hostProblems(PlateLoadConfig{}).empty());
