@@ -7,12 +7,13 @@
 
 #include "core/error.hpp"
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
 
 namespace {
-bool isDin(const PlateLoadConfig& c) { return c.protocol == "din18134"; }
+bool isDin(const PlateLoadConfig& c) { return c.protocol == LoadingProtocol::Din18134; }
 
 std::string kPa(double sigma) {
   char buf[32];
@@ -91,13 +92,13 @@ DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::
 
   io::makeDirectories(dir);
   {
-    io::OutputFile f(dir / "load_settlement.csv");
-    f.printf("cycle,branch,sigma,settlement,t\n");
+    io::OutputFile f(dir / io::LoadSettlementCsv::file);
+    f.printf("%s\n", io::csvHeader(io::LoadSettlementCsv::columns).c_str());
     for (const auto& q : readings) f.printf("%d,%d,%.9g,%.9g,%.9g\n", q.cycle, q.branch, q.sigma, q.settlement, q.t);
     f.commit();
   }
   nlohmann::json j = {
-      {"protocol", "din18134"},
+      {"protocol", loadingProtocolName(LoadingProtocol::Din18134)},
       {"units", {{"Ev1", "Pa"}, {"Ev2", "Pa"}, {"a0", "m"}, {"a1", "m/Pa"}, {"a2", "m/Pa^2"}, {"sigma_max", "Pa"},
                  {"permanent_settlement", "m"}}},
       {"plate_radius", r},

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/sphere.hpp"
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 #include "io/vtk_writer.hpp"
 #include "io/vtk_xml.hpp"
 #include "rheology/hertz_mindlin.hpp"
@@ -126,9 +127,11 @@ void PlateLoadSimulation::placePlate() {
   for (const Vec3& v : m_mesh.vertices) md.bounding_radius = std::max(md.bounding_radius, v.norm());
   md.material = kPlate;
   // A plate load test's jack holds the plate centred and its ball seat lets it tilt ("guided").
-  if (m_cfg.plate_dofs == "free") md.dofs = world::DofMask::free();
-  else if (m_cfg.plate_dofs == "vertical") md.dofs = world::DofMask::verticalOnly();
-  else md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()};
+  switch (m_cfg.plate_dofs) {
+    case PlateDofs::Free: md.dofs = world::DofMask::free(); break;
+    case PlateDofs::Vertical: md.dofs = world::DofMask::verticalOnly(); break;
+    case PlateDofs::Guided: md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()}; break;
+  }
   m_plate = w.addMesh(md);
 }
 
@@ -147,7 +150,7 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
       w.addCallback([this](world::DemWorld& wd) { applyRelease(wd); });
     }
   }
-  if (m_cfg.protocol == "din18134") {
+  if (m_cfg.protocol == LoadingProtocol::Din18134) {
     m_schedule = din18134::schedule(dinProtocol(m_cfg));
     // The settlement is read at the end of each hold: the first step whose force time reaches it
     // (within half a step: the reading times are not multiples of dt).
@@ -286,8 +289,7 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
   // The release of the tiles (viscoelastic, release_time > 0): pending, or each tile's hold.
   if (m_support && m_cfg.release_time > 0.0) {
     c.scalars.emplace_back("release_pending", m_release_pending ? 1.0 : 0.0);
-    for (size_t k = 0; k < m_release_hold.size(); ++k)
-      c.scalars.emplace_back("release_hold_" + std::to_string(k), m_release_hold[k]);
+    if (!m_release_hold.empty()) c.arrays.emplace_back(std::string(io::kReleaseHoldArray), m_release_hold);
   }
   // din18134: the readings taken so far (settlement since t_ref and time of each).
   if (!m_schedule.empty()) c.scalars.emplace_back("din_readings", static_cast<double>(m_readings.size()));
@@ -299,7 +301,7 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std:
 }
 
 void PlateLoadSimulation::restore(const io::Checkpoint& c) {
-  const io::ScalarTable scalars(c);  // 1,600 release holds: one lookup each, not a search each
+  const io::ScalarTable scalars(c);  // the DIN readings: one lookup each, not a search each
   const auto has_plate = scalars.find("has_plate");
   if (has_plate && *has_plate > 0.5 && !hasPlate()) placePlate();
   m_world->restoreState(c.world);
@@ -314,12 +316,12 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
       m_release_pending = *pending > 0.5;
       m_release_hold.clear();
       if (!m_release_pending) {
-        m_release_hold.resize(m_tiles.size());
-        for (size_t k = 0; k < m_tiles.size(); ++k) {
-          const auto f = scalars.find("release_hold_" + std::to_string(k));
-          if (!f) throw InputError({"checkpoint '" + c.label + "' lacks the release hold of tile " + std::to_string(k)});
-          m_release_hold[k] = *f;
-        }
+        const std::vector<double>* hold = io::findArray(c, io::kReleaseHoldArray);
+        if (!hold || hold->size() != m_tiles.size())
+          throw InputError({"checkpoint '" + c.label + "' has " +
+                            (hold ? std::to_string(hold->size()) : std::string("no")) +
+                            " release holds for " + std::to_string(m_tiles.size()) + " tiles"});
+        m_release_hold = *hold;
       }
     }
   }
@@ -359,7 +361,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
     tile_h[k] = w.halfExtents(m_tiles[k]);
   }
-  writeCsvRows(dir / "tiles.csv", "i,j,x,y,Fz,uz", [&](io::OutputFile& f) {
+  writeCsvRows(dir / io::TilesCsv::file, io::csvHeader(io::TilesCsv::columns), [&](io::OutputFile& f) {
     for (size_t k = 0; k < m_tiles.size(); ++k)
       f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
                static_cast<int>(k) / m_cfg.tiles_nx, tile_c[k].x(), tile_c[k].y(), fz[k], uz[k]);
@@ -374,7 +376,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     rad[k] = w.radius(i);
     dmag[k] = disp[k].norm();
   }
-  writeCsvRows(dir / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz", [&](io::OutputFile& f) {
+  writeCsvRows(dir / io::ParticlesCsv::file, io::csvHeader(io::ParticlesCsv::columns), [&](io::OutputFile& f) {
     for (int k = 0; k < m_n_particles; ++k)
       f.printf("%d,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", m_first_particle + k, pos[k].x(), pos[k].y(),
                pos[k].z(), rad[k], disp[k].x(), disp[k].y(), disp[k].z(), vel[k].x(), vel[k].y(), vel[k].z());
