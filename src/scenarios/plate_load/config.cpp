@@ -321,14 +321,17 @@ void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignme
   c = std::move(next);
 }
 
+bool inSections(std::string_view key, std::span<const std::string_view> sections) {
+  return std::any_of(sections.begin(), sections.end(), [key](std::string_view s) {
+    return key.size() > s.size() && key.compare(0, s.size(), s) == 0 && key[s.size()] == '.';
+  });
+}
+
 PlateLoadConfig withSectionsReset(const PlateLoadConfig& c, std::span<const std::string_view> sections) {
   const PlateLoadConfig defaults{};
   PlateLoadConfig t = c;
   for (const Binding& b : bindings()) {
-    const bool listed = std::any_of(sections.begin(), sections.end(), [&b](std::string_view s) {
-      return b.key.size() > s.size() && b.key.compare(0, s.size(), s) == 0 && b.key[s.size()] == '.';
-    });
-    if (listed) copyField(b, t, defaults);
+    if (inSections(b.key, sections)) copyField(b, t, defaults);
   }
   return t;
 }

@@ -247,6 +247,10 @@ void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 /// (then `c` is unchanged).
 void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments);
 
+/// Whether `key` ("section.name") lies in one of the sections ("materials" covers
+/// "materials.plate.friction").
+bool inSections(std::string_view key, std::span<const std::string_view> sections);
+
 /// c with every key of the listed sections ("output", "loading", ...; a section also covers its
 /// sub-tables: "materials" covers "materials.plate") copied from PlateLoadConfig{}, member by
 /// member through the key table, so keys added to those sections later are reset too.

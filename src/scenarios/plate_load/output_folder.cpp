@@ -38,30 +38,12 @@ std::map<std::string, std::string> keyValues(const PlateLoadConfig& c) {
 
 }  // namespace
 
-bool inSections(const std::string& key, ConfigSections sections) {
-  return std::any_of(sections.begin(), sections.end(), [&key](std::string_view s) {
-    return key.size() > s.size() && key.compare(0, s.size(), s) == 0 && key[s.size()] == '.';
-  });
-}
-
-PlateLoadConfig withSectionsAtDefaults(const PlateLoadConfig& c, ConfigSections sections) {
-  PlateLoadConfig t = c;
-  for (const ConfigKeyInfo& k : configKeys()) {
-    if (!inSections(k.key, sections)) continue;
-    std::string v = k.default_value;
-    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);  // a TOML string
-    SUBGRADE_ASSERT(v.find('\\') == std::string::npos, "a default string with an escape cannot be reset");
-    applyOverride(t, k.key + "=" + v);
-  }
-  return t;
-}
-
 std::string trajectoryFingerprint(const PlateLoadConfig& c) {
-  return configFingerprint(withSectionsAtDefaults(c, kNotTrajectory));
+  return configFingerprint(withSectionsReset(c, kNotTrajectory));
 }
 
 std::string specimenFingerprint(const PlateLoadConfig& cfg) {
-  return configFingerprint(withSectionsAtDefaults(cfg, kNotSpecimen));
+  return configFingerprint(withSectionsReset(cfg, kNotSpecimen));
 }
 
 std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here, ConfigSections ignored) {

@@ -21,13 +21,6 @@ inline constexpr std::string_view kNotTrajectory[] = {"output"};
 /// Sections that do not change the settled specimen: everything that acts from t_ref on.
 inline constexpr std::string_view kNotSpecimen[] = {"loading", "foundation", "output"};
 
-/// Whether `key` ("section.name") lies in one of the sections.
-bool inSections(const std::string& key, ConfigSections sections);
-
-/// c with every key of the given sections reset to its default, through the same key table as
-/// --set: keys added to those sections later are reset without being named here.
-PlateLoadConfig withSectionsAtDefaults(const PlateLoadConfig& c, ConfigSections sections);
-
 /// The configuration that determines the trajectory: the key of the checkpoints and of the folder.
 std::string trajectoryFingerprint(const PlateLoadConfig& c);
 

@@ -14,6 +14,7 @@
 #include "rheology/burgers.hpp"
 #include "rheology/hertz_mindlin.hpp"
 #include "scenarios/materials.hpp"
+#include "world/critical_time_step.hpp"
 
 namespace fs = std::filesystem;
 
@@ -45,9 +46,9 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
            g4(c.r_min) + " m, " + g4(dt / dt_r) + " times it): allowed at most that" + advice);
     return pr.items();  // the estimates below are stricter still
   }
-  // The health check's Gershgorin estimate (DemWorld::estimateCriticalTimeStep) for one contact of
-  // an r_min particle at the overlap the health check still accepts: the stiffest single contact a
-  // run may meet. Translation with the rotation coupling of a sphere: kc = max(kn, 3.5 kt).
+  // The health check's estimate (world/critical_time_step.hpp, the functions it uses) for one
+  // contact of an r_min particle at the overlap the health check still accepts: the stiffest
+  // single contact a run may meet.
   const double overlap = world::WorldSettings{}.max_overlap_fraction * c.r_min;
   const double m_p = c.particles.density * 4.0 / 3.0 * std::numbers::pi * c.r_min * c.r_min * c.r_min;
   const double m_tile = c.tiles.density * tileTopArea(c) * c.tile_height;
@@ -64,11 +65,12 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
   const char* worst = "";
   for (const Partner& q : partners) {
     const auto pair = rheology::makeHertzMindlinPair(hertzMaterial(c.particles), hertzMaterial(q.material), c.restitution);
-    const double kn = rheology::hertzNormalStiffness(pair, rheology::effectiveRadius(c.r_min, q.radius), overlap);
-    const double kc = std::max(kn, 3.5 * kn * 4.0 * pair.G_star / pair.E_star);
-    const double lambda = kc / m_p + (std::isfinite(q.mass) ? kc / std::sqrt(m_p * q.mass) : 0.0);
-    if (2.0 / std::sqrt(lambda) < dt_c) {
-      dt_c = 2.0 / std::sqrt(lambda);
+    // The pair's face_radius_factor is 1 here: with materials.face_radius = "yade" the world's
+    // faces are softer (a smaller R*), so this estimate stays on the safe side.
+    const double kc = world::criticalStiffness(pair, world::hertzEffectiveRadius(pair, q.radius, c.r_min), overlap);
+    const double dt_q = world::singleContactCriticalTimeStep(kc, m_p, q.mass);
+    if (dt_q < dt_c) {
+      dt_c = dt_q;
       worst = q.name;
     }
   }
@@ -79,7 +81,7 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
            " m): allowed at most that" + advice);
   if (foundation) {
     const double k = rheology::BurgersStepper(tileBurgersParams(c), dt).effectiveStiffness();
-    const double dt_s = 2.0 / std::sqrt(k / m_tile);
+    const double dt_s = world::criticalTimeStep(k / m_tile);
     if (dt > dt_s)
       pr.add(what + " is above the critical time step " + g4(dt_s) + " s of a tile (" + g4(m_tile) +
              " kg) on its Burgers support (stiffness " + g4(k) +
@@ -96,6 +98,7 @@ CheckedInput checkInput(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions
   {
     Problems pr;
     pr.addAll(validate(cfg));
+    pr.addAll(hostProblems(cfg));
     if (opt.stop_at < 0.0 || !std::isfinite(opt.stop_at))
       pr.add("--stop-at [s] = " + formatValue(opt.stop_at) + " is invalid: allowed >= 0 (0 = run to the end)");
     if (pr.empty()) {

@@ -103,7 +103,7 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
       std::fprintf(opt.progress,
                    "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number %.2f; switching to "
                    "the materials' friction and rolling law (%s), placing the plate\n",
-                   info.layer.thickness, info.layer.porosity, info.layer.coordination, cfg.rolling_model.c_str());
+                   info.layer.thickness, info.layer.porosity, info.layer.coordination, rheology::rollingModelName(cfg.rolling_model));
     sim.placePlate();
   }
   done = done && st.runTo(ref_step, "plate settling", on_step);

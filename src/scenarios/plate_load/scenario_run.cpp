@@ -150,7 +150,7 @@ void ScenarioRun::write() {
   si.expected_tiles_force = m.expected_tiles_force;
   si.hold_mean_tiles_force = m.hold_mean_tiles_force;
   // din18134: the load-settlement readings, their evaluation (load_settlement.csv, ev.json).
-  if (cfg.protocol == "din18134") {
+  if (cfg.protocol == LoadingProtocol::Din18134) {
     si.din = true;
     si.din_result = writeDinResults(cfg, m_sim.dinReadings(), m_dir);
   }
@@ -182,7 +182,7 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
                  {"measured_at_s", cfg.t_plate},
                  {"preparation", {{"deposition_friction", cfg.deposition_friction},
                                   {"deposition_rolling_friction", cfg.deposition_rolling_friction},
-                                  {"rolling_model", cfg.rolling_model}}}}},
+                                  {"rolling_model", rheology::rollingModelName(cfg.rolling_model)}}}}},
       {"time_step", {{"dt_s", m_dt}, {"rayleigh_dt_s", info.dt_rayleigh}}},
       {"final", {{"t_s", fr.t}, {"F_N", fr.F}, {"plate_settlement_m", fr.plate_settlement},
                  {"tiles_force_z_N", fr.tiles_force_z}, {"tiles_mean_uz_m", fr.tiles_mean_uz},
@@ -206,7 +206,7 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
                        {"settle_wall_seconds", info.settle_wall_seconds},
                        // How this run got its specimen (a resumed or repeated run reuses its own).
                        {"specimen_reused_from", info.specimen_from.string()}}}};
-  summary["loading_protocol"] = cfg.protocol;
+  summary["loading_protocol"] = loadingProtocolName(cfg.protocol);
   if (m_scenario == PlateScenario::Viscoelastic)
     summary["foundation"] = {{"release_time_s", cfg.release_time}, {"release_held_total_N", m_sim.releaseHeldTotal()}};
   if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 
 namespace fs = std::filesystem;
 
@@ -13,9 +14,7 @@ namespace subgrade::scenarios {
 
 void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& rows, bool exact) {
   io::OutputFile f(file);
-  std::string header;
-  for (const char* c : kTimeSeriesColumns) header += (header.empty() ? "" : ",") + std::string(c);
-  f.printf("%s\n", header.c_str());
+  f.printf("%s\n", io::csvHeader(io::TimeSeriesCsv::columns).c_str());
   const char* fmt = exact ? "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
                           : "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g\n";
   for (const auto& r : rows)
@@ -25,11 +24,11 @@ void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& row
 }
 
 std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
-  static const std::vector<std::string> kColumns(kTimeSeriesColumns.begin(), kTimeSeriesColumns.end());
+  static const std::vector<std::string> kColumns = io::columnNames(io::TimeSeriesCsv::columns);
   Problems pr;
   auto cols = io::readNumericCsv(file, kColumns, pr, {.allow_non_finite = true, .allow_empty = true});
   pr.throwIfAny();
-  std::vector<TimeSeriesRow> rows(cols["t"].size());
+  std::vector<TimeSeriesRow> rows(cols[std::string(io::TimeSeriesCsv::t)].size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     TimeSeriesRow& r = rows[k];
     double* fields[] = {&r.t, &r.F, &r.plate_settlement, &r.tiles_force_z, &r.tiles_mean_uz, &r.tiles_max_uz,

@@ -1,18 +1,13 @@
 #pragma once
 /// timeseries.csv of a plate-load scenario, and its exact copy that a checkpoint resumes from
-/// (checkpoint_timeseries.csv): one column list for the writer and the reader.
-#include <array>
+/// (checkpoint_timeseries.csv), with the columns of io/result_schema.hpp (TimeSeriesCsv, in the
+/// order of TimeSeriesRow's fields).
 #include <filesystem>
 #include <vector>
 
 #include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
-
-/// The columns of timeseries.csv, in the order of TimeSeriesRow's fields.
-inline constexpr std::array<const char*, 8> kTimeSeriesColumns = {
-    "t", "F", "plate_settlement", "tiles_force_z", "tiles_mean_uz", "tiles_max_uz", "kinetic_energy",
-    "unbalanced_force"};
 
 /// Writes rows to file (atomically): `exact` with 17 significant digits, for a resume that must
 /// read back the same bits; otherwise with the digits of the published results.

@@ -15,7 +15,7 @@ namespace {
 /// The ramp protocol from t_ref = 2 s: F_max = 1000 N reached at 3 s, held to t_end.
 PlateLoadConfig rampConfig(double t_end) {
   PlateLoadConfig c;
-  c.protocol = "ramp";
+  c.protocol = LoadingProtocol::Ramp;
   c.t_ref = 2.0;
   c.ramp_time = 1.0;
   c.t_end = t_end;

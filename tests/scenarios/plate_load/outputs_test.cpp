@@ -125,7 +125,7 @@ TEST(PlateLoadSpecimen, KeyIgnoresLoadingFoundationAndOutputsOnly) {
   EXPECT_TRUE(changed([](auto& t) { t.seed = 2; }));
   EXPECT_TRUE(changed([](auto& t) { t.particles.friction = 0.3; }));
   EXPECT_TRUE(changed([](auto& t) { t.plate_mass = 12.0; }));
-  EXPECT_TRUE(changed([](auto& t) { t.plate_dofs = "free"; }));
+  EXPECT_TRUE(changed([](auto& t) { t.plate_dofs = PlateDofs::Free; }));
   EXPECT_TRUE(changed([](auto& t) { t.t_ref = 0.7; }));
   EXPECT_TRUE(changed([](auto& t) { t.dt_fraction = 0.2; }));
   EXPECT_TRUE(changed([](auto& t) { t.gravity = 9.81; }));

@@ -80,7 +80,7 @@ const PlateLoadRunInfo& sharedRun(fs::path* dir_out = nullptr) {
 /// 15 steps, 1.05 s of loading), fixed tiles only.
 PlateLoadConfig tinyDinConfig() {
   PlateLoadConfig c = tinyConfig();
-  c.protocol = "din18134";
+  c.protocol = LoadingProtocol::Din18134;
   c.din_change_time = 0.02;
   c.din_hold = 0.05;
   return c;
