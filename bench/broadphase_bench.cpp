@@ -4,18 +4,17 @@
 // Scene: the committed loose 14k packing (assets/bench), each body moved by up to 0.6 mm per axis
 // (about the half skin a rebuild follows) with a fraction of the bodies moving (range(0), in %).
 // Run from the repository root: ./build/subgrade-broadphase-bench
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <benchmark/benchmark.h>
 #include <btBulletCollisionCommon.h>
-
-#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
-
-#include "io/packing_file.hpp"
-#include "scenarios/packing.hpp"
 
 #include <exception>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "io/packing_file.hpp"
+#include "scenarios/packing.hpp"
 
 extern btScalar gDbvtMargin;  // Bullet's global fattening of the tree's leaves [m]
 
@@ -80,7 +79,11 @@ static void BM_SweepAndPruneRebuild(benchmark::State& state) {
   bt32BitAxisSweep3 bp(btVector3(-1, -1, -1), btVector3(2, 2, 2), 32768, nullptr, true);
   runRebuilds(state, bp);
 }
-BENCHMARK(BM_SweepAndPruneRebuild)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_SweepAndPruneRebuild)
+    ->Arg(10)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 
 /// Bullet's dynamic AABB tree, leaves not fattened (range(1) = 0) or by the half skin (1), every
 /// stale pair cleaned at each query (m_cupdates = 100 %) as a Verlet list needs.
@@ -90,6 +93,11 @@ static void BM_DbvtRebuild(benchmark::State& state) {
   bp.m_cupdates = 100;
   runRebuilds(state, bp);
 }
-BENCHMARK(BM_DbvtRebuild)->Args({10, 0})->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_DbvtRebuild)
+    ->Args({10, 0})
+    ->Args({100, 0})
+    ->Args({100, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 
 BENCHMARK_MAIN();

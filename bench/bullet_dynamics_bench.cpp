@@ -18,7 +18,8 @@ std::vector<Vec3> lattice(int n) {
   std::vector<Vec3> x;
   const int side = 40;
   for (int i = 0; i < n; ++i)
-    x.emplace_back(0.02 * (i % side), 0.02 * ((i / side) % side), 0.02 * (i / (side * side)) + 0.01);
+    x.emplace_back(0.02 * (i % side), 0.02 * ((i / side) % side),
+                   0.02 * (i / (side * side)) + 0.01);
   return x;
 }
 
@@ -52,12 +53,16 @@ static void BM_BulletStepSimulationNoPairs(benchmark::State& state) {
     world.addRigidBody(bodies.back().get(), 1, 0);  // group 1, mask 0: no pair is ever made
   }
   const btScalar dt = 1e-5;
-  for (int k = 0; k < 3; ++k) world.stepSimulation(dt, 1, dt);  // the first steps build the broadphase
+  for (int k = 0; k < 3; ++k)
+    world.stepSimulation(dt, 1, dt);  // the first steps build the broadphase
   for (auto _ : state) world.stepSimulation(dt, 1, dt);
   state.counters["bodies"] = n;
   for (auto& b : bodies) world.removeRigidBody(b.get());
 }
-BENCHMARK(BM_BulletStepSimulationNoPairs)->Arg(55000)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_BulletStepSimulationNoPairs)
+    ->Arg(55000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
 
 /// subgrade's whole DemWorld::step on the same spheres: reset forces, sweep-and-prune candidates
 /// (rebuilt when a sphere moved half the skin), contact geometry, forces, callbacks, velocity
@@ -71,7 +76,8 @@ static void BM_DemWorldStepNoPairs(benchmark::State& state) {
   ws.verlet_distance = 2e-3;
   world::DemWorld w(ws);
   const rheology::HertzMaterial m;
-  w.setContactModel(0, 0, world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
+  w.setContactModel(0, 0,
+                    world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
   for (const Vec3& x : lattice(n)) {
     world::SphereDef s;
     s.radius = 0.0099;

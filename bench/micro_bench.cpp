@@ -45,7 +45,8 @@ static void BM_BoxSphereGeometry(benchmark::State& state) {
   Vec3 c(0.003, 0.004, 0.0345);
   for (auto _ : state) {
     c.z() += 1e-12;
-    benchmark::DoNotOptimize(world::boxSphere(Vec3::Zero(), q, Vec3(0.0125, 0.0125, 0.025), c, 0.01));
+    benchmark::DoNotOptimize(
+        world::boxSphere(Vec3::Zero(), q, Vec3(0.0125, 0.0125, 0.025), c, 0.01));
   }
 }
 BENCHMARK(BM_BoxSphereGeometry);
@@ -71,8 +72,10 @@ std::unique_ptr<world::DemWorld> restingBed(int n, int threads) {
   ws.verlet_distance = 2e-3;
   auto w = std::make_unique<world::DemWorld>(ws);
   const rheology::HertzMaterial m;
-  w->setContactModel(0, 0, world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
-  w->setContactModel(0, 1, world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
+  w->setContactModel(0, 0,
+                     world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
+  w->setContactModel(0, 1,
+                     world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
   world::BoxDef floor;
   floor.half_extents = Vec3(1, 1, 0.05);
   floor.position = Vec3(0, 0, -0.05);
@@ -113,10 +116,15 @@ static void BM_WorldStep(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(w->step());
   phaseCounters(state, t0, w->stepTimes());
   state.counters["particle_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.counters["contacts"] = w->activeContactCount();
 }
-BENCHMARK(BM_WorldStep)->Args({5000, 1})->Args({5000, 2})->Args({50000, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorldStep)
+    ->Args({5000, 1})
+    ->Args({5000, 2})
+    ->Args({50000, 1})
+    ->Unit(benchmark::kMillisecond);
 
 /// The candidate rebuild alone: every step is forced to rebuild (Bullet's sweep and prune over
 /// all AABBs, the candidate list sorted and merged with the histories, the incidence lists).
@@ -145,12 +153,14 @@ static void BM_BroadphaseBuild(benchmark::State& state) {
     ws.verlet_distance = 2e-3;
     auto w = std::make_unique<world::DemWorld>(ws);
     const rheology::HertzMaterial m;
-    w->setContactModel(0, 0, world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
+    w->setContactModel(0, 0,
+                       world::ContactModel::makeHertz(rheology::makeHertzMindlinPair(m, m, 0.5)));
     const int side = static_cast<int>(std::ceil(std::sqrt(n / 10.0)));
     for (int i = 0; i < n; ++i) {
       world::SphereDef s;
       s.radius = 0.0099;
-      s.position = Vec3(0.02 * (i % side), 0.02 * ((i / side) % side), 0.0099 + 0.0198 * (i / (side * side)));
+      s.position = Vec3(0.02 * (i % side), 0.02 * ((i / side) % side),
+                        0.0099 + 0.0198 * (i / (side * side)));
       w->addSphere(s);
     }
     state.ResumeTiming();
@@ -160,6 +170,11 @@ static void BM_BroadphaseBuild(benchmark::State& state) {
     state.ResumeTiming();
   }
 }
-BENCHMARK(BM_BroadphaseBuild)->Arg(5000)->Arg(20000)->Arg(57000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_BroadphaseBuild)
+    ->Arg(5000)
+    ->Arg(20000)
+    ->Arg(57000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

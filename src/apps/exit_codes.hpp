@@ -47,8 +47,7 @@ inline constexpr ExitStatusRow kExitStatusTable[] = {
      true},
     {exitInterrupted(SIGTERM), "interrupted by SIGTERM, checkpoint written (--resume continues)",
      true},
-    {kExitInternalError, "internal error: a broken invariant aborted the program (SIGABRT)",
-     false},
+    {kExitInternalError, "internal error: a broken invariant aborted the program (SIGABRT)", false},
 };
 
 /// The "Exit status" paragraph of a --help footer; `interruptible` adds the signal lines.

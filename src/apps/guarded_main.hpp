@@ -4,7 +4,6 @@
 /// kExitIoFailure, any other failure (e.g. an unhealthy step) with kExitFailed, always with the
 /// program's name in front of the message.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <optional>

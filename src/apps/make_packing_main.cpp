@@ -8,8 +8,8 @@
 #include "apps/exit_codes.hpp"
 #include "apps/guarded_main.hpp"
 #include "core/error.hpp"
-#include "io/packing_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/packing_file.hpp"
 #include "scenarios/packing.hpp"
 #include "world/dem_world.hpp"
 
@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   std::string from_checkpoint;
   app.add_option("--from-checkpoint", from_checkpoint,
                  "instead of a loose lattice, write the spheres of a plate-load checkpoint (e.g. "
-                 "OUT/settled.ckpt: the settled bed, floor at z = 0, walls at 0 and L) for `plate-load bench`");
+                 "OUT/settled.ckpt: the settled bed, floor at z = 0, walls at 0 and L) for "
+                 "`plate-load bench`");
   app.footer(subgrade::apps::exitStatusHelp(false));
   if (const auto status = subgrade::apps::parseCommandLine(app, argc, argv, "make-packing"))
     return *status;

@@ -1,6 +1,5 @@
 // render-figures: the paper's Figs. 5-7 and an overview from saved result files (no simulation).
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -16,8 +15,11 @@ int main(int argc, char** argv) {
   std::string soft_contact;
   std::string plate_load;
   std::string out;
-  app.add_option("--soft-contact", soft_contact, "soft-contact CSV (t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref): Fig. 5");
-  app.add_option("--plate-load", plate_load, "plate-load results folder holding fixed/ and/or viscoelastic/: Figs. 6, 7, overview");
+  app.add_option("--soft-contact", soft_contact,
+                 "soft-contact CSV (t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref): Fig. 5");
+  app.add_option(
+      "--plate-load", plate_load,
+      "plate-load results folder holding fixed/ and/or viscoelastic/: Figs. 6, 7, overview");
   app.add_option("--out", out, "output folder for the PNGs")->required();
   app.footer(subgrade::apps::exitStatusHelp(false));
   if (const auto status = subgrade::apps::parseCommandLine(app, argc, argv, "render-figures"))
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
     if (soft_contact.empty() && plate_load.empty())
       throw subgrade::InputError(
           {"nothing to render: give --soft-contact CSV and/or --plate-load DIR"});
-    // Read and check every input before the first PNG is written; report the problems of all of them.
+    // Read and check every input before the first PNG is written; report the problems of all of
+    // them.
     std::vector<std::string> problems;
     const auto check = [&](auto&& read) {
       try {

@@ -17,10 +17,12 @@ std::vector<std::string> validate(const BenchConfig& c) {
   requirePositive(pr, "--box [m]", c.box);
   if (c.warmup < 0) pr.add("--warmup = " + std::to_string(c.warmup) + " is invalid: allowed >= 0");
   if (c.steps < 1) pr.add("--steps = " + std::to_string(c.steps) + " is invalid: allowed >= 1");
-  if (c.threads < 1 || c.threads > 256) pr.add("--threads = " + std::to_string(c.threads) + " is invalid: allowed 1..256");
+  if (c.threads < 1 || c.threads > 256)
+    pr.add("--threads = " + std::to_string(c.threads) + " is invalid: allowed 1..256");
   requirePositive(pr, "--dt [s]", c.dt);
   if (!(std::isfinite(c.verlet_distance) && c.verlet_distance >= 0.0))
-    pr.add("--skin [m] = " + formatValue(c.verlet_distance) + " is invalid: allowed >= 0 (0 = auto)");
+    pr.add("--skin [m] = " + formatValue(c.verlet_distance) +
+           " is invalid: allowed >= 0 (0 = auto)");
   return pr.items();
 }
 
@@ -55,10 +57,13 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
     const double r = s.radius * (1.0 - allowed);
     if (s.center.x() - r < 0.0 || s.center.y() - r < 0.0 || s.center.x() + r > c.box ||
         s.center.y() + r > c.box || s.center.z() - r < 0.0) {
-      pr.add(c.packing.string() + ": sphere " + std::to_string(i + 1) + " at (" + formatValue(s.center.x()) + ", " +
-             formatValue(s.center.y()) + ", " + formatValue(s.center.z()) + ") r = " + formatValue(s.radius) +
-             " does not fit in the box [0, " + formatValue(c.box) + "]^2 above z = 0 (allowed: crossing the floor "
-             "or a wall by at most " + formatValue(allowed * 100) + " % of the radius)");
+      pr.add(c.packing.string() + ": sphere " + std::to_string(i + 1) + " at (" +
+             formatValue(s.center.x()) + ", " + formatValue(s.center.y()) + ", " +
+             formatValue(s.center.z()) + ") r = " + formatValue(s.radius) +
+             " does not fit in the box [0, " + formatValue(c.box) +
+             "]^2 above z = 0 (allowed: crossing the floor "
+             "or a wall by at most " +
+             formatValue(allowed * 100) + " % of the radius)");
       if (pr.items().size() >= 10) break;
     }
     r_min = std::min(r_min, s.radius);
@@ -105,8 +110,9 @@ BenchResult runBench(const BenchConfig& c, std::FILE* progress) {
         if (std::chrono::duration<double>(now - last).count() > 2.0) {
           last = now;
           const double el = std::chrono::duration<double>(now - t0).count();
-          std::fprintf(progress, "bench: %s step %ld/%ld, %.3g particle-steps/s, ETA %.0f s\n", phase, k, n,
-                       r.particles * static_cast<double>(k) / el, el * static_cast<double>(n - k) / static_cast<double>(k));
+          std::fprintf(progress, "bench: %s step %ld/%ld, %.3g particle-steps/s, ETA %.0f s\n",
+                       phase, k, n, r.particles * static_cast<double>(k) / el,
+                       el * static_cast<double>(n - k) / static_cast<double>(k));
         }
       }
     }

@@ -24,15 +24,15 @@ std::vector<std::string> validate(const BenchConfig& c);
 
 struct BenchResult {
   int particles = 0;
-  double timed_seconds = 0.0;         ///< wall time of the T timed steps [s]
-  double warmup_seconds = 0.0;        ///< [s]
+  double timed_seconds = 0.0;              ///< wall time of the T timed steps [s]
+  double warmup_seconds = 0.0;             ///< [s]
   double particle_steps_per_second = 0.0;  ///< N T / timed_seconds
   double contacts_per_particle = 0.0;      ///< 2 * contacts / N at the end
-  int candidate_pairs = 0;            ///< candidate pairs of the last rebuild (the Verlet list)
-  long broadphase_runs_timed = 0;     ///< broadphase rebuilds during the timed steps
-  long late_insertions = 0;           ///< bodies the broadphase inserted one by one (whole run)
-  world::StepTimes warmup_phases;     ///< wall time per phase of the warm-up steps [s]
-  world::StepTimes timed_phases;      ///< wall time per phase of the timed steps [s]
+  int candidate_pairs = 0;         ///< candidate pairs of the last rebuild (the Verlet list)
+  long broadphase_runs_timed = 0;  ///< broadphase rebuilds during the timed steps
+  long late_insertions = 0;        ///< bodies the broadphase inserted one by one (whole run)
+  world::StepTimes warmup_phases;  ///< wall time per phase of the warm-up steps [s]
+  world::StepTimes timed_phases;   ///< wall time per phase of the timed steps [s]
 };
 
 /// Runs the benchmark; progress lines go to `progress` if not null.

@@ -34,7 +34,8 @@ std::string formatValue(double v) {
 }
 
 void requirePositive(Problems& pr, const std::string& name, double v) {
-  if (!(std::isfinite(v) && v > 0.0)) pr.add(name + " = " + formatValue(v) + " is invalid: allowed finite > 0");
+  if (!(std::isfinite(v) && v > 0.0))
+    pr.add(name + " = " + formatValue(v) + " is invalid: allowed finite > 0");
 }
 
 void assertFail(const char* expr, const char* file, int line, const char* msg) {

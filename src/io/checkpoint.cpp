@@ -52,7 +52,8 @@ std::size_t stringSize(const std::string& s) { return 8 + s.size(); }
 // no leading zero), or nothing for any other name.
 std::optional<std::size_t> releaseHoldIndex(std::string_view name) {
   constexpr std::string_view kPrefix = "release_hold_";
-  if (name.size() <= kPrefix.size() || name.substr(0, kPrefix.size()) != kPrefix) return std::nullopt;
+  if (name.size() <= kPrefix.size() || name.substr(0, kPrefix.size()) != kPrefix)
+    return std::nullopt;
   const std::string_view digits = name.substr(kPrefix.size());
   if (digits.size() > 1 && digits.front() == '0') return std::nullopt;
   std::size_t k = 0;
@@ -82,7 +83,9 @@ void releaseHoldScalarsToArray(Checkpoint& c) {
     ++found;
   }
   if (found == 0 || found != values.size()) return;
-  std::erase_if(c.scalars, [](const std::pair<std::string, double>& v) { return releaseHoldIndex(v.first).has_value(); });
+  std::erase_if(c.scalars, [](const std::pair<std::string, double>& v) {
+    return releaseHoldIndex(v.first).has_value();
+  });
   c.arrays.emplace_back(std::string(kReleaseHoldArray), std::move(values));
 }
 
@@ -391,7 +394,8 @@ std::optional<double> findScalar(const Checkpoint& c, std::string_view name) {
 
 ScalarTable::ScalarTable(const Checkpoint& c) {
   m_values.reserve(c.scalars.size());
-  for (const auto& [n, v] : c.scalars) m_values.emplace(n, v);  // keeps the first of a repeated name
+  for (const auto& [n, v] : c.scalars)
+    m_values.emplace(n, v);  // keeps the first of a repeated name
 }
 
 std::optional<double> ScalarTable::find(std::string_view name) const {

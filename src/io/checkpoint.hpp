@@ -66,9 +66,10 @@ struct Checkpoint {
 /// scalar or array name is empty or repeated; IoError if the file cannot be written.
 void writeCheckpoint(const std::filesystem::path& file, const Checkpoint& c);
 
-/// Reads a checkpoint written by writeCheckpoint (this version or version 1). Throws IoError naming the path if it cannot be
-/// opened or read; InputError naming the path and the problem for a file that is not a
-/// checkpoint, has another version or byte order, is truncated ("truncated at byte N"), is damaged
+/// Reads a checkpoint written by writeCheckpoint (this version or version 1). Throws IoError naming
+/// the path if it cannot be opened or read; InputError naming the path and the problem for a file
+/// that is not a checkpoint, has another version or byte order, is truncated ("truncated at byte
+/// N"), is damaged
 /// ("checksum mismatch"), or holds lengths larger than what is left of the file.
 Checkpoint readCheckpoint(const std::filesystem::path& file);
 

@@ -38,7 +38,8 @@ bool parseDouble(const std::string& s, double& v, bool allow_non_finite) {
   const char* first = s.data();
   if (*first == '+') ++first;
   const auto res = std::from_chars(first, s.data() + s.size(), v);
-  return res.ec == std::errc() && res.ptr == s.data() + s.size() && (allow_non_finite || std::isfinite(v));
+  return res.ec == std::errc() && res.ptr == s.data() + s.size() &&
+         (allow_non_finite || std::isfinite(v));
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -49,8 +50,10 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::map<std::string, std::vector<double>> readNumericCsv(const fs::path& path, const std::vector<std::string>& required,
-                                                          Problems& problems, const CsvReadOptions& options) {
+std::map<std::string, std::vector<double>> readNumericCsv(const fs::path& path,
+                                                          const std::vector<std::string>& required,
+                                                          Problems& problems,
+                                                          const CsvReadOptions& options) {
   std::map<std::string, std::vector<double>> cols;
   const std::string name = path.string();
   if (!fs::is_regular_file(path)) {
@@ -93,8 +96,9 @@ std::map<std::string, std::vector<double>> readNumericCsv(const fs::path& path, 
     const auto fields = splitCsvLine(line);
     if (fields.size() != header.size()) {
       if (bad++ < kMaxListed) {
-        problems.add(name + ": line " + std::to_string(line_no) + " has " + std::to_string(fields.size()) +
-                     " fields, the header has " + std::to_string(header.size()));
+        problems.add(name + ": line " + std::to_string(line_no) + " has " +
+                     std::to_string(fields.size()) + " fields, the header has " +
+                     std::to_string(header.size()));
       }
       continue;
     }
@@ -104,14 +108,16 @@ std::map<std::string, std::vector<double>> readNumericCsv(const fs::path& path, 
       const auto& s = fields[static_cast<std::size_t>(index[c])];
       if (!parseDouble(s, v, options.allow_non_finite)) {
         if (bad++ < kMaxListed) {
-          problems.add(name + ": line " + std::to_string(line_no) + ", column '" + required[c] + "': '" + s + what);
+          problems.add(name + ": line " + std::to_string(line_no) + ", column '" + required[c] +
+                       "': '" + s + what);
         }
         v = 0.0;
       }
       cols[required[c]].push_back(v);
     }
   }
-  if (bad > kMaxListed) problems.add(name + ": " + std::to_string(bad - kMaxListed) + " more bad fields");
+  if (bad > kMaxListed)
+    problems.add(name + ": " + std::to_string(bad - kMaxListed) + " more bad fields");
   if (rows == 0 && !options.allow_empty) problems.add(name + ": no data rows (the table is empty)");
   return cols;
 }

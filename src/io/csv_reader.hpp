@@ -13,7 +13,8 @@
 namespace subgrade::io {
 
 struct CsvReadOptions {
-  /// Accept nan and inf (e.g. a run's own exact checkpoint rows); otherwise a non-finite value is a problem.
+  /// Accept nan and inf (e.g. a run's own exact checkpoint rows); otherwise a non-finite value is a
+  /// problem.
   bool allow_non_finite = false;
   /// Accept a header without data rows; otherwise "no data rows" is a problem.
   bool allow_empty = false;
@@ -25,6 +26,7 @@ struct CsvReadOptions {
 /// unusable).
 std::map<std::string, std::vector<double>> readNumericCsv(const std::filesystem::path& path,
                                                           const std::vector<std::string>& required,
-                                                          Problems& problems, const CsvReadOptions& options = {});
+                                                          Problems& problems,
+                                                          const CsvReadOptions& options = {});
 
 }  // namespace subgrade::io

@@ -35,10 +35,13 @@ void OutputFile::commit() {
   const bool ok = std::fflush(m_file) == 0 && std::ferror(m_file) == 0;
   const int close_rc = std::fclose(m_file);
   m_file = nullptr;
-  if (!ok || close_rc != 0) throw IoError("cannot write " + m_tmp.string() + ": " + std::strerror(errno));
+  if (!ok || close_rc != 0)
+    throw IoError("cannot write " + m_tmp.string() + ": " + std::strerror(errno));
   std::error_code ec;
   std::filesystem::rename(m_tmp, m_path, ec);
-  if (ec) throw IoError("cannot rename " + m_tmp.string() + " to " + m_path.string() + ": " + ec.message());
+  if (ec)
+    throw IoError("cannot rename " + m_tmp.string() + " to " + m_path.string() + ": " +
+                  ec.message());
   m_committed = true;
 }
 

@@ -13,27 +13,39 @@ namespace subgrade::io {
 /// timeseries.csv of a plate-load scenario: one row per output.sample_interval.
 struct TimeSeriesCsv {
   static constexpr std::string_view file = "timeseries.csv";
-  static constexpr std::string_view t = "t";                                 ///< force time [s]
-  static constexpr std::string_view F = "F";                                 ///< plate load, downward [N]
-  static constexpr std::string_view plate_settlement = "plate_settlement";   ///< since t_ref, positive down [m]
-  static constexpr std::string_view tiles_force_z = "tiles_force_z";         ///< on the tiles, positive down [N]
-  static constexpr std::string_view tiles_mean_uz = "tiles_mean_uz";         ///< since t_ref, negative down [m]
-  static constexpr std::string_view tiles_max_uz = "tiles_max_uz";           ///< largest |uz|, signed [m]
-  static constexpr std::string_view kinetic_energy = "kinetic_energy";       ///< of all bodies [J]
-  static constexpr std::string_view unbalanced_force = "unbalanced_force";   ///< mean net / mean contact force [-]
-  static constexpr std::array<std::string_view, 8> columns = {
-      t, F, plate_settlement, tiles_force_z, tiles_mean_uz, tiles_max_uz, kinetic_energy, unbalanced_force};
+  static constexpr std::string_view t = "t";  ///< force time [s]
+  static constexpr std::string_view F = "F";  ///< plate load, downward [N]
+  static constexpr std::string_view plate_settlement =
+      "plate_settlement";  ///< since t_ref, positive down [m]
+  static constexpr std::string_view tiles_force_z =
+      "tiles_force_z";  ///< on the tiles, positive down [N]
+  static constexpr std::string_view tiles_mean_uz =
+      "tiles_mean_uz";  ///< since t_ref, negative down [m]
+  static constexpr std::string_view tiles_max_uz = "tiles_max_uz";  ///< largest |uz|, signed [m]
+  static constexpr std::string_view kinetic_energy = "kinetic_energy";  ///< of all bodies [J]
+  static constexpr std::string_view unbalanced_force =
+      "unbalanced_force";  ///< mean net / mean contact force [-]
+  static constexpr std::array<std::string_view, 8> columns = {t,
+                                                              F,
+                                                              plate_settlement,
+                                                              tiles_force_z,
+                                                              tiles_mean_uz,
+                                                              tiles_max_uz,
+                                                              kinetic_energy,
+                                                              unbalanced_force};
 };
 
 /// tiles.csv of a plate-load scenario: one row per bottom tile.
 struct TilesCsv {
   static constexpr std::string_view file = "tiles.csv";
-  static constexpr std::string_view i = "i";    ///< index along x, 0..tiles_nx-1 [-]
-  static constexpr std::string_view j = "j";    ///< index along y, 0..tiles_ny-1 [-]
-  static constexpr std::string_view x = "x";    ///< centre x [m]
-  static constexpr std::string_view y = "y";    ///< centre y [m]
-  static constexpr std::string_view Fz = "Fz";  ///< vertical force from the layer, positive down [N]
-  static constexpr std::string_view uz = "uz";  ///< vertical displacement since t_ref, negative down [m]
+  static constexpr std::string_view i = "i";  ///< index along x, 0..tiles_nx-1 [-]
+  static constexpr std::string_view j = "j";  ///< index along y, 0..tiles_ny-1 [-]
+  static constexpr std::string_view x = "x";  ///< centre x [m]
+  static constexpr std::string_view y = "y";  ///< centre y [m]
+  static constexpr std::string_view Fz =
+      "Fz";  ///< vertical force from the layer, positive down [N]
+  static constexpr std::string_view uz =
+      "uz";  ///< vertical displacement since t_ref, negative down [m]
   static constexpr std::array<std::string_view, 6> columns = {i, j, x, y, Fz, uz};
 };
 
@@ -51,17 +63,20 @@ struct ParticlesCsv {
   static constexpr std::string_view vx = "vx";  ///< velocity x [m/s]
   static constexpr std::string_view vy = "vy";  ///< velocity y [m/s]
   static constexpr std::string_view vz = "vz";  ///< velocity z [m/s]
-  static constexpr std::array<std::string_view, 11> columns = {id, x, y, z, r, ux, uy, uz, vx, vy, vz};
+  static constexpr std::array<std::string_view, 11> columns = {id, x,  y,  z,  r, ux,
+                                                               uy, uz, vx, vy, vz};
 };
 
 /// load_settlement.csv of a din18134 scenario: one row per reading at the end of a hold.
 struct LoadSettlementCsv {
   static constexpr std::string_view file = "load_settlement.csv";
-  static constexpr std::string_view cycle = "cycle";            ///< 1 first loading and unloading, 2 reloading [-]
-  static constexpr std::string_view branch = "branch";          ///< 0 loading, 1 unloading [-]
-  static constexpr std::string_view sigma = "sigma";            ///< nominal stress under the plate [Pa]
-  static constexpr std::string_view settlement = "settlement";  ///< since the preload, positive down [m]
-  static constexpr std::string_view t = "t";                    ///< time of the reading [s]
+  static constexpr std::string_view cycle =
+      "cycle";  ///< 1 first loading and unloading, 2 reloading [-]
+  static constexpr std::string_view branch = "branch";  ///< 0 loading, 1 unloading [-]
+  static constexpr std::string_view sigma = "sigma";    ///< nominal stress under the plate [Pa]
+  static constexpr std::string_view settlement =
+      "settlement";                           ///< since the preload, positive down [m]
+  static constexpr std::string_view t = "t";  ///< time of the reading [s]
   static constexpr std::array<std::string_view, 5> columns = {cycle, branch, sigma, settlement, t};
 };
 
@@ -75,7 +90,8 @@ struct SoftContactCsv {
   static constexpr std::string_view x_ref = "x_ref";  ///< position of m_I, reference [m]
   static constexpr std::string_view y_ref = "y_ref";  ///< position of m_II, reference [m]
   static constexpr std::string_view R_ref = "R_ref";  ///< contact force, reference [N]
-  static constexpr std::array<std::string_view, 7> columns = {t, x_dem, y_dem, R_dem, x_ref, y_ref, R_ref};
+  static constexpr std::array<std::string_view, 7> columns = {t,     x_dem, y_dem, R_dem,
+                                                              x_ref, y_ref, R_ref};
 };
 
 /// The header line of a CSV with these columns, comma-separated, without the newline.

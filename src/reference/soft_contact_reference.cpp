@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <cstddef>
-
-#include <boost/numeric/odeint.hpp>
 
 #include "core/error.hpp"
 
@@ -35,7 +34,7 @@ struct Rhs {
   bool touching;
 
   void operator()(const State& s, State& ds, double /*t*/) const {
-    const double R = touching ? p->k3 * (s[kX] - s[kY]) : 0.0;         // Eq. (2.5)_2
+    const double R = touching ? p->k3 * (s[kX] - s[kY]) : 0.0;                 // Eq. (2.5)_2
     const double z_dot = ((p->k1 * s[kY]) - (p->k1 + p->k2) * s[kZ]) / p->c2;  // Eq. (2.3)_3
     ds[kX] = s[kXDot];
     ds[kXDot] = -R / p->m_I + p->g;  // Eq. (2.3)_1
@@ -82,11 +81,12 @@ void requireFinite(Problems& problems, const char* name, double value, const cha
 }  // namespace
 
 int SoftContactSolution::contactEpisodes() const {
-  return static_cast<int>(
-      std::count_if(events.begin(), events.end(), [](const SoftContactEvent& e) { return e.touching; }));
+  return static_cast<int>(std::count_if(events.begin(), events.end(),
+                                        [](const SoftContactEvent& e) { return e.touching; }));
 }
 
-std::vector<std::string> validateSoftContact(const SoftContactParams& p, double t_end, double sample_dt) {
+std::vector<std::string> validateSoftContact(const SoftContactParams& p, double t_end,
+                                             double sample_dt) {
   Problems problems;
   requirePositive(problems, "m_I", p.m_I, "kg");
   requirePositive(problems, "m_II", p.m_II, "kg");
@@ -127,7 +127,8 @@ SoftContactSolution solveSoftContact(const SoftContactParams& p, double t_end, d
   sol.samples.push_back(makeSample(p, 0.0, s));
   std::size_t next = 1;
 
-  auto stepper = odeint::make_dense_output(p.abs_tol, p.rel_tol, odeint::runge_kutta_dopri5<State>());
+  auto stepper =
+      odeint::make_dense_output(p.abs_tol, p.rel_tol, odeint::runge_kutta_dopri5<State>());
   // Initial step: a small fraction of the fastest period (the box on its springs); the controller
   // adapts from there.
   const double fastest_omega = std::sqrt((p.k1 + p.k3) / p.m_II + p.k3 / p.m_I);

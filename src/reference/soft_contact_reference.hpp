@@ -24,11 +24,11 @@ struct SoftContactParams {
 
 /// One sample of the reference solution.
 struct SoftContactSample {
-  double t = 0.0;   ///< time [s]
-  double x = 0.0;   ///< displacement of m_I, positive down, 0 at first touch [m]
-  double y = 0.0;   ///< displacement of m_II (the box's top face), positive down [m]
-  double z = 0.0;   ///< Kelvin-Voigt displacement [m]
-  double R = 0.0;   ///< contact force [N]
+  double t = 0.0;           ///< time [s]
+  double x = 0.0;           ///< displacement of m_I, positive down, 0 at first touch [m]
+  double y = 0.0;           ///< displacement of m_II (the box's top face), positive down [m]
+  double z = 0.0;           ///< Kelvin-Voigt displacement [m]
+  double R = 0.0;           ///< contact force [N]
   double x_dot = 0.0;       ///< velocity of m_I, positive down [m/s]
   double y_dot = 0.0;       ///< velocity of m_II, positive down [m/s]
   double dissipated = 0.0;  ///< energy dissipated by the dashpot c2 since t = 0 [J]
@@ -36,8 +36,8 @@ struct SoftContactSample {
 
 /// A located contact switch (x - y crossing zero).
 struct SoftContactEvent {
-  double t = 0.0;        ///< time of the switch [s]
-  bool touching = false; ///< true: contact starts; false: contact ends
+  double t = 0.0;         ///< time of the switch [s]
+  bool touching = false;  ///< true: contact starts; false: contact ends
 };
 
 struct SoftContactSolution {
@@ -49,7 +49,8 @@ struct SoftContactSolution {
 
 /// Every problem with the inputs of solveSoftContact, one line each naming the parameter, its value
 /// and the allowed range; empty when all is well.
-std::vector<std::string> validateSoftContact(const SoftContactParams& p, double t_end, double sample_dt);
+std::vector<std::string> validateSoftContact(const SoftContactParams& p, double t_end,
+                                             double sample_dt);
 
 /// Solves on [0, t_end] and samples at t = i * sample_dt (i = 0, 1, ...). Throws InputError on bad
 /// parameters.

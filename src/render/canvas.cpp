@@ -18,7 +18,10 @@ void color(Rgb c, double alpha) {
 }  // namespace
 
 Canvas::Canvas(int width, int height, int supersample)
-    : m_width(width), m_height(height), m_ss(supersample), m_gl(width * supersample, height * supersample) {
+    : m_width(width),
+      m_height(height),
+      m_ss(supersample),
+      m_gl(width * supersample, height * supersample) {
   SUBGRADE_ASSERT(supersample >= 1 && supersample <= 4, "supersampling factor must be in 1..4");
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClearDepth(1.0);
@@ -117,8 +120,8 @@ void Canvas::disc(Point c, double radius) {
   }
 }
 
-void Canvas::polyline(const std::vector<Point>& pts_in, double w, Rgb c, const std::vector<double>& dash,
-                      bool closed) {
+void Canvas::polyline(const std::vector<Point>& pts_in, double w, Rgb c,
+                      const std::vector<double>& dash, bool closed) {
   std::vector<Point> pts = pts_in;
   if (closed && !pts.empty()) pts.push_back(pts.front());
   if (pts.size() < 2) return;
@@ -220,8 +223,8 @@ std::string tickLabel(double v, double step) {
   return out;
 }
 
-void drawGrid(Canvas& cv, const Axes& ax, const std::vector<double>& xticks, const std::vector<double>& yticks,
-              const PlotStyle& st) {
+void drawGrid(Canvas& cv, const Axes& ax, const std::vector<double>& xticks,
+              const std::vector<double>& yticks, const PlotStyle& st) {
   for (double x : xticks) {
     const double p = ax.px(x);
     cv.fillRect({p - 0.75, ax.frame.top, p + 0.75, ax.frame.bottom}, st.grid);
@@ -232,8 +235,9 @@ void drawGrid(Canvas& cv, const Axes& ax, const std::vector<double>& xticks, con
   }
 }
 
-void drawAxes(Canvas& cv, const Axes& ax, const std::vector<double>& xticks, const std::vector<double>& yticks,
-              bool x_labels, const std::string& xlabel, const std::string& ylabel, const PlotStyle& st) {
+void drawAxes(Canvas& cv, const Axes& ax, const std::vector<double>& xticks,
+              const std::vector<double>& yticks, bool x_labels, const std::string& xlabel,
+              const std::string& ylabel, const PlotStyle& st) {
   const auto& f = ax.frame;
   cv.strokeRect(f, st.frame_width, st.ink);
   const double xstep = xticks.size() > 1 ? xticks[1] - xticks[0] : 1.0;
@@ -243,8 +247,8 @@ void drawAxes(Canvas& cv, const Axes& ax, const std::vector<double>& xticks, con
     const double p = ax.px(x);
     cv.fillRect({p - hw, f.bottom, p + hw, f.bottom + st.tick_length}, st.ink);
     if (x_labels) {
-      cv.text(tickLabel(x, xstep), p, f.bottom + st.tick_length + 6, st.tick_font, st.ink, HAlign::Center,
-              VAlign::Top);
+      cv.text(tickLabel(x, xstep), p, f.bottom + st.tick_length + 6, st.tick_font, st.ink,
+              HAlign::Center, VAlign::Top);
     }
   }
   int widest = 0;
@@ -260,14 +264,15 @@ void drawAxes(Canvas& cv, const Axes& ax, const std::vector<double>& xticks, con
             st.label_font, st.ink, HAlign::Center, VAlign::Top);
   }
   if (!ylabel.empty()) {
-    cv.text(ylabel, f.left - st.tick_length - 20 - widest - st.label_font * 0.45, (f.top + f.bottom) / 2.0,
-            st.label_font, st.ink, HAlign::Center, VAlign::Middle, true);
+    cv.text(ylabel, f.left - st.tick_length - 20 - widest - st.label_font * 0.45,
+            (f.top + f.bottom) / 2.0, st.label_font, st.ink, HAlign::Center, VAlign::Middle, true);
   }
 }
 
-void drawColorBar(Canvas& cv, const PixelRect& r_in, const ColorScale& scale, const std::string& label,
-                  const PlotStyle& st) {
-  const PixelRect r{std::round(r_in.left), std::round(r_in.top), std::round(r_in.right), std::round(r_in.bottom)};
+void drawColorBar(Canvas& cv, const PixelRect& r_in, const ColorScale& scale,
+                  const std::string& label, const PlotStyle& st) {
+  const PixelRect r{std::round(r_in.left), std::round(r_in.top), std::round(r_in.right),
+                    std::round(r_in.bottom)};
   const int rows = static_cast<int>(r.height());
   SUBGRADE_ASSERT(rows >= 2, "colour bar needs at least two pixel rows");
   for (int k = 0; k < rows; ++k) {
@@ -285,11 +290,12 @@ void drawColorBar(Canvas& cv, const PixelRect& r_in, const ColorScale& scale, co
     cv.fillRect({r.right + lw, y - 1.0, r.right + lw + st.tick_length, y + 1.0}, st.ink);
     const std::string s = tickLabel(v, step);
     widest = std::max(widest, cv.measure(s, st.tick_font).width);
-    cv.text(s, r.right + lw + st.tick_length + 6, y, st.tick_font, st.ink, HAlign::Left, VAlign::Middle);
+    cv.text(s, r.right + lw + st.tick_length + 6, y, st.tick_font, st.ink, HAlign::Left,
+            VAlign::Middle);
   }
   if (!label.empty()) {
-    cv.text(label, r.right + st.tick_length + 22 + widest + st.label_font * 0.5, (r.top + r.bottom) / 2.0,
-            st.label_font, st.ink, HAlign::Center, VAlign::Middle, true);
+    cv.text(label, r.right + st.tick_length + 22 + widest + st.label_font * 0.5,
+            (r.top + r.bottom) / 2.0, st.label_font, st.ink, HAlign::Center, VAlign::Middle, true);
   }
 }
 

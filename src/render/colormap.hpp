@@ -12,7 +12,8 @@ inline constexpr int kViridisSize = 256;
 /// Entry k (0..255) of the viridis table, sRGB components in [0, 1].
 std::array<double, 3> viridisEntry(int k);
 
-/// Viridis at s in [0, 1] (clamped; NaN maps to 0): linear between table entries, rounded to 8 bits.
+/// Viridis at s in [0, 1] (clamped; NaN maps to 0): linear between table entries, rounded to 8
+/// bits.
 Rgb viridis(double s);
 
 /// Maps values linearly from [lo, hi] (any unit) onto viridis [0, 1], clamping outside.

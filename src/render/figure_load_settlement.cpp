@@ -1,5 +1,3 @@
-#include "render/figures.hpp"
-
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/types.hpp"
 #include "render/figure_parts.hpp"
+#include "render/figures.hpp"
 
 namespace subgrade::render {
 
@@ -17,7 +16,9 @@ using namespace detail;
 
 // ---------------------------------------------------------------- Fig. 8
 
-Rgb loadSettlementColor(const std::string& scenario) { return scenario == "fixed" ? kDemColor : kRefColor; }
+Rgb loadSettlementColor(const std::string& scenario) {
+  return scenario == "fixed" ? kDemColor : kRefColor;
+}
 
 RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all) {
   std::vector<const PlateLoadScenario*> din;
@@ -57,7 +58,8 @@ RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all) {
     const auto& ls = sc->load_settlement;
     const Rgb c = loadSettlementColor(sc->scene.scenario);
     std::vector<Point> path;
-    for (const auto& q : ls.readings) path.push_back({ax.px(q.sigma / 1e3), ax.py(q.settlement * 1e3)});
+    for (const auto& q : ls.readings)
+      path.push_back({ax.px(q.sigma / 1e3), ax.py(q.settlement * 1e3)});
     cv.polyline(path, 1.6, c);
     if (ls.complete) {
       double start = ls.readings.front().sigma;  // both branches start at the preload
@@ -74,20 +76,24 @@ RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all) {
         cv.fillRect({p.x - 7, p.y - 7, p.x + 7, p.y + 7}, c);
       } else {
         cv.fillConvex({{p.x, p.y - 10}, {p.x + 10, p.y}, {p.x, p.y + 10}, {p.x - 10, p.y}}, c);
-        cv.fillConvex({{p.x, p.y - 5}, {p.x + 5, p.y}, {p.x, p.y + 5}, {p.x - 5, p.y}}, {255, 255, 255});
+        cv.fillConvex({{p.x, p.y - 5}, {p.x + 5, p.y}, {p.x, p.y + 5}, {p.x - 5, p.y}},
+                      {255, 255, 255});
       }
     }
   }
   cv.unclip();
-  drawAxes(cv, ax, xt, yt, true, "nominal stress under the plate \u03c3_{0} [kPa]", "settlement s [mm]", st);
+  drawAxes(cv, ax, xt, yt, true, "nominal stress under the plate \u03c3_{0} [kPa]",
+           "settlement s [mm]", st);
 
   const double plate_mm = 2.0 * din.front()->scene.plate_radius * 1000.0;
-  cv.text("Load-settlement curves, static plate load test (DIN 18134 protocol, plate " + fmt("%.0f", plate_mm) +
-              " mm)",
+  cv.text("Load-settlement curves, static plate load test (DIN 18134 protocol, plate " +
+              fmt("%.0f", plate_mm) + " mm)",
           frame.left, 60, st.title_font, kInk);
-  cv.text("readings at the ends of the holds: \u25a0 loading, \u25c7 unloading; dashed: fitted parabolas "
-          "s = a_{0} + a_{1}\u03c3 + a_{2}\u03c3^{2}",
-          frame.left, 100, st.tick_font - 4, {80, 80, 80});
+  cv.text(
+      "readings at the ends of the holds: \u25a0 loading, \u25c7 unloading; dashed: fitted "
+      "parabolas "
+      "s = a_{0} + a_{1}\u03c3 + a_{2}\u03c3^{2}",
+      frame.left, 100, st.tick_font - 4, {80, 80, 80});
   // The moduli, one block per scenario, beside the plot.
   double y = frame.top + 20;
   const double lx = frame.right + 40;
@@ -98,12 +104,14 @@ RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all) {
     cv.text(sc->scene.scenario, lx + 58, y, st.label_font, kInk, HAlign::Left, VAlign::Middle);
     y += 50;
     if (ls.complete) {
-      const auto value = [](const char* f, double v) { return std::isfinite(v) ? fmt(f, v) : std::string("n/a"); };
-      cv.text("E_{v1} = " + value("%.4g", ls.first.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font, kInk,
-              HAlign::Left, VAlign::Middle);
+      const auto value = [](const char* f, double v) {
+        return std::isfinite(v) ? fmt(f, v) : std::string("n/a");
+      };
+      cv.text("E_{v1} = " + value("%.4g", ls.first.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font,
+              kInk, HAlign::Left, VAlign::Middle);
       y += 40;
-      cv.text("E_{v2} = " + value("%.4g", ls.reload.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font, kInk,
-              HAlign::Left, VAlign::Middle);
+      cv.text("E_{v2} = " + value("%.4g", ls.reload.Ev / 1e6) + " MN/m^{2}", lx, y, st.tick_font,
+              kInk, HAlign::Left, VAlign::Middle);
       y += 40;
       cv.text("E_{v2}/E_{v1} = " + value("%.3g", ls.ratio), lx, y, st.tick_font, kInk, HAlign::Left,
               VAlign::Middle);
@@ -113,7 +121,8 @@ RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all) {
       y += 40;
     }
     if (ls.failed) {
-      cv.text("failed before \u03c3_{max}", lx, y, st.tick_font, {170, 30, 30}, HAlign::Left, VAlign::Middle);
+      cv.text("failed before \u03c3_{max}", lx, y, st.tick_font, {170, 30, 30}, HAlign::Left,
+              VAlign::Middle);
       y += 40;
     }
     y += 40;

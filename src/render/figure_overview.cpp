@@ -1,5 +1,3 @@
-#include "render/figures.hpp"
-
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/types.hpp"
 #include "render/figure_parts.hpp"
+#include "render/figures.hpp"
 
 namespace subgrade::render {
 
@@ -23,8 +22,8 @@ void lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
   const Vec3 f = (target - eye).normalized();
   const Vec3 sv = f.cross(up).normalized();
   const Vec3 u = sv.cross(f);
-  const double m[16] = {sv.x(), u.x(), -f.x(), 0, sv.y(), u.y(), -f.y(), 0, sv.z(), u.z(), -f.z(), 0,
-                        -sv.dot(eye), -u.dot(eye), f.dot(eye), 1};
+  const double m[16] = {sv.x(), u.x(), -f.x(), 0, sv.y(),       u.y(),       -f.y(),     0,
+                        sv.z(), u.z(), -f.z(), 0, -sv.dot(eye), -u.dot(eye), f.dot(eye), 1};
   glMultMatrixd(m);
 }
 
@@ -67,10 +66,13 @@ Image renderOverview(const PlateLoadScenario& sc) {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   setupLight({-0.45f, 0.65f, 0.62f, 0.0f}, 0.38f, 0.70f, 0.20f);
-  // Camera in front of the x = L, y = 0 corner: the walls x = 0 and y = L stay, the near two are cut away.
+  // Camera in front of the x = L, y = 0 corner: the walls x = 0 and y = L stay, the near two are
+  // cut away.
   const Vec3 target(0.5 * L, 0.5 * L, 0.35 * z_top);
-  const double az = 38.0 * std::numbers::pi / 180.0, el = 30.0 * std::numbers::pi / 180.0, dist = 2.55 * L;
-  const Vec3 eye = target + dist * Vec3(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
+  const double az = 38.0 * std::numbers::pi / 180.0, el = 30.0 * std::numbers::pi / 180.0,
+               dist = 2.55 * L;
+  const Vec3 eye =
+      target + dist * Vec3(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
   lookAt(eye, target, {0, 0, 1});
 
   // Far walls, a floor slab under the tiles, tiles.
@@ -114,7 +116,8 @@ Image renderOverview(const PlateLoadScenario& sc) {
   glDeleteLists(list, 1);
 
   // The plate: a right prism over the polygon (vertex k at angle 2 pi k / edges).
-  const double pz0 = s.plate_center[2] - s.plate_thickness / 2, pz1 = s.plate_center[2] + s.plate_thickness / 2;
+  const double pz0 = s.plate_center[2] - s.plate_thickness / 2,
+               pz1 = s.plate_center[2] + s.plate_thickness / 2;
   const double cx = s.plate_center[0], cy = s.plate_center[1], R = s.plate_radius;
   const int ne = s.plate_edges;
   glColor3ub(140, 152, 170);
@@ -138,11 +141,11 @@ Image renderOverview(const PlateLoadScenario& sc) {
   }
   glEnd();
   cv.begin2d();
-  cv.text("Plate-load set-up (" + s.scenario + " scenario, t = " + fmt("%.2f", s.t) + " s)", 60, 80, st.title_font,
-          kInk);
-  cv.text(std::to_string(sc.particles.size()) + " spheres on " + std::to_string(s.tiles_nx) + " x " +
-              std::to_string(s.tiles_ny) + " bottom elements, " + std::to_string(ne) + "-sided plate of diameter " +
-              fmt("%.2f", 2 * R) + " m; front walls cut away",
+  cv.text("Plate-load set-up (" + s.scenario + " scenario, t = " + fmt("%.2f", s.t) + " s)", 60, 80,
+          st.title_font, kInk);
+  cv.text(std::to_string(sc.particles.size()) + " spheres on " + std::to_string(s.tiles_nx) +
+              " x " + std::to_string(s.tiles_ny) + " bottom elements, " + std::to_string(ne) +
+              "-sided plate of diameter " + fmt("%.2f", 2 * R) + " m; front walls cut away",
           60, 122, st.tick_font, {80, 80, 80});
   return cv.finish();
 }

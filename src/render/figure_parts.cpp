@@ -12,10 +12,12 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-double norm3(const std::array<double, 3>& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+double norm3(const std::array<double, 3>& a) {
+  return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
 
-std::vector<Point> curve(const Axes& ax, const std::vector<double>& t, const std::vector<double>& y, double scale,
-                         double t0, double t1) {
+std::vector<Point> curve(const Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
+                         double scale, double t0, double t1) {
   std::vector<Point> pts;
   for (std::size_t k = 0; k < t.size(); ++k) {
     // One sample either side of the window so the line runs to the frame.
@@ -64,7 +66,8 @@ void setupLight(const std::array<float, 4>& dir, float ambient, float diffuse, f
   glLightfv(GL_LIGHT0, GL_AMBIENT, amb);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, dif);
   glLightfv(GL_LIGHT0, GL_SPECULAR, spe);
-  glLightfv(GL_LIGHT0, GL_POSITION, dir.data());  // w = 0: directional, in eye space (identity modelview)
+  glLightfv(GL_LIGHT0, GL_POSITION,
+            dir.data());  // w = 0: directional, in eye space (identity modelview)
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
@@ -87,7 +90,8 @@ void drawSphere(GLuint list, const std::array<double, 3>& c, double r) {
 /// Rasterises what has been drawn every `every` spheres: Mesa's software rasteriser bins a whole
 /// frame's triangles before drawing them. Rendering the paper preset's figures (57,000 spheres)
 /// peaked at 753 MB without flushing, 627 MB flushing every 4096 and 526 MB every 512 spheres
-/// (`/usr/bin/time -v plate-load render`). Depth-tested opaque drawing: the PNGs are byte-identical.
+/// (`/usr/bin/time -v plate-load render`). Depth-tested opaque drawing: the PNGs are
+/// byte-identical.
 void flushEvery(std::size_t k, std::size_t every) {
   if ((k + 1) % every == 0) glFlush();
 }

@@ -16,9 +16,9 @@ namespace subgrade::render::detail {
 inline constexpr int kSupersample = 3;  // 3 x 3 samples per pixel, box-filtered
 
 inline const Rgb kInk{30, 30, 30};
-inline const Rgb kDemColor{31, 78, 140};    // dark blue, dashed
-inline const Rgb kRefColor{242, 142, 43};   // orange, wide solid
-inline const Rgb kShade{90, 120, 200};      // zoom window marker
+inline const Rgb kDemColor{31, 78, 140};   // dark blue, dashed
+inline const Rgb kRefColor{242, 142, 43};  // orange, wide solid
+inline const Rgb kShade{90, 120, 200};     // zoom window marker
 inline const Rgb kTileFill{214, 214, 214};
 inline const Rgb kTileEdge{95, 95, 95};
 inline const Rgb kWallFill{190, 190, 190};
@@ -32,8 +32,8 @@ double norm3(const std::array<double, 3>& a);
 
 /// The points of series (t, y scale) inside [t0, t1] on the axes, with one sample either side of
 /// the window so the line runs to the frame.
-std::vector<Point> curve(const Axes& ax, const std::vector<double>& t, const std::vector<double>& y, double scale,
-                         double t0, double t1);
+std::vector<Point> curve(const Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
+                         double scale, double t0, double t1);
 
 /// Unit sphere as a display list (normals = positions), lat-long tessellation.
 GLuint sphereList(int slices, int stacks);

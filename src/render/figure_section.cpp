@@ -1,5 +1,3 @@
-#include "render/figures.hpp"
-
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/types.hpp"
 #include "render/figure_parts.hpp"
+#include "render/figures.hpp"
 
 namespace subgrade::render {
 
@@ -77,8 +76,8 @@ std::vector<Point> platePolygon(const SceneInfo& s, const Axes& ax) {
 
 // ---------------------------------------------------------------- Fig. 6
 
-RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scale_mm, const SectionRange& range,
-                             const std::string& title) {
+RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scale_mm,
+                             const SectionRange& range, const std::string& title) {
   const SceneInfo& s = sc.scene;
   PlotStyle st;
   const double wall_t = 0.015 * s.box_size;
@@ -139,9 +138,10 @@ RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scal
   cv.begin2d();
 
   // Plate: the prism cut through its centre along x (vertices on the x axis: full circumradius).
-  const double pz0 = s.plate_center[2] - s.plate_thickness / 2, pz1 = s.plate_center[2] + s.plate_thickness / 2;
-  const PixelRect plate{ax.px(s.plate_center[0] - s.plate_radius), ax.py(pz1), ax.px(s.plate_center[0] + s.plate_radius),
-                        ax.py(pz0)};
+  const double pz0 = s.plate_center[2] - s.plate_thickness / 2,
+               pz1 = s.plate_center[2] + s.plate_thickness / 2;
+  const PixelRect plate{ax.px(s.plate_center[0] - s.plate_radius), ax.py(pz1),
+                        ax.px(s.plate_center[0] + s.plate_radius), ax.py(pz0)};
   cv.clip(frame);
   cv.fillRect(plate, kPlateFill);
   cv.strokeRect(plate, 2.0, kInk);
@@ -156,21 +156,25 @@ RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scal
   const auto xt = niceTicks(0.0, s.box_size, 10);
   const auto zt = niceTicks(range.z_lo, z_hi, 5);
   drawAxes(cv, ax, xt, zt, true, "x [m]", "z [m]", st);
-  const PixelRect bar{frame.right + 60, frame.top + 0.08 * plot_h, frame.right + 100, frame.bottom - 0.08 * plot_h};
+  const PixelRect bar{frame.right + 60, frame.top + 0.08 * plot_h, frame.right + 100,
+                      frame.bottom - 0.08 * plot_h};
   drawColorBar(cv, bar, scale_mm, "displacement |u| [mm]", st);
   cv.text(title, frame.left, 52, st.title_font, kInk);
   cv.text("section y = " + fmt("%.3f", yc) + " m; particles with centres within " +
               fmt("%.0f", s.mean_diameter * 1000.0) + " mm of it (" + std::to_string(parts.size()) +
-              "); t = " + fmt("%.2f", s.t) + " s; displacement since t = " + fmt("%.2f", s.t_ref) + " s",
+              "); t = " + fmt("%.2f", s.t) + " s; displacement since t = " + fmt("%.2f", s.t_ref) +
+              " s",
           frame.left, 92, st.tick_font - 2, {80, 80, 80});
   RenderedFigure out{cv.finish(), frame, {}};
-  out.colorbar = {std::round(bar.left), std::round(bar.top), std::round(bar.right), std::round(bar.bottom)};
+  out.colorbar = {std::round(bar.left), std::round(bar.top), std::round(bar.right),
+                  std::round(bar.bottom)};
   return out;
 }
 
 // ---------------------------------------------------------------- Fig. 7
 
-RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& scale_n, const std::string& title) {
+RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& scale_n,
+                                const std::string& title) {
   const SceneInfo& s = sc.scene;
   PlotStyle st;
   const int W = 1400, H = 1200;
@@ -179,8 +183,8 @@ RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& s
   const Axes ax{frame, 0.0, s.box_size, 0.0, s.box_size};
   cv.fillRect(frame, {245, 245, 245});
   for (const auto& t : sc.tiles) {
-    const PixelRect r{ax.px(t.x - s.tile_size / 2), ax.py(t.y + s.tile_size / 2), ax.px(t.x + s.tile_size / 2),
-                      ax.py(t.y - s.tile_size / 2)};
+    const PixelRect r{ax.px(t.x - s.tile_size / 2), ax.py(t.y + s.tile_size / 2),
+                      ax.px(t.x + s.tile_size / 2), ax.py(t.y - s.tile_size / 2)};
     cv.fillRect(r, scale_n(t.fz));
   }
   // Plate outline: a dark line under a white one reads on every colour of the map.
@@ -196,11 +200,13 @@ RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& s
   cv.text(title, frame.left, 50, st.title_font, kInk);
   double total = 0.0;
   for (const auto& t : sc.tiles) total += t.fz;
-  cv.text(std::to_string(s.tiles_nx) + " x " + std::to_string(s.tiles_ny) + " bottom elements; sum of F_{z} = " +
-              fmt("%.0f", total) + " N; t = " + fmt("%.2f", s.t) + " s; white: plate outline",
+  cv.text(std::to_string(s.tiles_nx) + " x " + std::to_string(s.tiles_ny) +
+              " bottom elements; sum of F_{z} = " + fmt("%.0f", total) +
+              " N; t = " + fmt("%.2f", s.t) + " s; white: plate outline",
           frame.left, 88, st.tick_font - 2, {80, 80, 80});
   RenderedFigure out{cv.finish(), frame, {}};
-  out.colorbar = {std::round(bar.left), std::round(bar.top), std::round(bar.right), std::round(bar.bottom)};
+  out.colorbar = {std::round(bar.left), std::round(bar.top), std::round(bar.right),
+                  std::round(bar.bottom)};
   return out;
 }
 

@@ -1,5 +1,3 @@
-#include "render/figures.hpp"
-
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/types.hpp"
 #include "render/figure_parts.hpp"
+#include "render/figures.hpp"
 
 namespace subgrade::render {
 
@@ -21,8 +20,8 @@ struct Range {
   double lo, hi;
 };
 
-Range dataRange(const std::vector<double>& t, const std::vector<const std::vector<double>*>& ys, double t0, double t1,
-                double scale) {
+Range dataRange(const std::vector<double>& t, const std::vector<const std::vector<double>*>& ys,
+                double t0, double t1, double scale) {
   double lo = kInf, hi = -kInf;
   for (const auto* y : ys) {
     for (std::size_t k = 0; k < t.size(); ++k) {
@@ -39,8 +38,8 @@ Range dataRange(const std::vector<double>& t, const std::vector<const std::vecto
   return {lo - pad, hi + pad};
 }
 
-
-// First contact: from the first sample with R > 0 to the first later sample where both R are zero again.
+// First contact: from the first sample with R > 0 to the first later sample where both R are zero
+// again.
 Range firstImpactWindow(const SoftContactSeries& s) {
   double rmax = 0.0;
   for (std::size_t k = 0; k < s.t.size(); ++k) rmax = std::max({rmax, s.r_dem[k], s.r_ref[k]});
@@ -52,7 +51,8 @@ Range firstImpactWindow(const SoftContactSeries& s) {
       break;
     }
   }
-  if (rmax <= 0.0 || k0 == s.t.size()) return {0.42, 0.52};  // the paper's first impact (no contact in the data)
+  if (rmax <= 0.0 || k0 == s.t.size())
+    return {0.42, 0.52};  // the paper's first impact (no contact in the data)
   std::size_t k1 = s.t.size() - 1;
   for (std::size_t k = k0; k < s.t.size(); ++k) {
     if (std::max(s.r_dem[k], s.r_ref[k]) <= eps) {
@@ -65,9 +65,10 @@ Range firstImpactWindow(const SoftContactSeries& s) {
   return {std::max(s.t.front(), t0 - pad), std::min(s.t.back(), t1 + pad)};
 }
 
-void drawSeriesPanel(Canvas& cv, const Axes& ax, const SoftContactSeries& s, const std::vector<double>& dem,
-                     const std::vector<double>& ref, double scale, bool x_labels, const std::string& ylabel,
-                     const Range* mark, const PlotStyle& st) {
+void drawSeriesPanel(Canvas& cv, const Axes& ax, const SoftContactSeries& s,
+                     const std::vector<double>& dem, const std::vector<double>& ref, double scale,
+                     bool x_labels, const std::string& ylabel, const Range* mark,
+                     const PlotStyle& st) {
   const auto xt = niceTicks(ax.x0, ax.x1, ax.frame.width() > 600 ? 6 : 4);
   const auto yt = niceTicks(ax.y0, ax.y1, 5);
   drawGrid(cv, ax, xt, yt, st);
@@ -100,20 +101,24 @@ Image renderSoftContact(const SoftContactSeries& s) {
   const Range rz = dataRange(s.t, {&s.r_dem, &s.r_ref}, zoom.lo, zoom.hi, 1.0);
 
   const Axes a{main_top, t0, t1, xr.lo, xr.hi}, b{main_bot, t0, t1, rr.lo, rr.hi};
-  const Axes az{zoom_top, zoom.lo, zoom.hi, xz.lo, xz.hi}, bz{zoom_bot, zoom.lo, zoom.hi, rz.lo, rz.hi};
+  const Axes az{zoom_top, zoom.lo, zoom.hi, xz.lo, xz.hi},
+      bz{zoom_bot, zoom.lo, zoom.hi, rz.lo, rz.hi};
   drawSeriesPanel(cv, a, s, s.x_dem, s.x_ref, mm, false, "position x of m_{I} [mm]", &zoom, st);
   drawSeriesPanel(cv, b, s, s.r_dem, s.r_ref, 1.0, true, "contact force R [N]", &zoom, st);
   drawSeriesPanel(cv, az, s, s.x_dem, s.x_ref, mm, false, "x [mm]", nullptr, st);
   drawSeriesPanel(cv, bz, s, s.r_dem, s.r_ref, 1.0, true, "R [N]", nullptr, st);
 
-  cv.text("(a) position of mass m_{I} (positive down)", main_top.left, main_top.top - 22, st.title_font, kInk);
+  cv.text("(a) position of mass m_{I} (positive down)", main_top.left, main_top.top - 22,
+          st.title_font, kInk);
   cv.text("(b) contact force R", main_bot.left, main_bot.top - 22, st.title_font, kInk);
   cv.text("(c) zoom: first impact", zoom_top.left, zoom_top.top - 22, st.title_font, kInk);
   cv.text("(d) zoom: first impact", zoom_bot.left, zoom_bot.top - 22, st.title_font, kInk);
 
   // Legend in the lower right of (a), where x(t) has settled near zero and the area is free.
-  const std::string ref_label = "reference (analytic formulation, ODE)", dem_label = "DEM simulation";
-  const int text_w = std::max(cv.measure(ref_label, st.tick_font).width, cv.measure(dem_label, st.tick_font).width);
+  const std::string ref_label = "reference (analytic formulation, ODE)",
+                    dem_label = "DEM simulation";
+  const int text_w = std::max(cv.measure(ref_label, st.tick_font).width,
+                              cv.measure(dem_label, st.tick_font).width);
   const PixelRect lg{main_top.right - 22 - 135 - text_w, main_top.bottom - 130, main_top.right - 22,
                      main_top.bottom - 22};
   cv.fillRect(lg, {255, 255, 255}, 0.92);

@@ -13,7 +13,8 @@ namespace {
 void ensureDir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw IoError("cannot create the output folder " + dir.string());
+  if (ec || !fs::is_directory(dir))
+    throw IoError("cannot create the output folder " + dir.string());
 }
 
 }  // namespace
@@ -36,19 +37,26 @@ std::vector<fs::path> renderPlateLoadFigures(const fs::path& results_dir, const 
   for (const auto& sc : all) {
     const bool fixed = sc.scene.scenario == "fixed";
     const std::string tag = fixed ? "a_fixed" : "b_viscoelastic";
-    const std::string what = fixed ? "bottom elements fixed" : "bottom elements on the viscoelastic boundary condition";
-    images.emplace_back(out_dir / ("fig6" + tag + ".png"),
-                        renderSection(sc, u_scale, range, std::string(fixed ? "(a) " : "(b) ") +
-                                                              "Displacement of particles, " + what).image);
+    const std::string what =
+        fixed ? "bottom elements fixed" : "bottom elements on the viscoelastic boundary condition";
+    images.emplace_back(
+        out_dir / ("fig6" + tag + ".png"),
+        renderSection(sc, u_scale, range,
+                      std::string(fixed ? "(a) " : "(b) ") + "Displacement of particles, " + what)
+            .image);
     images.emplace_back(out_dir / ("fig7" + tag + ".png"),
-                        renderTileForces(sc, f_scale, std::string(fixed ? "(a) " : "(b) ") +
-                                                          "Reaction forces on bottom elements, " +
-                                                          (fixed ? "fixed" : "viscoelastic")).image);
+                        renderTileForces(sc, f_scale,
+                                         std::string(fixed ? "(a) " : "(b) ") +
+                                             "Reaction forces on bottom elements, " +
+                                             (fixed ? "fixed" : "viscoelastic"))
+                            .image);
   }
   images.emplace_back(out_dir / "overview.png", renderOverview(all.front()));
   bool any_din = false;
-  for (const auto& sc : all) any_din = any_din || (sc.has_load_settlement && !sc.load_settlement.readings.empty());
-  if (any_din) images.emplace_back(out_dir / "fig8_load_settlement.png", renderLoadSettlement(all).image);
+  for (const auto& sc : all)
+    any_din = any_din || (sc.has_load_settlement && !sc.load_settlement.readings.empty());
+  if (any_din)
+    images.emplace_back(out_dir / "fig8_load_settlement.png", renderLoadSettlement(all).image);
   ensureDir(out_dir);
   std::vector<fs::path> written;
   for (const auto& [path, img] : images) {

@@ -15,7 +15,8 @@ namespace subgrade::render {
 /// A rendered figure and where its data area and colour bar are (final pixels).
 struct RenderedFigure {
   Image image;         ///< the figure
-  PixelRect plot;      ///< data area: for the tile map, x in [0, box] left to right, y in [0, box] bottom to top
+  PixelRect plot;      ///< data area: for the tile map, x in [0, box] left to right, y in [0, box]
+                       ///< bottom to top
   PixelRect colorbar;  ///< colour bar: bottom pixel row viridis(0), top row viridis(1)
   /// Data values at the plot's left, right, bottom and top edges (Fig. 8: stress [kPa] left to
   /// right, settlement [mm] growing downward: y_bottom > y_top).
@@ -28,23 +29,29 @@ struct SectionRange {
   double z_hi = 1.0;  ///< top of the drawn region [m]
 };
 
-/// Fig. 5: x(t) and R(t), DEM against the reference, with a zoom on the first impact (1800 x 1150 px).
+/// Fig. 5: x(t) and R(t), DEM against the reference, with a zoom on the first impact (1800 x 1150
+/// px).
 Image renderSoftContact(const SoftContactSeries& s);
 
-/// Particles drawn in the cross-section: centres within one mean diameter of the plane y = plate centre y.
+/// Particles drawn in the cross-section: centres within one mean diameter of the plane y = plate
+/// centre y.
 std::vector<ParticleRecord> sectionParticles(const PlateLoadScenario& sc);
 /// Common colour scale of |u| [mm] over the section particles of all scenarios (0 to the largest).
 ColorScale displacementScaleMm(const std::vector<PlateLoadScenario>& all);
-/// Common colour scale of the tile force Fz [N] over all scenarios (min(0, smallest) to the largest).
+/// Common colour scale of the tile force Fz [N] over all scenarios (min(0, smallest) to the
+/// largest).
 ColorScale tileForceScale(const std::vector<PlateLoadScenario>& all);
 /// Common vertical extent of the cross-sections of all scenarios [m].
 SectionRange sectionRange(const std::vector<PlateLoadScenario>& all);
 
-/// Fig. 6: cross-section through the plate centre, particles shaded and coloured by |u| on `scale_mm`.
-RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scale_mm, const SectionRange& range,
-                             const std::string& title);
-/// Fig. 7: the tiles from above, each filled with scale(Fz) exactly, the plate's outline, a colour bar.
-RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& scale_n, const std::string& title);
+/// Fig. 6: cross-section through the plate centre, particles shaded and coloured by |u| on
+/// `scale_mm`.
+RenderedFigure renderSection(const PlateLoadScenario& sc, const ColorScale& scale_mm,
+                             const SectionRange& range, const std::string& title);
+/// Fig. 7: the tiles from above, each filled with scale(Fz) exactly, the plate's outline, a colour
+/// bar.
+RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& scale_n,
+                                const std::string& title);
 /// Fig. 8: the load-settlement curves of the scenarios with load_settlement.csv (DIN 18134
 /// protocol): readings at the ends of the holds joined in test order (filled squares loading,
 /// open diamonds unloading), the fitted parabolas of the first loading and the reloading
@@ -53,12 +60,14 @@ RenderedFigure renderTileForces(const PlateLoadScenario& sc, const ColorScale& s
 RenderedFigure renderLoadSettlement(const std::vector<PlateLoadScenario>& all);
 /// Line colour of a scenario in Fig. 8 ("fixed" blue, otherwise orange).
 Rgb loadSettlementColor(const std::string& scenario);
-/// Overview: perspective, lit, walls cut away: spheres, tiles and the polygonal plate (1600 x 1200 px).
+/// Overview: perspective, lit, walls cut away: spheres, tiles and the polygonal plate (1600 x 1200
+/// px).
 Image renderOverview(const PlateLoadScenario& sc);
 
 /// Fig. 5 from a soft_contact.csv; writes out_dir/fig5_soft_contact.png and returns the path.
 /// Throws InputError (nothing written) for a missing or malformed CSV.
-std::filesystem::path renderSoftContactFigure(const std::filesystem::path& csv, const std::filesystem::path& out_dir);
+std::filesystem::path renderSoftContactFigure(const std::filesystem::path& csv,
+                                              const std::filesystem::path& out_dir);
 
 /// Figs. 6, 7, the overview and, when a scenario holds load_settlement.csv, Fig. 8
 /// (fig8_load_settlement.png) from a plate-load results folder holding fixed/ and/or viscoelastic/;

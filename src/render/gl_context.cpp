@@ -25,8 +25,9 @@ thread_local CachedContext* t_cache = nullptr;
 }  // namespace
 
 struct OffscreenContext::Impl {
-  CachedContext* owned = nullptr;  // a context of its own (another one was alive), destroyed with it
-  CachedContext* used = nullptr;   // the one in use, cached or owned
+  CachedContext* owned =
+      nullptr;                    // a context of its own (another one was alive), destroyed with it
+  CachedContext* used = nullptr;  // the one in use, cached or owned
 };
 
 OffscreenContext::OffscreenContext(int width, int height)
@@ -62,8 +63,8 @@ OffscreenContext::OffscreenContext(int width, int height)
       OSMesaDestroyContext(c->ctx);
       delete m_impl->owned;
     }
-    throw IoError("OSMesa: cannot make a " + std::to_string(width) + " x " + std::to_string(height) +
-                  " px buffer current");
+    throw IoError("OSMesa: cannot make a " + std::to_string(width) + " x " +
+                  std::to_string(height) + " px buffer current");
   }
   c->in_use = true;
   m_impl->used = c;
@@ -91,7 +92,8 @@ Image OffscreenContext::readDownsampled(int factor) const {
   const int w = m_width / factor, h = m_height / factor;
   Image img(w, h);
   auto& out = img.bytes();
-  // RGBA, bottom row first (OSMesa's Y-up default); the figure is the upper-left m_width x m_height.
+  // RGBA, bottom row first (OSMesa's Y-up default); the figure is the upper-left m_width x
+  // m_height.
   const std::uint8_t* in = m_impl->used->buffer.data();
   const std::size_t stride = static_cast<std::size_t>(m_impl->used->width) * 4;
   const int n = factor * factor;
@@ -99,7 +101,8 @@ Image OffscreenContext::readDownsampled(int factor) const {
   for (int y = 0; y < h; ++y) {
     std::fill(sum.begin(), sum.end(), 0);
     for (int sy = 0; sy < factor; ++sy) {
-      const std::size_t row = static_cast<std::size_t>(m_impl->used->height - 1 - (y * factor + sy)) * stride;
+      const std::size_t row =
+          static_cast<std::size_t>(m_impl->used->height - 1 - (y * factor + sy)) * stride;
       for (int x = 0; x < m_width; ++x) {
         const std::size_t i = row + static_cast<std::size_t>(x) * 4;
         const std::size_t o = static_cast<std::size_t>(x / factor) * 3;
@@ -110,7 +113,8 @@ Image OffscreenContext::readDownsampled(int factor) const {
     }
     // Integer rounding keeps a uniform block exactly its colour (tile colours are tested exactly).
     const std::size_t dst = static_cast<std::size_t>(y) * w * 3;
-    for (std::size_t k = 0; k < sum.size(); ++k) out[dst + k] = static_cast<std::uint8_t>((sum[k] + n / 2) / n);
+    for (std::size_t k = 0; k < sum.size(); ++k)
+      out[dst + k] = static_cast<std::uint8_t>((sum[k] + n / 2) / n);
   }
   return img;
 }

@@ -21,12 +21,13 @@ class OffscreenContext {
   int width() const { return m_width; }    ///< [px]
   int height() const { return m_height; }  ///< [px]
   /// GL window row [px] of the figure's bottom row. The figure sits in the upper-left corner of a
-  /// possibly larger reused buffer, where llvmpipe (origin top-left inside) rasterizes it identically
-  /// whatever the buffer's height: add this to every glViewport / glScissor y.
+  /// possibly larger reused buffer, where llvmpipe (origin top-left inside) rasterizes it
+  /// identically whatever the buffer's height: add this to every glViewport / glScissor y.
   int yOffset() const;
   /// Finishes GL and returns the colour buffer, row 0 at the top.
   Image read() const;
-  /// Finishes GL and returns the colour buffer box-filtered down by `factor` (a divisor of both sizes).
+  /// Finishes GL and returns the colour buffer box-filtered down by `factor` (a divisor of both
+  /// sizes).
   Image readDownsampled(int factor) const;
 
  private:

@@ -2,8 +2,8 @@
 
 #include <png.h>
 
-#include <csetjmp>
 #include <cmath>
+#include <csetjmp>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -69,7 +69,8 @@ Image downsample(const Image& src, int factor) {
     for (int x = 0; x < out.width(); ++x) {
       int sum[3] = {0, 0, 0};
       for (int sy = 0; sy < factor; ++sy) {
-        const std::size_t row = (static_cast<std::size_t>(y * factor + sy) * src.width() + x * factor) * 3;
+        const std::size_t row =
+            (static_cast<std::size_t>(y * factor + sy) * src.width() + x * factor) * 3;
         for (int sx = 0; sx < factor * 3; sx += 3) {
           sum[0] += in[row + sx];
           sum[1] += in[row + sx + 1];
@@ -77,7 +78,8 @@ Image downsample(const Image& src, int factor) {
         }
       }
       const std::size_t o = (static_cast<std::size_t>(y) * out.width() + x) * 3;
-      // Integer rounding keeps a uniform block exactly its colour (tile colours are tested exactly).
+      // Integer rounding keeps a uniform block exactly its colour (tile colours are tested
+      // exactly).
       for (int c = 0; c < 3; ++c) dst[o + c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
     }
   }
@@ -95,14 +97,16 @@ void pngFlush(png_structp) {}
 bool encodeInto(const Image& img, std::vector<std::uint8_t>& out, png_structp png, png_infop info) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, &out, pngWriteToVector, pngFlush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width()), static_cast<png_uint_32>(img.height()), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width()),
+               static_cast<png_uint_32>(img.height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 6);
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
   const std::uint8_t* data = img.bytes().data();
   const std::size_t stride = static_cast<std::size_t>(img.width()) * 3;
-  for (int y = 0; y < img.height(); ++y) png_write_row(png, data + static_cast<std::size_t>(y) * stride);
+  for (int y = 0; y < img.height(); ++y)
+    png_write_row(png, data + static_cast<std::size_t>(y) * stride);
   png_write_end(png, nullptr);
   return true;
 }

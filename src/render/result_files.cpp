@@ -4,10 +4,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "io/csv_reader.hpp"
 #include "io/result_schema.hpp"
@@ -26,7 +25,9 @@ bool isInteger(double v) { return std::abs(v - std::round(v)) == 0.0 && std::abs
 using Columns = std::map<std::string, std::vector<double>>;
 
 // A column that readNumericCsv was asked for (it is there when the file read without problems).
-const std::vector<double>& column(const Columns& cols, std::string_view name) { return cols.at(std::string(name)); }
+const std::vector<double>& column(const Columns& cols, std::string_view name) {
+  return cols.at(std::string(name));
+}
 
 }  // namespace
 
@@ -38,16 +39,17 @@ SoftContactSeries readSoftContactCsv(const fs::path& csv) {
     const auto& t = column(cols, Csv::t);
     for (std::size_t k = 1; k < t.size(); ++k) {
       if (!(t[k] > t[k - 1])) {
-        problems.add(csv.string() + ": column 't' must increase, but row " + std::to_string(k + 1) + " has t = " +
-                     formatValue(t[k]) + " after t = " + formatValue(t[k - 1]));
+        problems.add(csv.string() + ": column 't' must increase, but row " + std::to_string(k + 1) +
+                     " has t = " + formatValue(t[k]) + " after t = " + formatValue(t[k - 1]));
         break;
       }
     }
     if (t.size() < 2) problems.add(csv.string() + ": needs at least two rows to draw curves");
   }
   problems.throwIfAny();
-  return {column(cols, Csv::t),     column(cols, Csv::x_dem), column(cols, Csv::y_dem), column(cols, Csv::R_dem),
-          column(cols, Csv::x_ref), column(cols, Csv::y_ref), column(cols, Csv::R_ref)};
+  return {column(cols, Csv::t),     column(cols, Csv::x_dem), column(cols, Csv::y_dem),
+          column(cols, Csv::R_dem), column(cols, Csv::x_ref), column(cols, Csv::y_ref),
+          column(cols, Csv::R_ref)};
 }
 
 namespace {
@@ -71,8 +73,8 @@ SceneInfo readScene(const fs::path& path, Problems& problems) {
     problems.add(name + ": expected a JSON object");
     return s;
   }
-  const auto number = [&](const nlohmann::json& obj, const std::string& key, const std::string& shown,
-                          double& out, bool positive) {
+  const auto number = [&](const nlohmann::json& obj, const std::string& key,
+                          const std::string& shown, double& out, bool positive) {
     if (!obj.contains(key)) {
       problems.add(name + ": missing key '" + shown + "'");
     } else if (!obj[key].is_number()) {
@@ -85,8 +87,8 @@ SceneInfo readScene(const fs::path& path, Problems& problems) {
       }
     }
   };
-  const auto integer = [&](const nlohmann::json& obj, const std::string& key, const std::string& shown, int& out,
-                           int lo) {
+  const auto integer = [&](const nlohmann::json& obj, const std::string& key,
+                           const std::string& shown, int& out, int lo) {
     double v = 0.0;
     number(obj, key, shown, v, false);
     if (obj.contains(key) && obj[key].is_number()) {
@@ -125,7 +127,8 @@ SceneInfo readScene(const fs::path& path, Problems& problems) {
       for (int k = 0; k < 3; ++k) {
         const auto& e = p["center"][static_cast<std::size_t>(k)];
         if (!e.is_number() || !std::isfinite(e.get<double>())) {
-          problems.add(name + ": 'plate.center' must be an array of 3 finite numbers, got " + p["center"].dump());
+          problems.add(name + ": 'plate.center' must be an array of 3 finite numbers, got " +
+                       p["center"].dump());
           break;
         }
         s.plate_center[static_cast<std::size_t>(k)] = e.get<double>();
@@ -151,8 +154,9 @@ void readLoadSettlement(const fs::path& dir, LoadSettlementResult& out, Problems
     for (std::size_t k = 0; k < cycle.size(); ++k) {
       const double cy = cycle[k], br = branch[k];
       if (!(cy == 1.0 || cy == 2.0) || !(br == 0.0 || br == 1.0)) {
-        problems.add(csv.string() + ": line " + std::to_string(k + 2) + ": cycle " + formatValue(cy) + ", branch " +
-                     formatValue(br) + " (allowed cycle 1 or 2, branch 0 or 1)");
+        problems.add(csv.string() + ": line " + std::to_string(k + 2) + ": cycle " +
+                     formatValue(cy) + ", branch " + formatValue(br) +
+                     " (allowed cycle 1 or 2, branch 0 or 1)");
         break;
       }
       out.readings.push_back({static_cast<int>(cy), static_cast<int>(br), column(c, Csv::sigma)[k],
@@ -181,7 +185,8 @@ void readLoadSettlement(const fs::path& dir, LoadSettlementResult& out, Problems
   out.failed = j.value("failed", false);
   if (!out.complete) return;
   // A modulus may be null (JSON's NaN or infinity: a branch whose parabola does not rise).
-  const auto number = [&](const nlohmann::json& o, const std::string& key, const std::string& shown, double& v) {
+  const auto number = [&](const nlohmann::json& o, const std::string& key, const std::string& shown,
+                          double& v) {
     const bool modulus = key == "Ev" || key == "Ev2_Ev1";
     if (modulus && o.contains(key) && o[key].is_null()) {
       v = std::numeric_limits<double>::quiet_NaN();
@@ -193,8 +198,9 @@ void readLoadSettlement(const fs::path& dir, LoadSettlementResult& out, Problems
     }
     v = o[key].get<double>();
   };
-  for (const auto& [key, rec] : {std::pair<const char*, BranchFitRecord*>{"first_loading", &out.first},
-                                 std::pair<const char*, BranchFitRecord*>{"reloading", &out.reload}}) {
+  for (const auto& [key, rec] :
+       {std::pair<const char*, BranchFitRecord*>{"first_loading", &out.first},
+        std::pair<const char*, BranchFitRecord*>{"reloading", &out.reload}}) {
     const std::string k = key;
     if (!j.contains(k) || !j[k].is_object()) {
       problems.add(name + ": missing object '" + k + "'");
@@ -227,7 +233,9 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
   const fs::path pcsv = dir / Pcsv::file;
   const Columns p = io::readNumericCsv(pcsv, io::columnNames(Pcsv::columns), problems);
   if (!p.empty()) {
-    const auto col = [&p](std::string_view name) -> const std::vector<double>& { return column(p, name); };
+    const auto col = [&p](std::string_view name) -> const std::vector<double>& {
+      return column(p, name);
+    };
     const std::size_t n = col(Pcsv::id).size();
     out.particles.resize(n);
     int bad_r = 0;
@@ -239,8 +247,8 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
       q.u = {col(Pcsv::ux)[k], col(Pcsv::uy)[k], col(Pcsv::uz)[k]};
       q.v = {col(Pcsv::vx)[k], col(Pcsv::vy)[k], col(Pcsv::vz)[k]};
       if (!(q.r > 0.0) && bad_r++ == 0) {
-        problems.add(pcsv.string() + ": line " + std::to_string(k + 2) + ": radius r = " + formatValue(q.r) +
-                     " must be positive");
+        problems.add(pcsv.string() + ": line " + std::to_string(k + 2) +
+                     ": radius r = " + formatValue(q.r) + " must be positive");
       }
     }
   }
@@ -249,7 +257,9 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
   const fs::path tcsv = dir / Tcsv::file;
   const Columns t = io::readNumericCsv(tcsv, io::columnNames(Tcsv::columns), problems);
   if (!t.empty()) {
-    const auto col = [&t](std::string_view name) -> const std::vector<double>& { return column(t, name); };
+    const auto col = [&t](std::string_view name) -> const std::vector<double>& {
+      return column(t, name);
+    };
     const std::size_t n = col(Tcsv::i).size();
     std::set<std::pair<int, int>> seen;
     int bad = 0;
@@ -259,23 +269,26 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
                             (!scene_ok || (i < out.scene.tiles_nx && jj < out.scene.tiles_ny));
       if (!in_range) {
         if (bad++ < kMaxListed) {
-          problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile index (i, j) = (" +
-                       formatValue(i) + ", " + formatValue(jj) + ") must be integers in 0..tiles_nx-1, 0..tiles_ny-1");
+          problems.add(tcsv.string() + ": line " + std::to_string(k + 2) +
+                       ": tile index (i, j) = (" + formatValue(i) + ", " + formatValue(jj) +
+                       ") must be integers in 0..tiles_nx-1, 0..tiles_ny-1");
         }
         continue;
       }
-      TileRecord r{static_cast<int>(i), static_cast<int>(jj), col(Tcsv::x)[k], col(Tcsv::y)[k], col(Tcsv::Fz)[k],
-                   col(Tcsv::uz)[k]};
+      TileRecord r{static_cast<int>(i), static_cast<int>(jj), col(Tcsv::x)[k],
+                   col(Tcsv::y)[k],     col(Tcsv::Fz)[k],     col(Tcsv::uz)[k]};
       if (!seen.insert({r.i, r.j}).second && bad++ < kMaxListed) {
-        problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile (" + std::to_string(r.i) + ", " +
-                     std::to_string(r.j) + ") appears twice");
+        problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile (" +
+                     std::to_string(r.i) + ", " + std::to_string(r.j) + ") appears twice");
       }
       out.tiles.push_back(r);
     }
     if (scene_ok && bad == 0 &&
-        out.tiles.size() != static_cast<std::size_t>(out.scene.tiles_nx) * static_cast<std::size_t>(out.scene.tiles_ny)) {
-      problems.add(tcsv.string() + ": has " + std::to_string(out.tiles.size()) + " tiles, scene.json says " +
-                   std::to_string(out.scene.tiles_nx) + " x " + std::to_string(out.scene.tiles_ny));
+        out.tiles.size() != static_cast<std::size_t>(out.scene.tiles_nx) *
+                                static_cast<std::size_t>(out.scene.tiles_ny)) {
+      problems.add(tcsv.string() + ": has " + std::to_string(out.tiles.size()) +
+                   " tiles, scene.json says " + std::to_string(out.scene.tiles_nx) + " x " +
+                   std::to_string(out.scene.tiles_ny));
     }
   }
   if (fs::exists(dir / io::LoadSettlementCsv::file)) {
@@ -297,7 +310,8 @@ std::vector<PlateLoadScenario> readPlateLoadResults(const fs::path& results_dir)
     if (fs::is_directory(dir)) out.push_back(readPlateLoadScenario(dir, problems));
   }
   if (out.empty() && problems.empty()) {
-    problems.add(results_dir.string() + ": holds neither fixed/ nor viscoelastic/ (plate-load results folder expected)");
+    problems.add(results_dir.string() +
+                 ": holds neither fixed/ nor viscoelastic/ (plate-load results folder expected)");
   }
   problems.throwIfAny();
   return out;

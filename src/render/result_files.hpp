@@ -1,6 +1,7 @@
 #pragma once
 /// Readers of the result files the figures are made from (soft-contact CSV, plate-load folder).
-/// Every problem is collected; the readers throw subgrade::InputError naming the file and the problem.
+/// Every problem is collected; the readers throw subgrade::InputError naming the file and the
+/// problem.
 #include <array>
 #include <filesystem>
 #include <string>
@@ -23,11 +24,11 @@ struct SoftContactSeries {
 
 /// One particle of particles.csv.
 struct ParticleRecord {
-  long id = 0;                       ///< body id
-  std::array<double, 3> x{};         ///< centre [m]
-  double r = 0.0;                    ///< radius [m]
-  std::array<double, 3> u{};         ///< displacement since the reference time [m]
-  std::array<double, 3> v{};         ///< velocity [m/s]
+  long id = 0;                ///< body id
+  std::array<double, 3> x{};  ///< centre [m]
+  double r = 0.0;             ///< radius [m]
+  std::array<double, 3> u{};  ///< displacement since the reference time [m]
+  std::array<double, 3> v{};  ///< velocity [m/s]
 };
 
 /// One tile of tiles.csv.
@@ -54,8 +55,8 @@ struct SceneInfo {
   double plate_thickness = 0.0;          ///< [m]
   int plate_edges = 0;                   ///< sides of the plate polygon
   double t = 0.0;                        ///< time of the snapshot [s]
-  double t_ref = 2.0;                    ///< reference time of the displacements (optional key, paper: 2 s) [s]
-  double mean_diameter = 0.0;            ///< mean particle diameter [m]
+  double t_ref = 2.0;  ///< reference time of the displacements (optional key, paper: 2 s) [s]
+  double mean_diameter = 0.0;  ///< mean particle diameter [m]
 };
 
 /// One settlement reading of load_settlement.csv (DIN 18134 protocol).
@@ -99,11 +100,12 @@ struct PlateLoadScenario {
 /// Reads a soft-contact CSV (header t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref); throws InputError.
 SoftContactSeries readSoftContactCsv(const std::filesystem::path& csv);
 
-/// Reads one scenario folder (particles.csv, tiles.csv, scene.json, and load_settlement.csv with ev.json
-/// when load_settlement.csv exists), adding every problem to `problems`.
+/// Reads one scenario folder (particles.csv, tiles.csv, scene.json, and load_settlement.csv with
+/// ev.json when load_settlement.csv exists), adding every problem to `problems`.
 PlateLoadScenario readPlateLoadScenario(const std::filesystem::path& dir, Problems& problems);
 
-/// Reads results_dir/fixed and/or results_dir/viscoelastic (at least one must exist); throws InputError.
+/// Reads results_dir/fixed and/or results_dir/viscoelastic (at least one must exist); throws
+/// InputError.
 std::vector<PlateLoadScenario> readPlateLoadResults(const std::filesystem::path& results_dir);
 
 }  // namespace subgrade::render

@@ -37,7 +37,8 @@ std::u32string decodeUtf8(const std::string& s) {
       extra = 3;
     }
     ++i;
-    for (int k = 0; k < extra && i < s.size(); ++k, ++i) cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3F);
+    for (int k = 0; k < extra && i < s.size(); ++k, ++i)
+      cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3F);
     out.push_back(cp);
   }
   return out;
@@ -67,7 +68,8 @@ struct Font::Impl {
   FT_Library lib = nullptr;
   FT_Face face = nullptr;
 
-  // Coverage bitmap of a laid-out string: origin (left end of the baseline) at (origin_x, origin_y).
+  // Coverage bitmap of a laid-out string: origin (left end of the baseline) at (origin_x,
+  // origin_y).
   struct Coverage {
     int width = 0, height = 0, origin_x = 0, origin_y = 0, advance = 0;
     std::vector<std::uint8_t> a;
@@ -89,8 +91,10 @@ struct Font::Impl {
     int pen = 0;
     for (const Run& run : splitRuns(text)) {
       const int px = run.shift == 0 ? size_px : static_cast<int>(std::lround(size_px * 0.72));
-      const int rise = run.shift == 0 ? 0 : (run.shift < 0 ? -static_cast<int>(std::lround(size_px * 0.2))
-                                                           : static_cast<int>(std::lround(size_px * 0.38)));
+      const int rise = run.shift == 0
+                           ? 0
+                           : (run.shift < 0 ? -static_cast<int>(std::lround(size_px * 0.2))
+                                            : static_cast<int>(std::lround(size_px * 0.38)));
       setSize(px);
       FT_UInt prev = 0;
       for (char32_t cp : run.text) {
@@ -102,9 +106,14 @@ struct Font::Impl {
         }
         if (FT_Load_Glyph(face, gi, FT_LOAD_RENDER | FT_LOAD_TARGET_LIGHT) != 0) continue;
         const FT_GlyphSlot g = face->glyph;
-        Placed p{pen + g->bitmap_left, rise + g->bitmap_top, static_cast<int>(g->bitmap.width),
-                 static_cast<int>(g->bitmap.rows), g->bitmap.pitch, {}};
-        p.bits.assign(g->bitmap.buffer, g->bitmap.buffer + static_cast<std::size_t>(std::abs(p.pitch)) * p.h);
+        Placed p{pen + g->bitmap_left,
+                 rise + g->bitmap_top,
+                 static_cast<int>(g->bitmap.width),
+                 static_cast<int>(g->bitmap.rows),
+                 g->bitmap.pitch,
+                 {}};
+        p.bits.assign(g->bitmap.buffer,
+                      g->bitmap.buffer + static_cast<std::size_t>(std::abs(p.pitch)) * p.h);
         glyphs.push_back(std::move(p));
         pen += static_cast<int>(g->advance.x >> 6);
         prev = gi;
@@ -158,8 +167,8 @@ TextExtent Font::measure(const std::string& text, int size_px) {
   return {c.advance, c.origin_y, c.height - c.origin_y};
 }
 
-void Font::draw(Image& img, const std::string& text, double x, double y, int size_px, Rgb color, HAlign h,
-                VAlign v, bool vertical) {
+void Font::draw(Image& img, const std::string& text, double x, double y, int size_px, Rgb color,
+                HAlign h, VAlign v, bool vertical) {
   const auto c = m_impl->layout(text, size_px);
   if (c.width <= 0 || c.height <= 0) return;
   // Capital height of DejaVu Sans is 0.729 em: anchors refer to capitals, not to the tallest glyph.
@@ -181,17 +190,20 @@ void Font::draw(Image& img, const std::string& text, double x, double y, int siz
     }
     return;
   }
-  // Turned 90 degrees counter-clockwise: column col of the text becomes row (height - col) of the image.
+  // Turned 90 degrees counter-clockwise: column col of the text becomes row (height - col) of the
+  // image.
   const double cx = x, cy = y;
-  const double text_mid_x = c.origin_x + c.advance / 2.0;  // centre of the advance box (in text coords)
-  const double text_mid_y = c.origin_y - cap / 2.0;        // middle of the capitals
+  const double text_mid_x =
+      c.origin_x + c.advance / 2.0;                  // centre of the advance box (in text coords)
+  const double text_mid_y = c.origin_y - cap / 2.0;  // middle of the capitals
   for (int r = 0; r < c.height; ++r) {
     for (int col = 0; col < c.width; ++col) {
       const auto a = c.a[static_cast<std::size_t>(r) * c.width + col];
       if (a == 0) continue;
       const double X = cx + (r - text_mid_y);
       const double Y = cy - (col - text_mid_x);
-      img.blend(static_cast<int>(std::lround(X)), static_cast<int>(std::lround(Y)), color, a / 255.0);
+      img.blend(static_cast<int>(std::lround(X)), static_cast<int>(std::lround(Y)), color,
+                a / 255.0);
     }
   }
 }

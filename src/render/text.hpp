@@ -9,7 +9,8 @@
 namespace subgrade::render {
 
 /// The font every figure uses (Debian fonts-dejavu-core).
-inline const std::filesystem::path kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+inline const std::filesystem::path kDefaultFontPath =
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 /// Horizontal anchor of a text's reference point.
 enum class HAlign { Left, Center, Right };

@@ -45,10 +45,11 @@ std::vector<std::string> validate(const BurgersParams& p) {
   const auto checkTimeScale = [&](const char* c_name, double c, const char* k_name, double k) {
     if (!(c > 0.0) || !(k > 0.0) || std::isinf(k) || std::isinf(c)) return;
     if (!(c / k >= kMinTimeScale))
-      problems.push_back(std::string(c_name) + " [N s/m] = " + formatValue(c) + " is invalid: its time scale " +
-                         c_name + "/" + k_name + " = " + formatValue(c / k) + " s is below " +
-                         formatValue(kMinTimeScale) + " s; allowed " + c_name + " >= " +
-                         formatValue(kMinTimeScale * k) + " N s/m, or < 0 to switch it off");
+      problems.push_back(std::string(c_name) + " [N s/m] = " + formatValue(c) +
+                         " is invalid: its time scale " + c_name + "/" + k_name + " = " +
+                         formatValue(c / k) + " s is below " + formatValue(kMinTimeScale) +
+                         " s; allowed " + c_name + " >= " + formatValue(kMinTimeScale * k) +
+                         " N s/m, or < 0 to switch it off");
   };
   if (problems.empty()) {
     checkTimeScale("c1", p.c1, "k1", p.k1);

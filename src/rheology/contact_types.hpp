@@ -8,11 +8,11 @@ namespace subgrade::rheology {
 
 /// Geometry and kinematics of one contact at the current step, world frame.
 struct ContactKinematics {
-  Vec3 normal = Vec3::UnitZ();                 ///< unit normal from body a towards body b [-]
-  double overlap = 0.0;                        ///< normal overlap delta, > 0 in contact [m]
-  Vec3 rel_velocity = Vec3::Zero();            ///< velocity of b minus that of a at the contact point [m/s]
-  Vec3 rel_angular_velocity = Vec3::Zero();    ///< omega_b - omega_a [rad/s]
-  double dt = 0.0;                             ///< time step [s]
+  Vec3 normal = Vec3::UnitZ();       ///< unit normal from body a towards body b [-]
+  double overlap = 0.0;              ///< normal overlap delta, > 0 in contact [m]
+  Vec3 rel_velocity = Vec3::Zero();  ///< velocity of b minus that of a at the contact point [m/s]
+  Vec3 rel_angular_velocity = Vec3::Zero();  ///< omega_b - omega_a [rad/s]
+  double dt = 0.0;                           ///< time step [s]
 };
 
 /// Per-pair history carried across steps; the world resets it to {} when the pair separates.

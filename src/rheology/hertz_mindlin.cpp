@@ -85,9 +85,12 @@ std::vector<std::string> validate(const HertzMaterial& m) {
 
 const char* rollingModelName(RollingModel m) {
   switch (m) {
-    case RollingModel::None: return "none";
-    case RollingModel::Epsd2: return "epsd2";
-    case RollingModel::YadeMindlin: return "yade";
+    case RollingModel::None:
+      return "none";
+    case RollingModel::Epsd2:
+      return "epsd2";
+    case RollingModel::YadeMindlin:
+      return "yade";
   }
   return "?";
 }
@@ -106,10 +109,12 @@ std::vector<std::string> validate(const RollingParams& r) {
 std::vector<std::string> validate(const HertzMindlinPair& p) {
   std::vector<std::string> out;
   auto positive = [&](const char* name, double v) {
-    if (!std::isfinite(v) || v <= 0.0) out.push_back(rangeProblem(name, v, "finite > 0 (use makeHertzMindlinPair)"));
+    if (!std::isfinite(v) || v <= 0.0)
+      out.push_back(rangeProblem(name, v, "finite > 0 (use makeHertzMindlinPair)"));
   };
   auto nonNegative = [&](const char* name, double v) {
-    if (!std::isfinite(v) || v < 0.0) out.push_back(rangeProblem(name, v, "finite >= 0 (use makeHertzMindlinPair)"));
+    if (!std::isfinite(v) || v < 0.0)
+      out.push_back(rangeProblem(name, v, "finite >= 0 (use makeHertzMindlinPair)"));
   };
   positive("E_star [Pa]", p.E_star);
   positive("G_star [Pa]", p.G_star);
@@ -122,12 +127,14 @@ std::vector<std::string> validate(const HertzMindlinPair& p) {
   nonNegative("ct_coef [Pa^0.5]", p.ct_coef);
   if (!(p.face_radius_factor > 0.0 && p.face_radius_factor <= 1.0))
     out.push_back(rangeProblem("face_radius_factor [-]", p.face_radius_factor, "(0, 1]"));
-  for (auto& s : validate(RollingParams{p.rolling, p.kr, p.ktw, p.eta})) out.push_back(std::move(s));
+  for (auto& s : validate(RollingParams{p.rolling, p.kr, p.ktw, p.eta}))
+    out.push_back(std::move(s));
   // The hot-path coefficients must be the ones the moduli imply (a pair edited after
   // makeHertzMindlinPair would otherwise use stale values).
   if (out.empty() && (std::abs(p.kn_coef - 4.0 / 3.0 * p.E_star) > 1e-12 * p.kn_coef ||
                       std::abs(p.kt_coef - 8.0 * p.G_star) > 1e-12 * p.kt_coef))
-    out.push_back("kn_coef / kt_coef do not match E_star / G_star: build the pair with makeHertzMindlinPair");
+    out.push_back(
+        "kn_coef / kt_coef do not match E_star / G_star: build the pair with makeHertzMindlinPair");
   return out;
 }
 
@@ -253,7 +260,8 @@ ContactLoad hertzMindlin(const HertzMindlinPair& pair, double R_star, double R_b
       load.moment = mr + h.twisting_moment * n;
       break;
     }
-    case RollingModel::None: break;
+    case RollingModel::None:
+      break;
   }
 
   return load;

@@ -19,17 +19,18 @@
 ///   (magnitude kept) and incremented by -kt vt dt with kt = 8 G* a. Coulomb (as Yade's
 ///   Law2_ScGeom_MindlinPhys_Mindlin): if the elastic part exceeds mu Fn the contact slides, the
 ///   elastic part is scaled to mu Fn and is the whole tangential force (no dashpot while sliding);
-///   otherwise the viscous part -ct vt, ct = alpha sqrt(m* kt) (same alpha and m*, a damping choice,
-///   not a tangential restitution), is added and the sum is held to mu Fn. The history is always
-///   the elastic part alone, so a dashpot's share never comes back as spring force after a stop or
-///   a slip reversal. The history is only projected, not also spun about the normal with the pair
-///   (Yade's twist correction), which is second order in the rotation per step.
+///   otherwise the viscous part -ct vt, ct = alpha sqrt(m* kt) (same alpha and m*, a damping
+///   choice, not a tangential restitution), is added and the sum is held to mu Fn. The history is
+///   always the elastic part alone, so a dashpot's share never comes back as spring force after a
+///   stop or a slip reversal. The history is only projected, not also spun about the normal with
+///   the pair (Yade's twist correction), which is second order in the rotation per step.
 /// - rolling and twisting, one of two laws (RollingModel; wr = w - (w.n) n, wn = w.n):
 ///   * YadeMindlin, the paper's engine (Yade, Law2_ScGeom_MindlinPhys_Mindlin with
 ///     includeMoment = True): bending moment Mr -= kr wr dt (history rotated into the tangent
 ///     plane), capped at eta Rbar Fn, with Rbar = (Ra + Rb)/2 for two spheres and R for a sphere
-///     on a face; eta = 0: no cap (purely elastic rolling). Twisting Mtw -= ktw wn dt, never capped.
-///     kr, ktw [N m/rad] as given; 0 = derived per contact as kt Rbar^2 (Iwashita and Oda 1998).
+///     on a face; eta = 0: no cap (purely elastic rolling). Twisting Mtw -= ktw wn dt, never
+///     capped. kr, ktw [N m/rad] as given; 0 = derived per contact as kt Rbar^2 (Iwashita and Oda
+///     1998).
 ///   * Epsd2 (LIGGGHTS' rolling_friction epsd2): kr = ktw = kt R*^2, |Mr| <= mu_r R* Fn, and the
 ///     twisting spring capped the same way; mu_r = the smaller rolling_friction of the pair.
 ///   * None: no moment.

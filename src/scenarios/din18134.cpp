@@ -1,7 +1,6 @@
 #include "scenarios/din18134.hpp"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
@@ -11,12 +10,14 @@ namespace subgrade::scenarios::din18134 {
 
 bool isValid(const Protocol& p) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  return positive(p.sigma_pre) && positive(p.sigma_max) && positive(p.change_time) && positive(p.hold) &&
-         p.steps >= kMinSteps && p.sigma_max / p.steps > p.sigma_pre && p.sigma_max / 4.0 > p.sigma_pre;
+  return positive(p.sigma_pre) && positive(p.sigma_max) && positive(p.change_time) &&
+         positive(p.hold) && p.steps >= kMinSteps && p.sigma_max / p.steps > p.sigma_pre &&
+         p.sigma_max / 4.0 > p.sigma_pre;
 }
 
 std::vector<Step> schedule(const Protocol& p) {
-  SUBGRADE_ASSERT(isValid(p), "DIN 18134 schedule from an invalid protocol (validate the config first)");
+  SUBGRADE_ASSERT(isValid(p),
+                  "DIN 18134 schedule from an invalid protocol (validate the config first)");
   std::vector<Step> out;
   double t = 0.0;
   const auto add = [&](int cycle, int branch, double sigma, bool preload = false) {
@@ -31,7 +32,9 @@ std::vector<Step> schedule(const Protocol& p) {
     t = s.t_read;
     out.push_back(s);
   };
-  const auto level = [&p](int k) { return p.sigma_max * k / p.steps; };  // k = steps gives sigma_max exactly
+  const auto level = [&p](int k) {
+    return p.sigma_max * k / p.steps;
+  };  // k = steps gives sigma_max exactly
   add(1, 0, p.sigma_pre, true);
   for (int k = 1; k <= p.steps; ++k) add(1, 0, level(k));
   // Unloading to 50 %, 25 % of the maximum and to the preload.
@@ -49,14 +52,16 @@ double stressAt(const std::vector<Step>& s, double t) {
   double prev = 0.0;
   for (const Step& st : s) {
     if (t < st.t_change) return prev;
-    if (t < st.t_hold) return prev + (st.sigma - prev) * (t - st.t_change) / (st.t_hold - st.t_change);
+    if (t < st.t_hold)
+      return prev + (st.sigma - prev) * (t - st.t_change) / (st.t_hold - st.t_change);
     if (t <= st.t_read) return st.sigma;
     prev = st.sigma;
   }
   return prev;
 }
 
-BranchFit fitBranch(const std::vector<double>& sigma, const std::vector<double>& settlement, double r) {
+BranchFit fitBranch(const std::vector<double>& sigma, const std::vector<double>& settlement,
+                    double r) {
   SUBGRADE_ASSERT(sigma.size() == settlement.size(), "one settlement per stress");
   SUBGRADE_ASSERT(sigma.size() >= 3, "a parabola needs three points");
   const double smax = *std::max_element(sigma.begin(), sigma.end());

@@ -10,7 +10,8 @@
 ///   preload            sigma_pre (the settlement is zeroed at its reading)    cycle 1, branch 0
 ///   first loading      sigma_max k / steps, k = 1..steps                      cycle 1, branch 0
 ///   unloading          sigma_max / 2, sigma_max / 4, sigma_pre                cycle 1, branch 1
-///   reloading          sigma_max k / steps, k = 1..steps-1 (to the last-but-one step)  cycle 2, branch 0
+///   reloading          sigma_max k / steps, k = 1..steps-1 (to the last-but-one step)  cycle 2,
+///   branch 0
 /// Evaluation (DIN 18134, eq. for Ev): for each loading branch, the least-squares parabola
 /// s = a0 + a1 sigma + a2 sigma^2 through the readings of the branch, its starting point included
 /// (the preload reading for the first loading, the last unloading reading for the reloading), and
@@ -22,11 +23,12 @@ namespace subgrade::scenarios::din18134 {
 
 /// Parameters of the load schedule.
 struct Protocol {
-  double sigma_pre = 0.01e6;    ///< preload, nominal stress on the plate [Pa] (DIN: 0.01 MN/m^2)
-  double sigma_max = 0.25e6;    ///< largest stress of the first loading [Pa] (paper: 250 kPa; DIN: 0.5 MN/m^2)
-  int steps = 6;                ///< equal load steps of the first loading [-] (DIN: at least 6)
-  double change_time = 0.1;     ///< duration of the linear change to each step [s]
-  double hold = 0.2;            ///< duration each step is held before the reading [s]
+  double sigma_pre = 0.01e6;  ///< preload, nominal stress on the plate [Pa] (DIN: 0.01 MN/m^2)
+  double sigma_max =
+      0.25e6;     ///< largest stress of the first loading [Pa] (paper: 250 kPa; DIN: 0.5 MN/m^2)
+  int steps = 6;  ///< equal load steps of the first loading [-] (DIN: at least 6)
+  double change_time = 0.1;  ///< duration of the linear change to each step [s]
+  double hold = 0.2;         ///< duration each step is held before the reading [s]
 };
 
 /// Fewest first-loading steps: the reloading (to the last-but-one step) must give its parabola
@@ -35,13 +37,13 @@ inline constexpr int kMinSteps = 3;
 
 /// One step of the schedule.
 struct Step {
-  int cycle = 1;           ///< 1 = first loading and its unloading, 2 = reloading
-  int branch = 0;          ///< 0 = loading, 1 = unloading
-  bool preload = false;    ///< the preload step (settlement zero)
-  double sigma = 0.0;      ///< nominal stress held [Pa]
-  double t_change = 0.0;   ///< start of the linear change, from the start of loading [s]
-  double t_hold = 0.0;     ///< start of the hold [s]
-  double t_read = 0.0;     ///< end of the hold: the settlement is read [s]
+  int cycle = 1;          ///< 1 = first loading and its unloading, 2 = reloading
+  int branch = 0;         ///< 0 = loading, 1 = unloading
+  bool preload = false;   ///< the preload step (settlement zero)
+  double sigma = 0.0;     ///< nominal stress held [Pa]
+  double t_change = 0.0;  ///< start of the linear change, from the start of loading [s]
+  double t_hold = 0.0;    ///< start of the hold [s]
+  double t_read = 0.0;    ///< end of the hold: the settlement is read [s]
 };
 
 /// Whether the schedule is well formed: finite positive times, steps >= kMinSteps, and every load
@@ -83,7 +85,8 @@ struct BranchFit {
 /// Fits s = a0 + a1 sigma + a2 sigma^2 to the points (at least 3 with 3 distinct stresses,
 /// asserted) and evaluates Ev with plate radius r [m]. The stresses are scaled by their maximum
 /// before the QR solve, so the normal matrix's 1e20 spread of magnitudes costs no accuracy.
-BranchFit fitBranch(const std::vector<double>& sigma, const std::vector<double>& settlement, double r);
+BranchFit fitBranch(const std::vector<double>& sigma, const std::vector<double>& settlement,
+                    double r);
 
 /// The whole evaluation of one test.
 struct Evaluation {

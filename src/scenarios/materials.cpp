@@ -6,14 +6,16 @@ rheology::HertzMaterial hertzMaterial(const MaterialConfig& m) {
   return {m.young, m.poisson, m.friction, m.rolling_friction};
 }
 
-void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles, const MaterialConfig& tiles,
-                              const MaterialConfig& plate, const MaterialConfig& walls, double restitution,
+void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles,
+                              const MaterialConfig& tiles, const MaterialConfig& plate,
+                              const MaterialConfig& walls, double restitution,
                               const rheology::RollingParams& rolling, bool yade_face_radius) {
   const auto p = hertzMaterial(particles);
   // face: R* = factor R for a sphere on that material's faces (tiles and walls are boxes, the
   // plate is facets); Yade's refR convention when asked, else the true Hertz value.
   auto model = [&](const MaterialConfig& other, const rheology::RollingParams& r, double face) {
-    rheology::HertzMindlinPair pair = rheology::makeHertzMindlinPair(p, hertzMaterial(other), restitution, r);
+    rheology::HertzMindlinPair pair =
+        rheology::makeHertzMindlinPair(p, hertzMaterial(other), restitution, r);
     pair.face_radius_factor = yade_face_radius ? face : 1.0;
     return world::ContactModel::makeHertz(pair);
   };
@@ -27,8 +29,8 @@ void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particle
 
 void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, GranularPhase phase) {
   if (phase == GranularPhase::Material) {
-    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution, rollingParams(c),
-                             c.face_radius == FaceRadius::Yade);
+    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution,
+                             rollingParams(c), c.face_radius == FaceRadius::Yade);
     return;
   }
   // Deposition: the same elastic constants, the preparation's friction and (epsd2) rolling
@@ -42,11 +44,12 @@ void setPlateLoadContactModels(world::DemWorld& w, const PlateLoadConfig& c, Gra
   };
   rheology::RollingParams r;
   r.model = rheology::RollingModel::Epsd2;
-  setGranularContactModels(w, deposit(c.particles), deposit(c.tiles), deposit(c.plate_material), c.walls,
-                           c.restitution, r, c.face_radius == FaceRadius::Yade);
+  setGranularContactModels(w, deposit(c.particles), deposit(c.tiles), deposit(c.plate_material),
+                           c.walls, c.restitution, r, c.face_radius == FaceRadius::Yade);
 }
 
-std::vector<BodyId> addSquareFunnel(world::DemWorld& w, double L, double z_bottom, double z_top, double thickness) {
+std::vector<BodyId> addSquareFunnel(world::DemWorld& w, double L, double z_bottom, double z_top,
+                                    double thickness) {
   const double h = 0.5 * (z_top - z_bottom), zc = 0.5 * (z_top + z_bottom), t = 0.5 * thickness;
   std::vector<BodyId> ids;
   auto wall = [&](const Vec3& c, const Vec3& half) {

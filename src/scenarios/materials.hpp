@@ -16,13 +16,16 @@ rheology::HertzMaterial hertzMaterial(const MaterialConfig& m);
 /// all with the same coefficient of restitution and rolling law; the walls get no rolling or
 /// twisting moment when they are frictionless (a face that transmits no tangential force is not
 /// given a rolling couple either).
-void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles, const MaterialConfig& tiles,
-                              const MaterialConfig& plate, const MaterialConfig& walls, double restitution,
-                              const rheology::RollingParams& rolling = {}, bool yade_face_radius = false);
+void setGranularContactModels(world::DemWorld& w, const MaterialConfig& particles,
+                              const MaterialConfig& tiles, const MaterialConfig& plate,
+                              const MaterialConfig& walls, double restitution,
+                              const rheology::RollingParams& rolling = {},
+                              bool yade_face_radius = false);
 
 /// Which parameters a plate-load scene's contacts use.
 enum class GranularPhase {
-  Deposition,  ///< t < t_plate: particles.deposition_friction, epsd2 with deposition_rolling_friction
+  Deposition,  ///< t < t_plate: particles.deposition_friction, epsd2 with
+               ///< deposition_rolling_friction
   Material     ///< t >= t_plate: the materials' own parameters and materials.rolling_model
 };
 

@@ -39,12 +39,14 @@ std::vector<std::string> validate(const SoftContactConfig& c) {
     if (c.dt > c.sample_dt)
       pr.add("dt [s] = " + formatValue(c.dt) + " is invalid: allowed <= the output interval " +
              formatValue(c.sample_dt) + " s");
-    else if (std::abs(c.sample_dt / c.dt - static_cast<double>(roundRatio(c.sample_dt, c.dt))) > 1e-6)
-      pr.add("dt [s] = " + formatValue(c.dt) + " is invalid: allowed values divide the output interval " +
-             formatValue(c.sample_dt) + " s into a whole number of steps");
+    else if (std::abs(c.sample_dt / c.dt - static_cast<double>(roundRatio(c.sample_dt, c.dt))) >
+             1e-6)
+      pr.add("dt [s] = " + formatValue(c.dt) +
+             " is invalid: allowed values divide the output interval " + formatValue(c.sample_dt) +
+             " s into a whole number of steps");
     if (c.t_end < c.sample_dt)
-      pr.add("t-end [s] = " + formatValue(c.t_end) + " is invalid: allowed >= the output interval " +
-             formatValue(c.sample_dt) + " s");
+      pr.add("t-end [s] = " + formatValue(c.t_end) +
+             " is invalid: allowed >= the output interval " + formatValue(c.sample_dt) + " s");
   }
   return pr.items();
 }
@@ -60,7 +62,8 @@ SoftContactDem runSoftContactDem(const SoftContactConfig& c) {
   ws.verlet_distance = 0.1 * c.radius;
   ws.threads = 1;
   // The paper's contact is deliberately soft: k3 = 1e4 N/m stops a 4.19 kg sphere arriving at
-  // 4.24 m/s with an overlap of about 0.06 m (60 % of r). Allow it, but not a sphere passing through.
+  // 4.24 m/s with an overlap of about 0.06 m (60 % of r). Allow it, but not a sphere passing
+  // through.
   ws.max_overlap_fraction = 0.95;
   world::DemWorld w(ws);
   constexpr world::MaterialId kBoxMat = 0, kSphereMat = 1;
@@ -130,7 +133,8 @@ reference::SoftContactParams referenceParams(const SoftContactConfig& c) {
 
 reference::SoftContactSolution runSoftContactReference(const SoftContactConfig& c) {
   if (c.c1 > 0.0 || !std::isfinite(c.k1) || c.c2 <= 0.0)
-    throw InputError({"the reference solves the paper's Zener case only: c1 < 0, finite k1, c2 > 0"});
+    throw InputError(
+        {"the reference solves the paper's Zener case only: c1 < 0, finite k1, c2 > 0"});
   return reference::solveSoftContact(referenceParams(c), c.t_end, c.sample_dt);
 }
 

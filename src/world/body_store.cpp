@@ -4,12 +4,15 @@
 
 namespace subgrade::world {
 
-bool isFree(const DofMask& d) { return (d.linear.array() == 1.0).all() && (d.angular.array() == 1.0).all(); }
+bool isFree(const DofMask& d) {
+  return (d.linear.array() == 1.0).all() && (d.angular.array() == 1.0).all();
+}
 
 BodyStore::BodyStore() = default;
 BodyStore::~BodyStore() = default;
 
-BodyId BodyStore::push(ShapeKind k, const Vec3& x, const Quat& q, MaterialId mat, const DofMask& d) {
+BodyId BodyStore::push(ShapeKind k, const Vec3& x, const Quat& q, MaterialId mat,
+                       const DofMask& d) {
   const BodyId id = static_cast<BodyId>(kind.size());
   kind.push_back(k);
   material.push_back(mat);

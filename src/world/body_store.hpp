@@ -59,9 +59,10 @@ struct BodyStore {
   std::vector<Vec3> force, contact_force, contact_torque, persistent_force;
   std::vector<BodyId> torqued;  // bodies given a callback torque this step (cleared at the next)
   std::vector<double> mass, inv_mass, radius, bound_radius;  // [kg], [1/kg], [m], [m]
-  std::vector<Vec3> half;  // box half extents [m]
-  std::vector<Mat3> inertia_body, inv_inertia_body;  // body axes [kg m^2], [1/(kg m^2)]
-  std::vector<Mat3> inv_inertia_free;  // inverse inertia with every rotation free, fixed at creation
+  std::vector<Vec3> half;                                    // box half extents [m]
+  std::vector<Mat3> inertia_body, inv_inertia_body;          // body axes [kg m^2], [1/(kg m^2)]
+  std::vector<Mat3>
+      inv_inertia_free;  // inverse inertia with every rotation free, fixed at creation
   std::vector<double> inv_inertia_sphere;  // spheres: the scalar 1/I, 0 if no rotation is free
   std::vector<DofMask> dofs;
   std::vector<std::uint8_t> dof_free;  // 1 if every factor of dofs is 1

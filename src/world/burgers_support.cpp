@@ -15,7 +15,9 @@ rheology::BurgersStepper makeStepper(const rheology::BurgersParams& p, double dt
 
 BurgersSupport::BurgersSupport(const DemWorld& world, std::vector<BodyId> bodies,
                                const rheology::BurgersParams& params, AxisMask axes)
-    : m_bodies(std::move(bodies)), m_params(params), m_axes(axes),
+    : m_bodies(std::move(bodies)),
+      m_params(params),
+      m_axes(axes),
       m_stepper(makeStepper(params, world.timeStep())) {
   Problems pr;
   for (BodyId b : m_bodies)
@@ -45,7 +47,8 @@ void BurgersSupport::restore(std::vector<Vec3> reference,
 }
 
 void BurgersSupport::apply(DemWorld& world) {
-  if (world.timeStep() != m_stepper.dt()) m_stepper = rheology::BurgersStepper(m_params, world.timeStep());
+  if (world.timeStep() != m_stepper.dt())
+    m_stepper = rheology::BurgersStepper(m_params, world.timeStep());
   for (size_t k = 0; k < m_bodies.size(); ++k) {
     const BodyId b = m_bodies[k];
     // Displacement at the force-evaluation time: the positions the contact forces just used.

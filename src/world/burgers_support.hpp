@@ -20,8 +20,8 @@ class BurgersSupport final : public PreIntegrationCallback {
  public:
   /// Attaches one element per constrained axis of each body and stores the current positions as
   /// the reference. Throws InputError on invalid parameters or body ids.
-  BurgersSupport(const DemWorld& world, std::vector<BodyId> bodies, const rheology::BurgersParams& params,
-                 AxisMask axes = kAllAxes);
+  BurgersSupport(const DemWorld& world, std::vector<BodyId> bodies,
+                 const rheology::BurgersParams& params, AxisMask axes = kAllAxes);
 
   /// Re-stores the current positions as the reference; every element starts relaxed there.
   void storeReference(const DemWorld& world);
@@ -42,7 +42,8 @@ class BurgersSupport final : public PreIntegrationCallback {
 
   /// Internal state, for checkpoints: per body, per axis.
   const std::vector<std::array<rheology::BurgersState, 3>>& states() const { return m_state; }
-  void restore(std::vector<Vec3> reference, std::vector<std::array<rheology::BurgersState, 3>> states);
+  void restore(std::vector<Vec3> reference,
+               std::vector<std::array<rheology::BurgersState, 3>> states);
 
  private:
   std::vector<BodyId> m_bodies;

@@ -6,8 +6,8 @@
 
 namespace subgrade::world {
 
-void CandidateList::rebuild(const BodyStore& bodies, const ContactModelTable& models, double verlet_distance,
-                            int threads, int parallel_threshold) {
+void CandidateList::rebuild(const BodyStore& bodies, const ContactModelTable& models,
+                            double verlet_distance, int threads, int parallel_threshold) {
   sortBroadphasePairs(bodies);
   filterSorted(bodies, models, verlet_distance, threads, parallel_threshold);
   mergeHistories(threads, parallel_threshold);
@@ -31,14 +31,14 @@ void CandidateList::sortBroadphasePairs(const BodyStore& bodies) {
   for (const auto& p : m_broadphase) m_sorted[m_sort_fill[p.first]++] = p;
 }
 
-void CandidateList::filterSorted(const BodyStore& bodies, const ContactModelTable& models, double verlet_distance,
-                                 int threads, int parallel_threshold) {
+void CandidateList::filterSorted(const BodyStore& bodies, const ContactModelTable& models,
+                                 double verlet_distance, int threads, int parallel_threshold) {
   const int n = bodies.size();
   // Pairs without a contact model are dropped, and so are pairs of two immovable bodies.
   const auto keep = [&](BodyId a, BodyId b) {
     if (!models.interacts(bodies.material[a], bodies.material[b])) return false;
-    if (bodies.inv_mass[a] == 0.0 && bodies.inv_mass[b] == 0.0 && bodies.inv_inertia_body[a].isZero() &&
-        bodies.inv_inertia_body[b].isZero())
+    if (bodies.inv_mass[a] == 0.0 && bodies.inv_mass[b] == 0.0 &&
+        bodies.inv_inertia_body[a].isZero() && bodies.inv_inertia_body[b].isZero())
       return false;
     // Two spheres whose surfaces are a skin or more apart cannot touch before the next rebuild:
     // each moves at most half a skin first. The broadphase's padded boxes also pair their
@@ -55,8 +55,10 @@ void CandidateList::filterSorted(const BodyStore& bodies, const ContactModelTabl
   m_keep.resize(m_sorted.size());
   parallelFor(n, threads, parallel_threshold, [&](int i) {
     const auto first = m_sorted.begin() + m_bucket[i], last = m_sorted.begin() + m_bucket[i + 1];
-    if (last - first > 1) std::sort(first, last, [](const auto& p, const auto& q) { return p.second < q.second; });
-    for (int k = m_bucket[i]; k < m_bucket[i + 1]; ++k) m_keep[k] = keep(m_sorted[k].first, m_sorted[k].second) ? 1 : 0;
+    if (last - first > 1)
+      std::sort(first, last, [](const auto& p, const auto& q) { return p.second < q.second; });
+    for (int k = m_bucket[i]; k < m_bucket[i + 1]; ++k)
+      m_keep[k] = keep(m_sorted[k].first, m_sorted[k].second) ? 1 : 0;
   });
   m_kept.clear();
   for (size_t k = 0; k < m_sorted.size(); ++k)
@@ -75,17 +77,19 @@ void CandidateList::mergeHistories(int threads, int parallel_threshold) {
   const auto merge = [&](size_t k0, size_t k1) {
     if (k0 >= k1) return;
     const std::uint64_t key0 = pairKey(m_kept[k0].first, m_kept[k0].second);
-    size_t j = static_cast<size_t>(
-        std::lower_bound(m_pairs_old.begin(), m_pairs_old.end(), key0,
-                         [](const CandidatePair& p, std::uint64_t key) { return pairKey(p.a, p.b) < key; }) -
-        m_pairs_old.begin());
+    size_t j = static_cast<size_t>(std::lower_bound(m_pairs_old.begin(), m_pairs_old.end(), key0,
+                                                    [](const CandidatePair& p, std::uint64_t key) {
+                                                      return pairKey(p.a, p.b) < key;
+                                                    }) -
+                                   m_pairs_old.begin());
     for (size_t k = k0; k < k1; ++k) {
       const auto [a, b] = m_kept[k];
       const std::uint64_t key = pairKey(a, b);
       while (j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) < key) ++j;
       m_pairs[k].a = a;
       m_pairs[k].b = b;
-      const bool kept = j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key;
+      const bool kept =
+          j < m_pairs_old.size() && pairKey(m_pairs_old[j].a, m_pairs_old[j].b) == key;
       m_pairs[k].history = kept ? m_pairs_old[j].history : rheology::ContactHistory{};
       m_touch[k] = kept ? m_touch_old[j] : 0;
     }

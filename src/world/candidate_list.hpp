@@ -36,8 +36,8 @@ class CandidateList {
   /// Builds the list from broadphasePairs(): canonical orientation, sorted by (a, b), pairs that
   /// cannot interact or cannot touch within the skin verlet_distance [m] dropped, histories and
   /// touch flags carried over from the previous list, incidence lists rebuilt.
-  void rebuild(const BodyStore& bodies, const ContactModelTable& models, double verlet_distance, int threads,
-               int parallel_threshold);
+  void rebuild(const BodyStore& bodies, const ContactModelTable& models, double verlet_distance,
+               int threads, int parallel_threshold);
 
   /// Number of candidate pairs [-].
   size_t size() const { return m_pairs.size(); }
@@ -57,23 +57,26 @@ class CandidateList {
 
  private:
   void sortBroadphasePairs(const BodyStore& bodies);
-  void filterSorted(const BodyStore& bodies, const ContactModelTable& models, double verlet_distance, int threads,
-                    int parallel_threshold);
+  void filterSorted(const BodyStore& bodies, const ContactModelTable& models,
+                    double verlet_distance, int threads, int parallel_threshold);
   void mergeHistories(int threads, int parallel_threshold);
   void buildIncidence(int n_bodies);
 
-  std::vector<std::pair<BodyId, BodyId>> m_broadphase;  // the broadphase's pairs, canonical orientation
+  std::vector<std::pair<BodyId, BodyId>>
+      m_broadphase;              // the broadphase's pairs, canonical orientation
   std::vector<int> m_bucket;     // the pairs of body a start at m_bucket[a] in m_sorted
   std::vector<int> m_sort_fill;  // per body a, the counting sort's next slot in m_sorted
   std::vector<std::pair<BodyId, BodyId>> m_sorted;  // the broadphase's pairs, sorted by (a, b)
   std::vector<std::uint8_t> m_keep;                 // the filter's verdict per sorted pair
   std::vector<std::pair<BodyId, BodyId>> m_kept;    // the sorted pairs the filter kept
-  Pairs m_pairs, m_pairs_old;                       // the list, and the previous one during the merge
+  Pairs m_pairs, m_pairs_old;  // the list, and the previous one during the merge
   std::vector<std::uint8_t> m_touch, m_touch_old;
-  // Incidence (CSR): for body i, pairs m_inc[m_inc_start[i] .. m_inc_start[i+1]), side in m_inc_is_b.
+  // Incidence (CSR): for body i, pairs m_inc[m_inc_start[i] .. m_inc_start[i+1]), side in
+  // m_inc_is_b.
   std::vector<int> m_inc_start, m_inc;
   std::vector<std::uint8_t> m_inc_is_b;
-  std::vector<int> m_inc_fill;  // per body, the next free incidence entry while the lists are filled
+  std::vector<int>
+      m_inc_fill;  // per body, the next free incidence entry while the lists are filled
 };
 
 }  // namespace subgrade::world

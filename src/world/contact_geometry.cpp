@@ -8,7 +8,7 @@ ContactGeometry boxSphere(const Vec3& box_centre, const Quat& box_rot, const Vec
                           const Vec3& cb, double rb) {
   ContactGeometry g;
   const Vec3 p = box_rot.conjugate() * (cb - box_centre);  // sphere centre in box coordinates
-  const Vec3 q = p.cwiseMax(-half).cwiseMin(half);        // closest point of the solid box
+  const Vec3 q = p.cwiseMax(-half).cwiseMin(half);         // closest point of the solid box
   const Vec3 d = p - q;
   const double dist2 = d.squaredNorm();
   Vec3 n_local, surface;
@@ -54,7 +54,8 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   const double denom = 1.0 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }

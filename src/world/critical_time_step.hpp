@@ -18,11 +18,14 @@ namespace subgrade::world {
 inline double criticalStiffness(double kn, double kt) { return std::max(kn, 3.5 * kt); }
 
 /// kc of a linear contact (constant stiffnesses) [N/m].
-inline double criticalStiffness(const rheology::LinearContactParams& p) { return criticalStiffness(p.kn, p.kt); }
+inline double criticalStiffness(const rheology::LinearContactParams& p) {
+  return criticalStiffness(p.kn, p.kt);
+}
 
 /// kc of a Hertz-Mindlin contact of effective radius R* [m] at an overlap [m] (0 if not
 /// touching): kn = 2 E* sqrt(R* d), kt = kn 4 G*/E* (8 G* sqrt(R d) / (2 E* sqrt(R d))) [N/m].
-inline double criticalStiffness(const rheology::HertzMindlinPair& pair, double effective_radius, double overlap) {
+inline double criticalStiffness(const rheology::HertzMindlinPair& pair, double effective_radius,
+                                double overlap) {
   const double kn = rheology::hertzNormalStiffness(pair, effective_radius, overlap);
   const double kt = kn * 4.0 * pair.G_star / pair.E_star;
   return criticalStiffness(kn, kt);
@@ -30,11 +33,15 @@ inline double criticalStiffness(const rheology::HertzMindlinPair& pair, double e
 
 /// kc of a contact with this model [N/m]; effective_radius [m] and overlap [m] are read by
 /// Hertz-Mindlin only (see hertzEffectiveRadius); 0 for Kind::None.
-inline double criticalStiffness(const ContactModel& model, double effective_radius, double overlap) {
+inline double criticalStiffness(const ContactModel& model, double effective_radius,
+                                double overlap) {
   switch (model.kind) {
-    case ContactModel::Kind::Linear: return criticalStiffness(model.linear);
-    case ContactModel::Kind::HertzMindlin: return criticalStiffness(model.hertz, effective_radius, overlap);
-    case ContactModel::Kind::None: break;
+    case ContactModel::Kind::Linear:
+      return criticalStiffness(model.linear);
+    case ContactModel::Kind::HertzMindlin:
+      return criticalStiffness(model.hertz, effective_radius, overlap);
+    case ContactModel::Kind::None:
+      break;
   }
   return criticalStiffness(0.0, 0.0);
 }
@@ -47,7 +54,9 @@ inline double hertzEffectiveRadius(const rheology::HertzMindlinPair& pair, doubl
 
 /// The critical time step 2/sqrt(lambda) of an eigenvalue bound lambda [1/s^2]; kInf if lambda
 /// is not positive [s].
-inline double criticalTimeStep(double lambda) { return lambda > 0.0 ? 2.0 / std::sqrt(lambda) : kInf; }
+inline double criticalTimeStep(double lambda) {
+  return lambda > 0.0 ? 2.0 / std::sqrt(lambda) : kInf;
+}
 
 /// The critical time step of a movable body of mass m [kg] with a single contact of stiffness kc
 /// [N/m] to a partner of mass m_partner [kg] (kInf: immovable): what the health check estimates

@@ -14,7 +14,9 @@ namespace subgrade::world {
 
 namespace {
 
-bool finiteVec(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool finiteVec(const Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 void checkFinite(Problems& pr, const char* name, const Vec3& v) {
   if (!finiteVec(v)) pr.add(std::string(name) + " has a non-finite component: allowed finite");
@@ -31,7 +33,8 @@ std::vector<std::string> validate(const WorldSettings& s) {
   if (s.threads < 1 || s.threads > 256)
     pr.add("threads = " + std::to_string(s.threads) + " is invalid: allowed 1 to 256");
   if (s.parallel_threshold < 1)
-    pr.add("parallel_threshold = " + std::to_string(s.parallel_threshold) + " is invalid: allowed >= 1");
+    pr.add("parallel_threshold = " + std::to_string(s.parallel_threshold) +
+           " is invalid: allowed >= 1");
   if (s.critical_dt_interval < 0)
     pr.add("critical_dt_interval = " + std::to_string(s.critical_dt_interval) +
            " is invalid: allowed >= 0 (0 = never)");
@@ -48,7 +51,8 @@ DemWorld::~DemWorld() = default;
 
 BodyId DemWorld::pushBody(ShapeKind kind, const Vec3& x, const Quat& q, MaterialId mat,
                           const DofMask& d) {
-  if (mat < 0) throw InputError({"material id = " + std::to_string(mat) + " is invalid: allowed >= 0"});
+  if (mat < 0)
+    throw InputError({"material id = " + std::to_string(mat) + " is invalid: allowed >= 0"});
   const BodyId id = m_bodies.push(kind, x, q, mat, d);
   // The broadphase registers the new body at the next step (ensureBroadphase): alone if the sweep
   // and prune has room for it inside its domain, else it is built anew for all bodies (Bullet only
@@ -64,7 +68,8 @@ BodyId DemWorld::addSphere(const SphereDef& def) {
   checkFinite(pr, "sphere position [m]", def.position);
   checkFinite(pr, "sphere velocity [m/s]", def.velocity);
   pr.throwIfAny();
-  const BodyId id = pushBody(ShapeKind::Sphere, def.position, Quat::Identity(), def.material, def.dofs);
+  const BodyId id =
+      pushBody(ShapeKind::Sphere, def.position, Quat::Identity(), def.material, def.dofs);
   BodyStore& b = m_bodies;
   const double r = def.radius;
   const double m = def.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -115,7 +120,8 @@ BodyId DemWorld::addMesh(const MeshDef& def) {
   if (!def.inertia.allFinite() || def.inertia.determinant() <= 0.0)
     pr.add("mesh inertia [kg m^2]: not a positive definite tensor");
   pr.throwIfAny();
-  const BodyId id = pushBody(ShapeKind::Mesh, def.position, def.orientation, def.material, def.dofs);
+  const BodyId id =
+      pushBody(ShapeKind::Mesh, def.position, def.orientation, def.material, def.dofs);
   BodyStore& b = m_bodies;
   b.mass[id] = def.mass;
   b.inv_mass[id] = def.dofs.linear.isZero() ? 0.0 : 1.0 / def.mass;
@@ -132,8 +138,10 @@ void DemWorld::setContactModel(MaterialId a, MaterialId b, const ContactModel& m
   if (a < 0 || b < 0) throw InputError({"material ids must be >= 0"});
   {
     Problems pr;
-    if (model.kind == ContactModel::Kind::Linear) pr.addAll(rheology::validate(model.linear), "linear contact: ");
-    if (model.kind == ContactModel::Kind::HertzMindlin) pr.addAll(rheology::validate(model.hertz), "Hertz-Mindlin contact: ");
+    if (model.kind == ContactModel::Kind::Linear)
+      pr.addAll(rheology::validate(model.linear), "linear contact: ");
+    if (model.kind == ContactModel::Kind::HertzMindlin)
+      pr.addAll(rheology::validate(model.hertz), "Hertz-Mindlin contact: ");
     pr.throwIfAny();
   }
   m_models.set(a, b, model);
@@ -188,20 +196,23 @@ void DemWorld::setDofs(BodyId i, const DofMask& d) {
 // ----------------------------------------------------------------------------------------
 StepReport DemWorld::step() {
   using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
   // (a) gravity and persistent forces are set in the gather (d), which overwrites the forces.
   const auto t0 = Clock::now();
-  prepareCandidates();    // (b) candidate pairs from Bullet's broadphase, when some body moved half a skin
+  prepareCandidates();  // (b) candidate pairs from Bullet's broadphase, when some body moved half a
+                        // skin
   const auto t1 = Clock::now();
-  computePairLoads();     // (b, c) exact geometry and the contact laws per candidate pair
+  computePairLoads();  // (b, c) exact geometry and the contact laws per candidate pair
   const auto t2 = Clock::now();
-  gatherForces();         // (a, d) per body: gravity + persistent + its pairs' loads, in a fixed order
+  gatherForces();  // (a, d) per body: gravity + persistent + its pairs' loads, in a fixed order
   const auto t3 = Clock::now();
-  runCallbacks();         // pre-integration callbacks: Burgers supports, prescribed loads
+  runCallbacks();  // pre-integration callbacks: Burgers supports, prescribed loads
   const auto t4 = Clock::now();
-  integrate();            // (e) velocity Verlet with blocked degrees of freedom; health and skin flags
+  integrate();  // (e) velocity Verlet with blocked degrees of freedom; health and skin flags
   const auto t5 = Clock::now();
-  runObservers();         // outputs see positions at time() and forces at forceTime()
+  runObservers();  // outputs see positions at time() and forces at forceTime()
   const auto t6 = Clock::now();
   StepReport report = checkHealth();  // non-finite state, overlap, critical time step
   const auto t7 = Clock::now();
@@ -227,9 +238,15 @@ void DemWorld::prepareCandidates() {
 void DemWorld::registerWithBroadphase(BodyId i) {
   const BodyStore& b = m_bodies;
   switch (b.kind[i]) {
-    case ShapeKind::Sphere: m_collision->addSphere(i, b.radius[i], b.pos[i]); break;
-    case ShapeKind::Box: m_collision->addBox(i, b.half[i], b.pos[i], b.rot[i]); break;
-    case ShapeKind::Mesh: m_collision->addMesh(i, *b.meshes[b.mesh_index[i]], b.pos[i], b.rot[i]); break;
+    case ShapeKind::Sphere:
+      m_collision->addSphere(i, b.radius[i], b.pos[i]);
+      break;
+    case ShapeKind::Box:
+      m_collision->addBox(i, b.half[i], b.pos[i], b.rot[i]);
+      break;
+    case ShapeKind::Mesh:
+      m_collision->addMesh(i, *b.meshes[b.mesh_index[i]], b.pos[i], b.rot[i]);
+      break;
   }
 }
 
@@ -287,10 +304,13 @@ void DemWorld::rebuildCandidates() {
   BodyStore& b = m_bodies;
   const int bp_threads = n >= m_settings.parallel_threshold ? m_settings.threads : 1;
   m_collision->setPoses(b.pos.data(), b.rot.data(), n, bp_threads);
-  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates.broadphasePairs(), bp_threads);
-  m_candidates.rebuild(b, m_models, m_settings.verlet_distance, m_settings.threads, m_settings.parallel_threshold);
+  m_collision->candidatePairs(0.5 * m_settings.verlet_distance, m_candidates.broadphasePairs(),
+                              bp_threads);
+  m_candidates.rebuild(b, m_models, m_settings.verlet_distance, m_settings.threads,
+                       m_settings.parallel_threshold);
   m_pair_loop.resize(m_candidates.size());
-  m_partition.cut(static_cast<int>(m_candidates.size()), m_settings.threads, m_settings.parallel_threshold);
+  m_partition.cut(static_cast<int>(m_candidates.size()), m_settings.threads,
+                  m_settings.parallel_threshold);
   m_partition.assignBodies(m_candidates, n);
   // A body without pairs: the pair loop skips its record, and its contact loads stay zero until it
   // has some.
@@ -310,8 +330,8 @@ void DemWorld::computePairLoads() {
   // Last step's callback torques: a body with pairs has its sums cleared by the pair loop, one
   // without here.
   m_bodies.clearCallbackTorques();
-  m_pair_loop.run(m_bodies, m_candidates, m_partition, m_models, *m_collision, m_settings.dt, m_settings.threads,
-                  m_settings.parallel_threshold);
+  m_pair_loop.run(m_bodies, m_candidates, m_partition, m_models, *m_collision, m_settings.dt,
+                  m_settings.threads, m_settings.parallel_threshold);
 }
 
 void DemWorld::gatherForces() {
@@ -324,8 +344,9 @@ void DemWorld::runCallbacks() {
 }
 
 void DemWorld::integrate() {
-  const IntegrationFlags flags = world::integrate(m_bodies, m_settings.dt, !m_started, 0.5 * m_settings.verlet_distance,
-                                                  m_settings.threads, m_settings.parallel_threshold);
+  const IntegrationFlags flags =
+      world::integrate(m_bodies, m_settings.dt, !m_started, 0.5 * m_settings.verlet_distance,
+                       m_settings.threads, m_settings.parallel_threshold);
   m_nonfinite = flags.nonfinite;
   m_skin_exceeded = flags.skin_exceeded;
   m_started = true;
@@ -339,8 +360,9 @@ void DemWorld::runObservers() {
 }
 
 HealthInputs DemWorld::healthInputs() const {
-  return HealthInputs{m_bodies,    m_candidates, m_models, m_pair_loop, m_collision.get(), m_callbacks,
-                      m_settings,  m_nonfinite,  m_time,   m_force_time, m_steps};
+  return HealthInputs{m_bodies,    m_candidates, m_models,    m_pair_loop, m_collision.get(),
+                      m_callbacks, m_settings,   m_nonfinite, m_time,      m_force_time,
+                      m_steps};
 }
 
 StepReport DemWorld::checkHealth() { return m_health.check(healthInputs()); }
@@ -373,7 +395,9 @@ double DemWorld::contactForceMagnitudeSum() const {
   return sum;
 }
 
-long DemWorld::broadphaseLateInsertions() const { return m_collision ? m_collision->lateInsertions() : 0; }
+long DemWorld::broadphaseLateInsertions() const {
+  return m_collision ? m_collision->lateInsertions() : 0;
+}
 
 long DemWorld::broadphaseRuns() const {
   return m_broadphase_runs_before + (m_collision ? m_collision->broadphaseRuns() : 0);

@@ -53,12 +53,13 @@ struct BoxDef {
 };
 
 struct MeshDef {
-  const TriangleMesh* mesh = nullptr;  ///< closed mesh in body coordinates, origin at the centroid (copied)
-  Vec3 position = Vec3::Zero();        ///< centroid [m]
-  Quat orientation = Quat::Identity(); ///< body to world
-  double mass = 1.0;                   ///< [kg]
-  Mat3 inertia = Mat3::Identity();     ///< about the centroid, body axes [kg m^2]
-  double bounding_radius = 0.0;        ///< largest vertex distance from the origin [m]
+  const TriangleMesh* mesh =
+      nullptr;  ///< closed mesh in body coordinates, origin at the centroid (copied)
+  Vec3 position = Vec3::Zero();         ///< centroid [m]
+  Quat orientation = Quat::Identity();  ///< body to world
+  double mass = 1.0;                    ///< [kg]
+  Mat3 inertia = Mat3::Identity();      ///< about the centroid, body axes [kg m^2]
+  double bounding_radius = 0.0;         ///< largest vertex distance from the origin [m]
   MaterialId material = 0;
   DofMask dofs = DofMask::free();
 };
@@ -169,7 +170,7 @@ class DemWorld {
   long stepCount() const { return m_steps; }
 
   // --- forces (valid inside callbacks; reset every step) --------------------------------
-  void addForce(BodyId i, const Vec3& f) { m_bodies.force[i] += f; }   ///< [N]
+  void addForce(BodyId i, const Vec3& f) { m_bodies.force[i] += f; }  ///< [N]
   /// [N m]. Kept with the contact torque (the integration reads that sum); a body without pairs
   /// has it cleared at the next step. From one thread at a time, as the callbacks run (the bodies
   /// are listed for that clearing).
@@ -183,23 +184,29 @@ class DemWorld {
   // --- state ----------------------------------------------------------------------------
   int bodyCount() const { return m_bodies.size(); }
   ShapeKind kind(BodyId i) const { return m_bodies.kind[i]; }
-  const Vec3& position(BodyId i) const { return m_bodies.pos[i]; }        ///< at time() [m]
+  const Vec3& position(BodyId i) const { return m_bodies.pos[i]; }  ///< at time() [m]
   /// Body to world. A sphere's stays the identity: no force depends on it, so it is not
   /// integrated (its angular velocity is).
   const Quat& orientation(BodyId i) const { return m_bodies.rot[i]; }
   /// Velocity at time() predicted from the last acceleration (what contact laws use) [m/s].
-  Vec3 velocity(BodyId i) const { return m_bodies.vel_half[i] + 0.5 * m_settings.dt * m_bodies.acc[i]; }
+  Vec3 velocity(BodyId i) const {
+    return m_bodies.vel_half[i] + 0.5 * m_settings.dt * m_bodies.acc[i];
+  }
   /// Position at forceTime() [m].
   const Vec3& positionAtForces(BodyId i) const { return m_bodies.pos_prev[i]; }
   /// Velocity-Verlet velocity at forceTime() [m/s].
-  Vec3 velocityAtForces(BodyId i) const { return m_bodies.vel_half[i] - 0.5 * m_settings.dt * m_bodies.acc[i]; }
-  Vec3 angularVelocity(BodyId i) const { return m_bodies.angvel_half[i]; }  ///< at time() - dt/2 [rad/s]
+  Vec3 velocityAtForces(BodyId i) const {
+    return m_bodies.vel_half[i] - 0.5 * m_settings.dt * m_bodies.acc[i];
+  }
+  Vec3 angularVelocity(BodyId i) const {
+    return m_bodies.angvel_half[i];
+  }  ///< at time() - dt/2 [rad/s]
   /// Total force of the last step (gravity, contacts, persistent, callbacks) [N].
   const Vec3& force(BodyId i) const { return m_bodies.force[i]; }
   /// Sum of contact forces on the body at the last step [N].
   const Vec3& contactForce(BodyId i) const { return m_bodies.contact_force[i]; }
-  double mass(BodyId i) const { return m_bodies.mass[i]; }  ///< [kg]
-  double radius(BodyId i) const { return m_bodies.radius[i]; }  ///< sphere radius, or 0 [m]
+  double mass(BodyId i) const { return m_bodies.mass[i]; }              ///< [kg]
+  double radius(BodyId i) const { return m_bodies.radius[i]; }          ///< sphere radius, or 0 [m]
   const Vec3& halfExtents(BodyId i) const { return m_bodies.half[i]; }  ///< boxes [m]
   const DofMask& dofs(BodyId i) const { return m_bodies.dofs[i]; }
   void setPosition(BodyId i, const Vec3& x);  ///< teleport (set-up only) [m]
@@ -245,7 +252,9 @@ class DemWorld {
   void rebuildCandidates();
   bool needsRebuild() const;
   /// Geometry of candidate pair k at the last force evaluation (requires m_pair_loop.valid()).
-  ContactGeometry pairGeometry(size_t k) const { return m_pair_loop.pairGeometry(m_candidates, k, m_bodies, *m_collision); }
+  ContactGeometry pairGeometry(size_t k) const {
+    return m_pair_loop.pairGeometry(m_candidates, k, m_bodies, *m_collision);
+  }
   HealthInputs healthInputs() const;
   BodyId pushBody(ShapeKind kind, const Vec3& x, const Quat& q, MaterialId mat, const DofMask& d);
 
@@ -256,12 +265,12 @@ class DemWorld {
 
   // The parts of the step, each with one job (members, not heap objects: no indirection in the
   // hot loops).
-  BodyStore m_bodies;             // per body: shape, mass, state, forces
-  ContactModelTable m_models;     // per material pair: the contact law
-  CandidateList m_candidates;     // the pairs that can touch, their histories and incidence
-  PairPartition m_partition;      // the pair loop's chunks and each body's owner chunk
-  PairLoop m_pair_loop;           // geometry, laws and loads per pair; the gather
-  HealthCheck m_health;           // non-finite state, overlap, critical time step
+  BodyStore m_bodies;          // per body: shape, mass, state, forces
+  ContactModelTable m_models;  // per material pair: the contact law
+  CandidateList m_candidates;  // the pairs that can touch, their histories and incidence
+  PairPartition m_partition;   // the pair loop's chunks and each body's owner chunk
+  PairLoop m_pair_loop;        // geometry, laws and loads per pair; the gather
+  HealthCheck m_health;        // non-finite state, overlap, critical time step
 
   // The normals a restored checkpoint carried, per pair, until the next step (captureState
   // writes them back unchanged).

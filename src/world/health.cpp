@@ -64,8 +64,9 @@ StepReport HealthCheck::check(const HealthInputs& in) const {
       if (!isFiniteBody(in.bodies, i)) {
         r.status = StepReport::Status::NonFinite;
         r.body = i;
-        r.message = "body " + std::to_string(i) + ": position or velocity is not finite at t = " +
-                    formatValue(in.time) + " s; likely cause: time step dt = " + formatValue(s.dt) +
+        r.message = "body " + std::to_string(i) +
+                    ": position or velocity is not finite at t = " + formatValue(in.time) +
+                    " s; likely cause: time step dt = " + formatValue(s.dt) +
                     " s above the critical one, or a non-finite force from a callback";
         return r;
       }
@@ -91,8 +92,9 @@ StepReport HealthCheck::check(const HealthInputs& in) const {
       r.body = worst;
       r.value = dt_crit;
       r.message = "time step dt = " + formatValue(s.dt) + " s is above the critical time step " +
-                  formatValue(dt_crit) + " s (stiffest body " + std::to_string(worst) + " at t = " +
-                  formatValue(in.force_time) + " s); reduce dt below the critical value";
+                  formatValue(dt_crit) + " s (stiffest body " + std::to_string(worst) +
+                  " at t = " + formatValue(in.force_time) +
+                  " s); reduce dt below the critical value";
       return r;
     }
   }

@@ -8,7 +8,9 @@ namespace subgrade::world {
 
 namespace {
 
-bool finiteVec(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool finiteVec(const Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 /// Rotation angle between two unit quaternions [rad].
 double angleBetween(const Quat& a, const Quat& b) { return a.angularDistance(b); }
@@ -55,19 +57,23 @@ IntegrationFlags integrate(BodyStore& b, double dt, bool first, double half_skin
             const Mat3 I_w = R * b.inertia_body[i] * R.transpose();
             const Mat3 Iinv_w = R * b.inv_inertia_body[i] * R.transpose();
             const Vec3& w = b.angvel_half[i];
-            Vec3 alpha = Iinv_w * (b.contact_torque[i] - w.cross(I_w * w));  // Euler's equations, world frame
+            Vec3 alpha = Iinv_w * (b.contact_torque[i] -
+                                   w.cross(I_w * w));  // Euler's equations, world frame
             alpha = alpha.cwiseProduct(b.dofs[i].angular);
             b.angvel_half[i] += (first ? 0.5 * dt : dt) * alpha;
             b.angacc[i] = alpha;
             const Vec3 dphi = b.angvel_half[i] * dt;
             const double ang = dphi.norm();
-            if (ang > 0.0) b.rot[i] = (Quat(Eigen::AngleAxisd(ang, dphi / ang)) * b.rot[i]).normalized();
+            if (ang > 0.0)
+              b.rot[i] = (Quat(Eigen::AngleAxisd(ang, dphi / ang)) * b.rot[i]).normalized();
           }
           // A turning box or mesh sweeps its surface by up to angle * bounding radius.
-          const double sweep = std::sqrt(moved2) + angleBetween(b.rot[i], b.rot_at_rebuild[i]) * b.bound_radius[i];
+          const double sweep =
+              std::sqrt(moved2) + angleBetween(b.rot[i], b.rot_at_rebuild[i]) * b.bound_radius[i];
           moved2 = sweep * sweep;
         }
-        const bool finite = finiteVec(b.pos[i]) && finiteVec(b.vel_half[i]) && finiteVec(b.angvel_half[i]);
+        const bool finite =
+            finiteVec(b.pos[i]) && finiteVec(b.vel_half[i]) && finiteVec(b.angvel_half[i]);
         return (finite ? 0 : 1) | (moved2 > lim2 ? 2 : 0);
       },
       [](int x, int y) { return x | y; });

@@ -1,9 +1,9 @@
 #include "world/pair_loop.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
-
-#include <omp.h>
 
 #include "core/parallel.hpp"
 #include "rheology/hertz_mindlin.hpp"
@@ -23,8 +23,9 @@ void PairLoop::resize(size_t np) {
   m_hot_valid = false;  // until the pair loop has evaluated the new list
 }
 
-void PairLoop::run(BodyStore& bodies, CandidateList& list, PairPartition& partition, const ContactModelTable& models,
-                   const bullet::CollisionAdapter& collision, double dt, int threads, int parallel_threshold) {
+void PairLoop::run(BodyStore& bodies, CandidateList& list, PairPartition& partition,
+                   const ContactModelTable& models, const bullet::CollisionAdapter& collision,
+                   double dt, int threads, int parallel_threshold) {
   const int nm = models.materialCount();
   const ContactModel* const model_table = models.data();
   CandidateList::Pairs& pairs = list.pairs();
@@ -64,71 +65,77 @@ void PairLoop::run(BodyStore& bodies, CandidateList& list, PairPartition& partit
   // The geometry of candidate k: false if it does not touch (its history is reset once, when
   // it separates).
   auto geometry = [&](int k, ContactGeometry& g) {
-        CandidatePair& pair = pairs[k];
-        const HotBody& A = m_hot[pair.a];
-        const HotBody& B = m_hot[pair.b];
-        // Sphere pairs (body a is a sphere only if b is one) take the inline test directly.
-        g = A.kind == ShapeKind::Sphere ? sphereSphere(A.pos, A.radius, B.pos, B.radius)
-                                        : geometryOf(A, B, pair.a, bodies, collision);
-        if (!g.touching) {
-          if (touch[k]) {
-            pair.history = ContactHistory{};
-            touch[k] = 0;
-          }
-          return false;
-        }
-        touch[k] = 1;
-        return true;
+    CandidatePair& pair = pairs[k];
+    const HotBody& A = m_hot[pair.a];
+    const HotBody& B = m_hot[pair.b];
+    // Sphere pairs (body a is a sphere only if b is one) take the inline test directly.
+    g = A.kind == ShapeKind::Sphere ? sphereSphere(A.pos, A.radius, B.pos, B.radius)
+                                    : geometryOf(A, B, pair.a, bodies, collision);
+    if (!g.touching) {
+      if (touch[k]) {
+        pair.history = ContactHistory{};
+        touch[k] = 0;
+      }
+      return false;
+    }
+    touch[k] = 1;
+    return true;
   };
   // The law and the loads of a touching candidate k with geometry g.
   auto evaluate = [&](int k, const ContactGeometry& g, int c) {
-        CandidatePair& pair = pairs[k];
-        const HotBody& A = m_hot[pair.a];
-        const HotBody& B = m_hot[pair.b];
-        const BodyId a = pair.a;
-        ContactKinematics kin;
-        kin.normal = g.normal;
-        kin.overlap = g.overlap;
-        kin.dt = dt;
-        kin.rel_velocity = (B.vel + B.angvel.cross(g.point - B.pos)) - (A.vel + A.angvel.cross(g.point - A.pos));
-        kin.rel_angular_velocity = B.angvel - A.angvel;
-        const bool sphere_a = A.kind == ShapeKind::Sphere;
-        const ContactModel& model = model_table[A.material * nm + B.material];
-        ContactLoad load;
-        switch (model.kind) {
-          case ContactModel::Kind::Linear: load = rheology::linearContact(model.linear, kin, pair.history); break;
-          case ContactModel::Kind::HertzMindlin: {
-            const double ra = sphere_a ? A.radius : kInf;
-            const double Rs = sphere_a ? rheology::effectiveRadius(ra, B.radius) : model.hertz.face_radius_factor * B.radius;
-            load = rheology::hertzMindlin(model.hertz, Rs,
-                                          rheology::meanRadius(ra, B.radius), rheology::effectiveMass(A.mass, B.mass),
-                                          kin, pair.history);
-            break;
-          }
-          case ContactModel::Kind::None: break;
-        }
-        m_pair_force[k] = load.force;
-        // The loads go straight onto each body whose first pair lies in this chunk; a body whose
-        // pairs go on into later chunks gets theirs from the gather, which reads their torques.
-        const Vec3 torque_b = (g.point - B.pos).cross(load.force) + load.moment;
-        const Vec3 torque_a = (g.point - A.pos).cross(-load.force) - load.moment;
-        const BodyId b = pair.b;
-        if (partition.chunkOf(b) == c) {
-          bodies.contact_force[b] += load.force;
-          bodies.contact_torque[b] += torque_b;
-        } else {
-          m_pair_torque_b[k] = torque_b;
-        }
-        if (partition.chunkOf(a) == c) {
-          bodies.contact_force[a] -= load.force;
-          bodies.contact_torque[a] += torque_a;
-        } else {
-          m_pair_torque_a[k] = torque_a;
-        }
-        const double rmin = sphere_a ? std::min(A.radius, B.radius) : B.radius;
-        return Acc{g.overlap / rmin, 1};
+    CandidatePair& pair = pairs[k];
+    const HotBody& A = m_hot[pair.a];
+    const HotBody& B = m_hot[pair.b];
+    const BodyId a = pair.a;
+    ContactKinematics kin;
+    kin.normal = g.normal;
+    kin.overlap = g.overlap;
+    kin.dt = dt;
+    kin.rel_velocity =
+        (B.vel + B.angvel.cross(g.point - B.pos)) - (A.vel + A.angvel.cross(g.point - A.pos));
+    kin.rel_angular_velocity = B.angvel - A.angvel;
+    const bool sphere_a = A.kind == ShapeKind::Sphere;
+    const ContactModel& model = model_table[A.material * nm + B.material];
+    ContactLoad load;
+    switch (model.kind) {
+      case ContactModel::Kind::Linear:
+        load = rheology::linearContact(model.linear, kin, pair.history);
+        break;
+      case ContactModel::Kind::HertzMindlin: {
+        const double ra = sphere_a ? A.radius : kInf;
+        const double Rs = sphere_a ? rheology::effectiveRadius(ra, B.radius)
+                                   : model.hertz.face_radius_factor * B.radius;
+        load = rheology::hertzMindlin(model.hertz, Rs, rheology::meanRadius(ra, B.radius),
+                                      rheology::effectiveMass(A.mass, B.mass), kin, pair.history);
+        break;
+      }
+      case ContactModel::Kind::None:
+        break;
+    }
+    m_pair_force[k] = load.force;
+    // The loads go straight onto each body whose first pair lies in this chunk; a body whose
+    // pairs go on into later chunks gets theirs from the gather, which reads their torques.
+    const Vec3 torque_b = (g.point - B.pos).cross(load.force) + load.moment;
+    const Vec3 torque_a = (g.point - A.pos).cross(-load.force) - load.moment;
+    const BodyId b = pair.b;
+    if (partition.chunkOf(b) == c) {
+      bodies.contact_force[b] += load.force;
+      bodies.contact_torque[b] += torque_b;
+    } else {
+      m_pair_torque_b[k] = torque_b;
+    }
+    if (partition.chunkOf(a) == c) {
+      bodies.contact_force[a] -= load.force;
+      bodies.contact_torque[a] += torque_a;
+    } else {
+      m_pair_torque_a[k] = torque_a;
+    }
+    const double rmin = sphere_a ? std::min(A.radius, B.radius) : B.radius;
+    return Acc{g.overlap / rmin, 1};
   };
-  const auto combine = [](Acc x, Acc y) { return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active}; };
+  const auto combine = [](Acc x, Acc y) {
+    return Acc{std::max(x.max_frac, y.max_frac), x.active + y.active};
+  };
   // The pair range is cut into the partition's contiguous chunks, one task each (one chunk when
   // serial). A pair's loads go straight onto each of its bodies whose first pair lies in this
   // chunk (chunkOf, set at the rebuild), in ascending pair order: the order of the body's
@@ -180,18 +187,22 @@ void PairLoop::run(BodyStore& bodies, CandidateList& list, PairPartition& partit
   m_hot_valid = true;
 }
 
-ContactGeometry PairLoop::geometryOf(const HotBody& A, const HotBody& B, BodyId a, const BodyStore& bodies,
+ContactGeometry PairLoop::geometryOf(const HotBody& A, const HotBody& B, BodyId a,
+                                     const BodyStore& bodies,
                                      const bullet::CollisionAdapter& collision) const {
   switch (A.kind) {
-    case ShapeKind::Sphere: return sphereSphere(A.pos, A.radius, B.pos, B.radius);
-    case ShapeKind::Box: return boxSphere(A.pos, m_hot_rot[a], bodies.half[a], B.pos, B.radius);
-    case ShapeKind::Mesh: return collision.meshContact(a, A.pos, m_hot_rot[a], B.pos, B.radius);
+    case ShapeKind::Sphere:
+      return sphereSphere(A.pos, A.radius, B.pos, B.radius);
+    case ShapeKind::Box:
+      return boxSphere(A.pos, m_hot_rot[a], bodies.half[a], B.pos, B.radius);
+    case ShapeKind::Mesh:
+      return collision.meshContact(a, A.pos, m_hot_rot[a], B.pos, B.radius);
   }
   return {};
 }
 
-void PairLoop::gather(BodyStore& bodies, const CandidateList& list, const PairPartition& partition, const Vec3& g,
-                      int threads, int parallel_threshold) const {
+void PairLoop::gather(BodyStore& bodies, const CandidateList& list, const PairPartition& partition,
+                      const Vec3& g, int threads, int parallel_threshold) const {
   const int n = bodies.size();
   const std::vector<int>& spanning = partition.spanning();
   const std::vector<int>& span_from = partition.spanFrom();
@@ -223,7 +234,8 @@ void PairLoop::gather(BodyStore& bodies, const CandidateList& list, const PairPa
   const auto total = [&](int i) {
     bodies.force[i] = (bodies.mass[i] * g + bodies.persistent_force[i]) + bodies.contact_force[i];
   };
-  parallelForThen(static_cast<int>(spanning.size()), n, threads, parallel_threshold, sum_spanning, total);
+  parallelForThen(static_cast<int>(spanning.size()), n, threads, parallel_threshold, sum_spanning,
+                  total);
 }
 
 }  // namespace subgrade::world

@@ -23,11 +23,11 @@ class PairLoop {
  public:
   /// Per body, what the pair loop reads, packed (refreshed at the start of every pair loop).
   struct HotBody {
-    Vec3 pos;        // [m]
-    double radius;   // [m], 0 for non-spheres
-    Vec3 vel;        // predicted at the force time [m/s]
-    double mass;     // [kg], kInf if immovable
-    Vec3 angvel;     // predicted at the force time [rad/s]
+    Vec3 pos;       // [m]
+    double radius;  // [m], 0 for non-spheres
+    Vec3 vel;       // predicted at the force time [m/s]
+    double mass;    // [kg], kInf if immovable
+    Vec3 angvel;    // predicted at the force time [rad/s]
     MaterialId material;
     ShapeKind kind;
   };
@@ -39,12 +39,13 @@ class PairLoop {
   void invalidate() { m_hot_valid = false; }
   /// Geometry, kinematics, contact law and loads of every candidate pair at the bodies' current
   /// state; sums the loads of each body in its owner chunk, records each chunk's wall time.
-  void run(BodyStore& bodies, CandidateList& list, PairPartition& partition, const ContactModelTable& models,
-           const bullet::CollisionAdapter& collision, double dt, int threads, int parallel_threshold);
+  void run(BodyStore& bodies, CandidateList& list, PairPartition& partition,
+           const ContactModelTable& models, const bullet::CollisionAdapter& collision, double dt,
+           int threads, int parallel_threshold);
   /// Per body: the loads of its pairs beyond its owner chunk (spanning bodies), then the total
   /// force m g + persistent + contact, with gravity g [m/s^2].
-  void gather(BodyStore& bodies, const CandidateList& list, const PairPartition& partition, const Vec3& g,
-              int threads, int parallel_threshold) const;
+  void gather(BodyStore& bodies, const CandidateList& list, const PairPartition& partition,
+              const Vec3& g, int threads, int parallel_threshold) const;
 
   /// True if the records hold the last force evaluation of the current pairs.
   bool valid() const { return m_hot_valid; }

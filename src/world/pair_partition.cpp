@@ -28,7 +28,8 @@ void PairPartition::cut(int npi, int threads, int parallel_threshold) {
       while (c < chunks - 1 && before + m_chunk_seconds[c] < target) before += m_chunk_seconds[c++];
       const double len = m_chunk_begin[c + 1] - m_chunk_begin[c];
       const double in = m_chunk_seconds[c] > 0.0 ? (target - before) / m_chunk_seconds[c] : 0.5;
-      const double at = (m_chunk_begin[c] + std::clamp(in, 0.0, 1.0) * len) / old_n;  // fraction of the old list
+      const double at =
+          (m_chunk_begin[c] + std::clamp(in, 0.0, 1.0) * len) / old_n;  // fraction of the old list
       m_cuts[k] = std::clamp(static_cast<int>(at * npi), m_cuts[k - 1], npi);
     }
     m_cuts[chunks] = npi;
@@ -44,10 +45,12 @@ void PairPartition::cut(int npi, int threads, int parallel_threshold) {
 void PairPartition::assignBodies(const CandidateList& list, int n) {
   const std::vector<int>& inc_start = list.incStart();
   const std::vector<int>& inc = list.incPair();
-  // A body's incidence list is sorted by pair: its pairs lie in one chunk iff its first and last do.
+  // A body's incidence list is sorted by pair: its pairs lie in one chunk iff its first and last
+  // do.
   const auto chunk_of_pair = [&](int k) {
-    return static_cast<int>(std::upper_bound(m_chunk_begin.begin() + 1, m_chunk_begin.end() - 1, k) -
-                            (m_chunk_begin.begin() + 1));
+    return static_cast<int>(
+        std::upper_bound(m_chunk_begin.begin() + 1, m_chunk_begin.end() - 1, k) -
+        (m_chunk_begin.begin() + 1));
   };
   m_chunk_of.resize(static_cast<size_t>(n));
   // A body whose pairs span chunks: the chunk of its first pair sums those of its pairs it holds
@@ -66,7 +69,8 @@ void PairPartition::assignBodies(const CandidateList& list, int n) {
     if (c0 == chunk_of_pair(inc[e1 - 1])) continue;
     const int later = m_chunk_begin[c0 + 1];  // the first pair beyond its first chunk
     m_spanning.push_back(i);
-    m_span_from.push_back(static_cast<int>(std::lower_bound(inc.begin() + e0, inc.begin() + e1, later) - inc.begin()));
+    m_span_from.push_back(static_cast<int>(
+        std::lower_bound(inc.begin() + e0, inc.begin() + e1, later) - inc.begin()));
   }
 }
 

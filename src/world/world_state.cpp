@@ -32,8 +32,9 @@ WorldState DemWorld::captureState() const {
   const CandidateList::Pairs& pairs = m_candidates.pairs();
   for (size_t k = 0; k < pairs.size(); ++k) {
     if (!m_candidates.touch()[k]) continue;
-    const Vec3 normal = m_pair_loop.valid()              ? pairGeometry(k).normal
-                        : k < m_restored_normal.size() ? m_restored_normal[k] : Vec3::Zero();
+    const Vec3 normal = m_pair_loop.valid()            ? pairGeometry(k).normal
+                        : k < m_restored_normal.size() ? m_restored_normal[k]
+                                                       : Vec3::Zero();
     s.pairs.push_back({pairs[k].a, pairs[k].b, pairs[k].history, normal});
   }
   return s;
@@ -47,12 +48,14 @@ void DemWorld::restoreState(const WorldState& s) {
   for (int i = 0; pr.empty() && i < bodyCount(); ++i) {
     const BodyState& b = s.bodies[i];
     if (b.kind != static_cast<std::uint8_t>(m_bodies.kind[i]) || b.radius != m_bodies.radius[i])
-      pr.add("checkpoint body " + std::to_string(i) + " differs in shape from the scene: it was written for "
+      pr.add("checkpoint body " + std::to_string(i) +
+             " differs in shape from the scene: it was written for "
              "another configuration");
   }
   for (const PairState& p : s.pairs)
     if (pr.empty() && (p.a < 0 || p.b < 0 || p.a >= bodyCount() || p.b >= bodyCount()))
-      pr.add("checkpoint pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") names a missing body");
+      pr.add("checkpoint pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) +
+             ") names a missing body");
   if (!(std::isfinite(s.dt) && s.dt > 0.0)) pr.add("checkpoint time step is invalid");
   pr.throwIfAny();
   m_time = s.time;

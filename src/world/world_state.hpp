@@ -11,12 +11,12 @@
 namespace subgrade::world {
 
 struct BodyState {
-  std::uint8_t kind = 0;             ///< ShapeKind as a number (checked on restore)
-  double radius = 0.0;               ///< sphere radius, 0 otherwise (checked on restore) [m]
-  Vec3 position = Vec3::Zero();      ///< [m]
+  std::uint8_t kind = 0;         ///< ShapeKind as a number (checked on restore)
+  double radius = 0.0;           ///< sphere radius, 0 otherwise (checked on restore) [m]
+  Vec3 position = Vec3::Zero();  ///< [m]
   Quat orientation = Quat::Identity();
-  Vec3 velocity_half = Vec3::Zero(); ///< velocity at t - dt/2 [m/s]
-  Vec3 acceleration = Vec3::Zero();  ///< of the last step [m/s^2]
+  Vec3 velocity_half = Vec3::Zero();          ///< velocity at t - dt/2 [m/s]
+  Vec3 acceleration = Vec3::Zero();           ///< of the last step [m/s^2]
   Vec3 angular_velocity_half = Vec3::Zero();  ///< [rad/s]
   Vec3 angular_acceleration = Vec3::Zero();   ///< [rad/s^2]
   Vec3 persistent_force = Vec3::Zero();       ///< [N]
@@ -33,10 +33,10 @@ struct PairState {
 };
 
 struct WorldState {
-  double time = 0.0;      ///< [s]
+  double time = 0.0;  ///< [s]
   long steps = 0;
-  bool started = false;   ///< the first half-kick has been done
-  double dt = 0.0;        ///< [s]
+  bool started = false;  ///< the first half-kick has been done
+  double dt = 0.0;       ///< [s]
   std::vector<BodyState> bodies;
   std::vector<PairState> pairs;  ///< pairs with a non-zero history, sorted by (a, b)
 };

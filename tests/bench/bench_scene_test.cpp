@@ -1,12 +1,14 @@
 // The peer benchmark accepts a settled bed (spheres touching the floor, the walls and each other,
-// overlaps up to the health threshold) and rejects a sphere that crosses the floor or a wall by more.
+// overlaps up to the health threshold) and rejects a sphere that crosses the floor or a wall by
+// more.
+#include "bench/bench_scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.hpp"
-#include "bench/bench_scene.hpp"
 
 using namespace subgrade;
 namespace fs = std::filesystem;

@@ -16,7 +16,8 @@ TEST(ParallelFor, VisitsEveryIndexOnceSeriallyAndInParallel) {
   for (int threads : {1, 2, 3}) {
     for (int min_n : {1, 1 << 30}) {  // parallel, and below the threshold (serial)
       std::vector<int> hits(10007, 0);
-      subgrade::parallelFor(static_cast<int>(hits.size()), threads, min_n, [&](int i) { ++hits[i]; });
+      subgrade::parallelFor(static_cast<int>(hits.size()), threads, min_n,
+                            [&](int i) { ++hits[i]; });
       for (int h : hits) ASSERT_EQ(h, 1) << "threads " << threads << ", min_n " << min_n;
     }
   }
@@ -25,8 +26,9 @@ TEST(ParallelFor, VisitsEveryIndexOnceSeriallyAndInParallel) {
 TEST(ParallelForThen, RunsTheSecondLoopAfterTheWholeFirst) {
   const int n = 9001;
   std::vector<int> a(n, 0), b(n, 0);
-  subgrade::parallelForThen(n, n, 2, 1, [&](int i) { a[i] = i; },
-                            [&](int j) { b[j] = a[n - 1 - j] + 1; });  // reads another thread's part of a
+  subgrade::parallelForThen(
+      n, n, 2, 1, [&](int i) { a[i] = i; },
+      [&](int j) { b[j] = a[n - 1 - j] + 1; });  // reads another thread's part of a
   for (int j = 0; j < n; ++j) ASSERT_EQ(b[j], n - j) << j;
 }
 

@@ -173,7 +173,8 @@ void expectBitwiseEqual(const Checkpoint& a, const Checkpoint& b) {
     EXPECT_EQ(a.arrays[i].first, b.arrays[i].first);
     ASSERT_EQ(a.arrays[i].second.size(), b.arrays[i].second.size()) << a.arrays[i].first;
     for (std::size_t k = 0; k < a.arrays[i].second.size(); ++k)
-      EXPECT_EQ(bits(a.arrays[i].second[k]), bits(b.arrays[i].second[k])) << a.arrays[i].first << "[" << k << "]";
+      EXPECT_EQ(bits(a.arrays[i].second[k]), bits(b.arrays[i].second[k]))
+          << a.arrays[i].first << "[" << k << "]";
   }
 }
 
@@ -382,7 +383,9 @@ TEST(Checkpoint, ArraysRoundTripBitwise) {
   Filler f;
   std::vector<double> hold(1600);
   for (double& v : hold) v = f.next();
-  c.arrays = {{"release_hold", hold}, {"odd", std::vector<double>(std::begin(kOdd), std::end(kOdd))}, {"none", {}}};
+  c.arrays = {{"release_hold", hold},
+              {"odd", std::vector<double>(std::begin(kOdd), std::end(kOdd))},
+              {"none", {}}};
   c.scalars = {{"release_pending", 0.0}};
   writeCheckpoint(p, c);
   const Checkpoint back = readCheckpoint(p);
@@ -475,7 +478,8 @@ TEST(Checkpoint, Version1FileIsReadWithItsReleaseHoldAsAnArray) {
   writeBytes(p, asVersion1(readBytes(p)));
   const Checkpoint back = readCheckpoint(p);
   Checkpoint expected = c;
-  std::erase_if(expected.scalars, [](const auto& s) { return s.first.rfind("release_hold_", 0) == 0; });
+  std::erase_if(expected.scalars,
+                [](const auto& s) { return s.first.rfind("release_hold_", 0) == 0; });
   expected.arrays = {{"release_hold", {hold[0], hold[1], hold[2]}}};
   expectBitwiseEqual(expected, back);
   ASSERT_EQ(back.scalars.size(), c.scalars.size() - 3);
@@ -554,8 +558,10 @@ TEST(Checkpoint, FindScalarLooksUpByName) {
 
 TEST(Checkpoint, ScalarTableFindsEveryNameAsFindScalarDoes) {
   subgrade::io::Checkpoint c;
-  for (int k = 0; k < 1600; ++k) c.scalars.emplace_back("release_hold_" + std::to_string(k), 0.5 * k - 3.0);
-  c.scalars.emplace_back("release_hold_7", 99.0);  // a repeat (not written by writeCheckpoint): first wins
+  for (int k = 0; k < 1600; ++k)
+    c.scalars.emplace_back("release_hold_" + std::to_string(k), 0.5 * k - 3.0);
+  c.scalars.emplace_back("release_hold_7",
+                         99.0);  // a repeat (not written by writeCheckpoint): first wins
   const subgrade::io::ScalarTable table(c);
   for (int k = 0; k < 1600; k += 37) {
     const std::string name = "release_hold_" + std::to_string(k);

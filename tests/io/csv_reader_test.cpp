@@ -2,12 +2,11 @@
 #include "io/csv_reader.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace subgrade;
@@ -15,7 +14,8 @@ using namespace subgrade;
 namespace {
 
 fs::path writeCsv(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("subgrade_csv_" + name + "_" + std::to_string(::getpid()) + ".csv");
+  const fs::path p = fs::temp_directory_path() /
+                     ("subgrade_csv_" + name + "_" + std::to_string(::getpid()) + ".csv");
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }

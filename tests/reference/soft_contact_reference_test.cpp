@@ -38,8 +38,8 @@ struct FreeBox {
 
   explicit FreeBox(const SoftContactParams& p) {
     Eigen::Matrix3d a;
-    a << 0.0, 1.0, 0.0,                                  //
-        -p.k1 / p.m_II, 0.0, p.k1 / p.m_II,              //
+    a << 0.0, 1.0, 0.0,                      //
+        -p.k1 / p.m_II, 0.0, p.k1 / p.m_II,  //
         p.k1 / p.c2, 0.0, -(p.k1 + p.k2) / p.c2;
     x_static << p.m_II * p.g * (1.0 / p.k1 + 1.0 / p.k2), 0.0, p.m_II * p.g / p.k2;
     const Eigen::EigenSolver<Eigen::Matrix3d> eig(a);
@@ -132,7 +132,8 @@ TEST(SoftContactReference, EnergyIsConservedUpToWhatTheDashpotDissipates) {
   double previous_dissipated = 0.0;
   for (const auto& s : sol.samples) {
     const double e = mechanicalEnergy(p, s);
-    // E + D = E0: tolerances 1e-12 over 10 s of ~38 J (measured drift 8e-11 J), 1e-9 J leaves margin.
+    // E + D = E0: tolerances 1e-12 over 10 s of ~38 J (measured drift 8e-11 J), 1e-9 J leaves
+    // margin.
     EXPECT_NEAR(e + s.dissipated, e0, 1e-9) << "t = " << s.t;
     // The dashpot only dissipates: D non-decreasing, E non-increasing (to the same 1e-9 J).
     EXPECT_GE(s.dissipated, previous_dissipated) << "t = " << s.t;
@@ -163,8 +164,9 @@ TEST(SoftContactReference, EventsAlternateAndAgreeWithTheSampledForce) {
     while (next_event < sol.events.size() && sol.events[next_event].t <= s.t) {
       touching = sol.events[next_event++].touching;
     }
-    const double near = std::min(next_event < sol.events.size() ? sol.events[next_event].t - s.t : 1.0,
-                                 next_event > 0 ? s.t - sol.events[next_event - 1].t : 1.0);
+    const double near =
+        std::min(next_event < sol.events.size() ? sol.events[next_event].t - s.t : 1.0,
+                 next_event > 0 ? s.t - sol.events[next_event - 1].t : 1.0);
     if (near < 1e-9) continue;
     if (touching) {
       EXPECT_GT(s.R, 0.0) << "t = " << s.t;
@@ -253,9 +255,9 @@ TEST(SoftContactReference, BadInputThrowsNamingEveryParameter) {
   } catch (const InputError& e) {
     const auto& items = e.problems();
     EXPECT_EQ(items.size(), 13u);
-    for (const std::string name : {"m_I = ", "m_II = ", "k1 = ", "k2 = ", "c2 = ", "k3 = ", "g = ",
-                                   "x0 = ", "v0 = ", "rel_tol = ", "abs_tol = ", "t_end = ",
-                                   "sample_dt = "}) {
+    for (const std::string name :
+         {"m_I = ", "m_II = ", "k1 = ", "k2 = ", "c2 = ", "k3 = ", "g = ", "x0 = ", "v0 = ",
+          "rel_tol = ", "abs_tol = ", "t_end = ", "sample_dt = "}) {
       EXPECT_TRUE(std::any_of(items.begin(), items.end(),
                               [&](const std::string& s) { return s.rfind(name, 0) == 0; }))
           << name << " not named in:\n"

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "render/canvas.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace subgrade::render;
 
@@ -16,7 +16,9 @@ TEST(NiceTicks, UsesRoundStepsInsideTheRange) {
 
 TEST(TickLabel, HasJustEnoughDecimalsAndARealMinus) {
   EXPECT_EQ(tickLabel(0.5, 0.25), "0.50");
-  EXPECT_EQ(tickLabel(-250.0, 250.0), "\u2212" "250");
+  EXPECT_EQ(tickLabel(-250.0, 250.0),
+            "\u2212"
+            "250");
   EXPECT_EQ(tickLabel(-0.0, 0.1), "0.0");
   EXPECT_EQ(tickLabel(0.475, 0.025), "0.475");
 }
@@ -52,13 +54,15 @@ TEST(Canvas, ConsecutiveCanvasesOfOtherShapesDrawOnlyTheirOwnPixels) {
     const int w = sizes[k][0], h = sizes[k][1];
     Canvas cv(w, h, 2);
     const Rgb c{static_cast<std::uint8_t>(40 * k), 100, 200};
-    cv.fillRect({w - 5.0, h - 5.0, static_cast<double>(w), static_cast<double>(h)}, c);  // bottom-right block
+    cv.fillRect({w - 5.0, h - 5.0, static_cast<double>(w), static_cast<double>(h)},
+                c);  // bottom-right block
     const Image img = cv.finish();
     ASSERT_EQ(img.width(), w);
     ASSERT_EQ(img.height(), h);
     EXPECT_EQ(img.at(w - 1, h - 1), c) << "canvas " << k;
     EXPECT_EQ(img.at(w - 5, h - 5), c) << "canvas " << k;
-    EXPECT_EQ(img.at(0, 0), (Rgb{255, 255, 255})) << "canvas " << k << ": drawing of an earlier one left";
+    EXPECT_EQ(img.at(0, 0), (Rgb{255, 255, 255}))
+        << "canvas " << k << ": drawing of an earlier one left";
     EXPECT_EQ(img.at(w - 6, h - 1), (Rgb{255, 255, 255})) << "canvas " << k;
     EXPECT_EQ(img.at(w - 1, h - 6), (Rgb{255, 255, 255})) << "canvas " << k;
   }

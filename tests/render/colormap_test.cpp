@@ -1,8 +1,8 @@
+#include "render/colormap.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "render/colormap.hpp"
 
 using subgrade::render::ColorScale;
 using subgrade::render::Rgb;

@@ -1,4 +1,7 @@
+#include "render/figures.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -7,10 +10,7 @@
 #include <random>
 #include <string>
 
-#include <unistd.h>
-
 #include "core/error.hpp"
-#include "render/figures.hpp"
 
 using namespace subgrade::render;
 namespace fs = std::filesystem;
@@ -22,11 +22,14 @@ namespace {
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : m_path(fs::temp_directory_path() / ("subgrade_render_" + name + "_" + std::to_string(::getpid()))) {
+      : m_path(fs::temp_directory_path() /
+               ("subgrade_render_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(m_path);
     fs::create_directories(m_path);
   }
-  ~TempDir() { if (std::getenv("SUBGRADE_KEEP_TEST_FILES") == nullptr) fs::remove_all(m_path); }
+  ~TempDir() {
+    if (std::getenv("SUBGRADE_KEEP_TEST_FILES") == nullptr) fs::remove_all(m_path);
+  }
   const fs::path& path() const { return m_path; }
 
  private:
@@ -40,7 +43,8 @@ void writeFile(const fs::path& p, const std::string& text) {
 
 // Tiny scene: 4 x 4 tiles of 0.25 m, a few particles, tile (i, j) gets force 10 i + j [N].
 void writeScenario(const fs::path& dir, const std::string& scenario, double force_scale) {
-  writeFile(dir / "scene.json", R"({"scenario": ")" + scenario + R"(", "box_size": 1.0, "tiles_nx": 4, "tiles_ny": 4,
+  writeFile(dir / "scene.json",
+            R"({"scenario": ")" + scenario + R"(", "box_size": 1.0, "tiles_nx": 4, "tiles_ny": 4,
     "tile_size": 0.25, "tile_height": 0.05, "tile_top_z": 0.0,
     "plate": {"center": [0.5, 0.5, 0.21], "radius": 0.15, "thickness": 0.02, "edges": 20},
     "t": 5.0, "mean_diameter": 0.1})");
@@ -49,16 +53,17 @@ void writeScenario(const fs::path& dir, const std::string& scenario, double forc
   for (int k = 0; k < 9; ++k) {
     for (int l = 0; l < 2; ++l) {
       const double x = 0.1 + 0.1 * k, z = 0.05 + 0.1 * l;
-      p += std::to_string(id++) + "," + std::to_string(x) + ",0.5," + std::to_string(z) + ",0.05,0,0," +
-           std::to_string(-0.001 * force_scale * (k + 1)) + ",0,0,0\n";
+      p += std::to_string(id++) + "," + std::to_string(x) + ",0.5," + std::to_string(z) +
+           ",0.05,0,0," + std::to_string(-0.001 * force_scale * (k + 1)) + ",0,0,0\n";
     }
   }
   writeFile(dir / "particles.csv", p);
   std::string t = "i,j,x,y,Fz,uz\n";
   for (int j = 0; j < 4; ++j) {
     for (int i = 0; i < 4; ++i) {
-      t += std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(0.125 + 0.25 * i) + "," +
-           std::to_string(0.125 + 0.25 * j) + "," + std::to_string(force_scale * (10 * i + j)) + ",-0.001\n";
+      t += std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(0.125 + 0.25 * i) +
+           "," + std::to_string(0.125 + 0.25 * j) + "," +
+           std::to_string(force_scale * (10 * i + j)) + ",-0.001\n";
     }
   }
   writeFile(dir / "tiles.csv", t);
@@ -72,20 +77,22 @@ void writeLoadSettlement(const fs::path& dir, double scale) {
   std::string csv = "cycle,branch,sigma,settlement,t\n";
   double t = 0.0;
   const auto row = [&](int cycle, int branch, double sigma, double settlement) {
-    csv += std::to_string(cycle) + "," + std::to_string(branch) + "," + std::to_string(sigma) + "," +
-           std::to_string(settlement) + "," + std::to_string(t += 0.3) + "\n";
+    csv += std::to_string(cycle) + "," + std::to_string(branch) + "," + std::to_string(sigma) +
+           "," + std::to_string(settlement) + "," + std::to_string(t += 0.3) + "\n";
   };
   for (double sigma : {0.0, 5e4, 1e5, 1.5e5, 2e5, 2.5e5}) row(1, 0, sigma, s(sigma));
   const double top = s(2.5e5);
   for (double sigma : {1.25e5, 6.25e4, 0.0}) row(1, 1, sigma, top - 0.2 * (s(2.5e5) - s(sigma)));
   writeFile(dir / "load_settlement.csv", csv);
   const double ev = 1.5 * 0.15 / (a1 + a2 * 2.5e5);
-  writeFile(dir / "ev.json", R"({"protocol": "din18134", "complete": true, "failed": false, "Ev1": )" +
-                                 std::to_string(ev) + R"(, "Ev2": )" + std::to_string(3 * ev) +
-                                 R"(, "Ev2_Ev1": 3.0, "first_loading": {"a0": 0, "a1": )" + std::to_string(a1) +
-                                 R"(, "a2": )" + std::to_string(a2) + R"(, "sigma_max": 250000, "Ev": )" +
-                                 std::to_string(ev) + R"(}, "reloading": {"a0": 0.001, "a1": 1e-8, "a2": 0,
-                                 "sigma_max": 200000, "Ev": )" + std::to_string(3 * ev) + "}}");
+  writeFile(dir / "ev.json",
+            R"({"protocol": "din18134", "complete": true, "failed": false, "Ev1": )" +
+                std::to_string(ev) + R"(, "Ev2": )" + std::to_string(3 * ev) +
+                R"(, "Ev2_Ev1": 3.0, "first_loading": {"a0": 0, "a1": )" + std::to_string(a1) +
+                R"(, "a2": )" + std::to_string(a2) + R"(, "sigma_max": 250000, "Ev": )" +
+                std::to_string(ev) + R"(}, "reloading": {"a0": 0.001, "a1": 1e-8, "a2": 0,
+                                 "sigma_max": 200000, "Ev": )" +
+                std::to_string(3 * ev) + "}}");
 }
 
 std::vector<std::uint8_t> readBytes(const fs::path& p) {
@@ -95,7 +102,8 @@ std::vector<std::uint8_t> readBytes(const fs::path& p) {
 
 std::size_t fileCount(const fs::path& dir) {
   if (!fs::exists(dir)) return 0;
-  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  return static_cast<std::size_t>(
+      std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
 // Expects InputError whose message names `file_part` and `problem_part`.
@@ -126,9 +134,10 @@ TEST(TileForceFigure, TileCentresHaveExactlyTheMapColourOfTheirForce) {
   EXPECT_EQ(fig.image.height(), 1200);
   const auto& P = fig.plot;
   for (const auto& t : all[0].tiles) {
-    // Tile centre in pixels (y up on screen): each tile is 240 px wide, so its centre is 120 px from the
-    // anti-aliased tile edges, and the plate outline (radius 0.15 m about (0.5, 0.5)) passes 0.027 m =
-    // 26 px from the nearest centres (0.177 m away): every centre sample is a pure tile colour.
+    // Tile centre in pixels (y up on screen): each tile is 240 px wide, so its centre is 120 px
+    // from the anti-aliased tile edges, and the plate outline (radius 0.15 m about (0.5, 0.5))
+    // passes 0.027 m = 26 px from the nearest centres (0.177 m away): every centre sample is a pure
+    // tile colour.
     const int px = static_cast<int>(P.left + t.x * P.width());
     const int py = static_cast<int>(P.bottom - t.y * P.height());
     EXPECT_EQ(fig.image.at(px, py), scale(t.fz)) << "tile " << t.i << "," << t.j;
@@ -197,39 +206,44 @@ TEST(PlateLoadFigures, MissingOrMalformedFoldersThrowInputErrorAndWriteNothing) 
   TempDir tmp("bad");
   const fs::path out = tmp.path() / "out";
   expectInputError([&] { renderPlateLoadFigures(tmp.path() / "nope", out); }, "nope", "not found");
-  expectInputError([&] { renderPlateLoadFigures(tmp.path(), out); }, tmp.path().string(), "neither fixed/");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path(), out); }, tmp.path().string(),
+                   "neither fixed/");
 
   // fixed/ is good, viscoelastic/ is broken: nothing at all may be written.
   writeScenario(tmp.path() / "in" / "fixed", "fixed", 1.0);
   const fs::path v = tmp.path() / "in" / "viscoelastic";
   writeScenario(v, "viscoelastic", 1.0);
   writeFile(v / "tiles.csv", "i,j,x,y,uz\n0,0,0.1,0.1,0\n");
-  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "tiles.csv", "missing column 'Fz'");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "tiles.csv",
+                   "missing column 'Fz'");
   writeScenario(v, "viscoelastic", 1.0);
   writeFile(v / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n0,0.5,0.5,abc,0.01,0,0,0,0,0,0\n");
   expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv",
                    "'abc' is not a finite number");
   writeFile(v / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n");
-  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv", "empty");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv",
+                   "empty");
   writeScenario(v, "viscoelastic", 1.0);
   writeFile(v / "scene.json", R"({"scenario": "rubber"})");
   expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "scene.json",
                    "unknown scenario 'rubber'");
   fs::remove(v / "scene.json");
-  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "scene.json", "file not found");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "scene.json",
+                   "file not found");
   EXPECT_EQ(fileCount(out), 0u);
 }
 
 TEST(SoftContactFigure, RendersTheFigureAndRejectsBadCsv) {
   TempDir tmp("soft");
-  // Free fall from x = -0.9 m, then a half sine of contact force: enough for the layout and the zoom.
+  // Free fall from x = -0.9 m, then a half sine of contact force: enough for the layout and the
+  // zoom.
   std::string csv = "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n";
   for (int k = 0; k <= 1000; ++k) {
     const double t = 0.001 * k;
     const double x = -0.9 + 5.0 * t * t;
     const double r = (t > 0.42 && t < 0.52) ? 600.0 * std::sin((t - 0.42) / 0.1 * 3.14159265) : 0.0;
-    csv += std::to_string(t) + "," + std::to_string(x) + ",0," + std::to_string(r) + "," + std::to_string(x) +
-           ",0," + std::to_string(r) + "\n";
+    csv += std::to_string(t) + "," + std::to_string(x) + ",0," + std::to_string(r) + "," +
+           std::to_string(x) + ",0," + std::to_string(r) + "\n";
   }
   writeFile(tmp.path() / "soft_contact.csv", csv);
   const fs::path png = renderSoftContactFigure(tmp.path() / "soft_contact.csv", tmp.path() / "out");
@@ -244,12 +258,16 @@ TEST(SoftContactFigure, RendersTheFigureAndRejectsBadCsv) {
   EXPECT_EQ(encodePng(img), bytes);
 
   const fs::path out2 = tmp.path() / "out2";
-  expectInputError([&] { renderSoftContactFigure(tmp.path() / "missing.csv", out2); }, "missing.csv", "not found");
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "missing.csv", out2); },
+                   "missing.csv", "not found");
   writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref\n0,0,0,0,0,0\n");
-  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv", "missing column 'R_ref'");
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
+                   "missing column 'R_ref'");
   writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n");
-  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv", "empty");
-  writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.1,1,2,x,4,5,6\n");
+  expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
+                   "empty");
+  writeFile(tmp.path() / "bad.csv",
+            "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.1,1,2,x,4,5,6\n");
   expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
                    "line 3, column 'R_dem': 'x'");
   EXPECT_FALSE(fs::exists(out2));
@@ -280,8 +298,10 @@ TEST(LoadSettlementFigure, ReadingsSitAtTheirStressAndSettlementWithSettlementDo
     for (const auto& q : sc.load_settlement.readings) {
       if (q.branch != 0 || q.sigma == 0.0) continue;  // the preload points of both coincide
       const double x = q.sigma / 1e3, y = q.settlement * 1e3;
-      const int px = static_cast<int>(P.left + (x - fig.x_left) / (fig.x_right - fig.x_left) * P.width());
-      const int py = static_cast<int>(P.bottom - (y - fig.y_bottom) / (fig.y_top - fig.y_bottom) * P.height());
+      const int px =
+          static_cast<int>(P.left + (x - fig.x_left) / (fig.x_right - fig.x_left) * P.width());
+      const int py =
+          static_cast<int>(P.bottom - (y - fig.y_bottom) / (fig.y_top - fig.y_bottom) * P.height());
       EXPECT_EQ(fig.image.at(px, py), c) << sc.scene.scenario << " sigma " << q.sigma;
     }
   }
@@ -304,6 +324,7 @@ TEST(LoadSettlementFigure, ReadingsSitAtTheirStressAndSettlementWithSettlementDo
   ASSERT_EQ(written.size(), 6u);
   EXPECT_TRUE(fs::exists(tmp.path() / "out" / "fig8_load_settlement.png"));
   fs::remove(tmp.path() / "viscoelastic" / "ev.json");
-  expectInputError([&] { renderPlateLoadFigures(tmp.path(), tmp.path() / "out2"); }, "ev.json", "file not found");
+  expectInputError([&] { renderPlateLoadFigures(tmp.path(), tmp.path() / "out2"); }, "ev.json",
+                   "file not found");
   EXPECT_FALSE(fs::exists(tmp.path() / "out2"));
 }

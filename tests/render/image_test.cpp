@@ -1,8 +1,8 @@
+#include "render/image.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "render/image.hpp"
 
 using subgrade::render::downsample;
 using subgrade::render::encodePng;

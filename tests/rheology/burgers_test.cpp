@@ -549,8 +549,9 @@ TEST(BurgersValidate, RejectsBadKelvinVoigtSpringOnlyWhenBranchOn) {
 TEST(BurgersValidate, RejectsDashpotsWhoseTimeScaleVanishes) {
   // Found by the fuzz test: c2 = 5e-324 made k2/c2 infinite and the propagator non-finite.
   EXPECT_EQ(problemsOf(12500.0, -1.0, 6250.0, 5e-324),
-            std::vector<std::string>{"c2 [N s/m] = 5e-324 is invalid: its time scale c2/k1 = 0 s is below "
-                                     "1e-12 s; allowed c2 >= 1.25e-08 N s/m, or < 0 to switch it off"});
+            std::vector<std::string>{
+                "c2 [N s/m] = 5e-324 is invalid: its time scale c2/k1 = 0 s is below "
+                "1e-12 s; allowed c2 >= 1.25e-08 N s/m, or < 0 to switch it off"});
   EXPECT_EQ(problemsOf(1e4, 1e-20, 1e4, -1.0).size(), 1u);
   EXPECT_TRUE(problemsOf(1e4, 1e-7, 1e4, 1e-7).empty());  // 1e-11 s: a fast but real dashpot
   EXPECT_NO_THROW(BurgersStepper(BurgersParams{1e4, 1e-7, 1e4, 1e-7}, 1e-5));

@@ -76,7 +76,8 @@ TEST(HertzMindlin, NormalForceFollowsHertzLawExactly) {
   const double R_star = 0.005;
   for (double delta : {1e-8, 1e-7, 1e-6, 1e-5, 1e-4}) {
     ContactHistory h;
-    const ContactLoad load = hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, staticContact(delta), h);
+    const ContactLoad load =
+        hertzMindlin(p, R_star, 2.0 * R_star, kMass / 2.0, staticContact(delta), h);
     const double expected = hertzForce(p.E_star, R_star, delta);
     // Same formula rearranged: only rounding differs.
     EXPECT_NEAR(load.normal_force, expected, 1e-13 * expected) << "delta " << delta;
@@ -102,7 +103,8 @@ TEST(HertzMindlin, NormalDampingIsTsujiTypeAndNeverTensile) {
   ContactKinematics k = staticContact(delta);
   k.rel_velocity = Vec3(0, 0, -0.01);  // approaching: the dashpot adds to the spring
   ContactHistory h;
-  EXPECT_NEAR(hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h).normal_force, fe + cn * 0.01, 1e-12 * fe);
+  EXPECT_NEAR(hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h).normal_force, fe + cn * 0.01,
+              1e-12 * fe);
   k.rel_velocity = Vec3(0, 0, 10.0);  // separating fast: would pull, clamped to zero
   h = {};
   const ContactLoad sep = hertzMindlin(p, R_star, 2.0 * R_star, m_star, k, h);
@@ -209,7 +211,8 @@ TEST(HertzMindlin, TwistingSpringResistsSpinAboutTheNormal) {
 }
 
 TEST(HertzMindlin, DampingFactorInvertsTheImpactMap) {
-  for (double e : {0.1, 0.5, 0.9}) EXPECT_NEAR(restitutionForDampingFactor(dampingFactorForRestitution(e)), e, 1e-9);
+  for (double e : {0.1, 0.5, 0.9})
+    EXPECT_NEAR(restitutionForDampingFactor(dampingFactorForRestitution(e)), e, 1e-9);
   EXPECT_EQ(dampingFactorForRestitution(1.0), 0.0);
 }
 
@@ -347,7 +350,7 @@ TEST(HertzMindlin, SlipReversalStoresOnlyTheElasticTangentialForce) {
   const double ct = p.alpha * std::sqrt(m_star * kt);
   const double cap = 0.577 * fn;
   const double v = 0.5 * cap / (kt * dt);  // elastic increment = half the cap
-  ASSERT_GT(kt * v * dt + ct * v, cap);     // the dashpot pushes the sum past the cap
+  ASSERT_GT(kt * v * dt + ct * v, cap);    // the dashpot pushes the sum past the cap
   ContactKinematics k = staticContact(delta, dt);
   ContactHistory h;
   k.rel_velocity = Vec3(v, 0, 0);
@@ -374,7 +377,8 @@ TEST(HertzMindlin, YadeRollingUsesGivenStiffnessesAndTheMeanRadiusCap) {
   RollingParams r{RollingModel::YadeMindlin, 298.0, 150.0, 0.05};
   const HertzMindlinPair p = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, r);
   EXPECT_TRUE(validate(p).empty());
-  const double Ra = 0.02, Rb = 0.03, R_star = Ra * Rb / (Ra + Rb), R_bar = 0.025, delta = 1e-5, dt = 1e-6;
+  const double Ra = 0.02, Rb = 0.03, R_star = Ra * Rb / (Ra + Rb), R_bar = 0.025, delta = 1e-5,
+               dt = 1e-6;
   EXPECT_DOUBLE_EQ(meanRadius(Ra, Rb), R_bar);
   EXPECT_DOUBLE_EQ(meanRadius(kInf, Rb), Rb);
   const double fn = hertzForce(p.E_star, R_star, delta);
@@ -411,8 +415,8 @@ TEST(HertzMindlin, YadeRollingDerivesItsStiffnessFromKtAndTheMeanRadius) {
   EXPECT_NEAR(-load.moment.y() / dt, kr, 1e-12 * kr);
   EXPECT_NEAR(-load.moment.z() / dt, kr, 1e-12 * kr);
   // rolling_model none: no moment whatever the spin.
-  const HertzMindlinPair pn =
-      makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, {RollingModel::None, 0, 0, 0});
+  const HertzMindlinPair pn = makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5,
+                                                   {RollingModel::None, 0, 0, 0});
   h = {};
   EXPECT_EQ(hertzMindlin(pn, R_star, R_bar, kMass / 2.0, k, h).moment.norm(), 0.0);
 }
@@ -429,7 +433,8 @@ TEST(HertzMindlin, HandFilledPairsAndBadRollingParametersAreReported) {
   EXPECT_EQ(validate(stale).size(), 1u);
   EXPECT_EQ(validate(RollingParams{RollingModel::YadeMindlin, -1.0, kInf, -0.5}).size(), 3u);
   try {
-    makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5, {RollingModel::YadeMindlin, -1.0, 0.0, 0.0});
+    makeHertzMindlinPair(particleMaterial(), particleMaterial(), 0.5,
+                         {RollingModel::YadeMindlin, -1.0, 0.0, 0.0});
     FAIL() << "expected InputError";
   } catch (const InputError& err) {
     EXPECT_NE(err.problems().at(0).find("rolling: kr [N m/rad] = -1"), std::string::npos);

@@ -1,9 +1,9 @@
 // The linear spring-dashpot law with Coulomb friction (the soft-contact validation's k3 law).
+#include "rheology/linear_contact.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "rheology/linear_contact.hpp"
 
 using namespace subgrade;
 using namespace subgrade::rheology;
@@ -30,9 +30,11 @@ TEST(LinearContact, NormalForceIsKnTimesOverlap) {
 TEST(LinearContact, DampingOpposesApproachButNeverPulls) {
   ContactHistory h;
   // b approaching a (vn < 0): the dashpot adds repulsion.
-  EXPECT_DOUBLE_EQ(linearContact({.kn = 1e4, .cn = 100.0}, kin(1e-3, Vec3(0, 0, -0.1)), h).normal_force, 20.0);
+  EXPECT_DOUBLE_EQ(
+      linearContact({.kn = 1e4, .cn = 100.0}, kin(1e-3, Vec3(0, 0, -0.1)), h).normal_force, 20.0);
   // Separating fast: spring 10 N minus dashpot 50 N would pull: clamped to zero.
-  EXPECT_EQ(linearContact({.kn = 1e4, .cn = 100.0}, kin(1e-3, Vec3(0, 0, 0.5)), h).normal_force, 0.0);
+  EXPECT_EQ(linearContact({.kn = 1e4, .cn = 100.0}, kin(1e-3, Vec3(0, 0, 0.5)), h).normal_force,
+            0.0);
 }
 
 TEST(LinearContact, TangentialSpringThenCoulombCap) {

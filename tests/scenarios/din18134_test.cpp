@@ -1,11 +1,11 @@
 // DIN 18134 schedule and evaluation (pure): step values and order, the stress history, Ev of an
 // exact parabola to round-off and of a hand-computed field-style example.
+#include "scenarios/din18134.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
-
-#include "scenarios/din18134.hpp"
 
 using namespace subgrade::scenarios::din18134;
 
@@ -22,10 +22,10 @@ TEST(Din18134Schedule, PreloadFirstLoadingUnloadingReloadingInOrder) {
     int cycle, branch;
     double sigma;
   };
-  const std::vector<Want> want = {{1, 0, 1.0e4},  {1, 0, 5.0e4},  {1, 0, 1.0e5},  {1, 0, 1.5e5},
-                                  {1, 0, 2.0e5},  {1, 0, 2.5e5},  {1, 0, 3.0e5},  {1, 1, 1.5e5},
-                                  {1, 1, 0.75e5}, {1, 1, 1.0e4},  {2, 0, 5.0e4},  {2, 0, 1.0e5},
-                                  {2, 0, 1.5e5},  {2, 0, 2.0e5},  {2, 0, 2.5e5}};
+  const std::vector<Want> want = {{1, 0, 1.0e4},  {1, 0, 5.0e4}, {1, 0, 1.0e5}, {1, 0, 1.5e5},
+                                  {1, 0, 2.0e5},  {1, 0, 2.5e5}, {1, 0, 3.0e5}, {1, 1, 1.5e5},
+                                  {1, 1, 0.75e5}, {1, 1, 1.0e4}, {2, 0, 5.0e4}, {2, 0, 1.0e5},
+                                  {2, 0, 1.5e5},  {2, 0, 2.0e5}, {2, 0, 2.5e5}};
   ASSERT_EQ(s.size(), want.size());
   for (size_t k = 0; k < s.size(); ++k) {
     EXPECT_EQ(s[k].cycle, want[k].cycle) << k;
@@ -75,12 +75,14 @@ TEST(Din18134Schedule, ValidityNeedsThreeStepsPositiveTimesAndLoadsAboveThePrelo
 }
 
 TEST(Din18134Evaluation, ExactParabolaGivesItsCoefficientsAndEvToRoundOff) {
-  // s = a0 + a1 sigma + a2 sigma^2 with SI magnitudes like a field test; Ev = 1.5 r / (a1 + a2 smax).
+  // s = a0 + a1 sigma + a2 sigma^2 with SI magnitudes like a field test; Ev = 1.5 r / (a1 + a2
+  // smax).
   const double a0 = 2.0e-4, a1 = 6.0e-9, a2 = -4.0e-15, r = 0.15;
   std::vector<double> sig = {1.0e4, 8.0e4, 1.6e5, 2.5e5, 3.3e5, 4.2e5, 5.0e5}, s;
   for (double x : sig) s.push_back(a0 + a1 * x + a2 * x * x);
   const BranchFit f = fitBranch(sig, s, r);
-  EXPECT_NEAR(f.a0, a0, 1e-13 * std::abs(a0) * 1e3);  // a0 is the smallest term at the largest stress
+  EXPECT_NEAR(f.a0, a0,
+              1e-13 * std::abs(a0) * 1e3);  // a0 is the smallest term at the largest stress
   EXPECT_NEAR(f.a1, a1, 1e-12 * a1);
   EXPECT_NEAR(f.a2, a2, 1e-11 * std::abs(a2));
   EXPECT_EQ(f.sigma_max, 5.0e5);
@@ -96,14 +98,16 @@ TEST(Din18134Evaluation, FieldStyleExampleMatchesTheHandComputedModuli) {
   //                             a2 = -3.646001237 mm/(MN/m^2)^2,
   //                             Ev1 = 1.5 x 150 mm / (a1 + a2 x 0.50) = 60.828304805 MN/m^2;
   //   reloading from (0.01, 1.18), 6 points: a0 = 1.163957459 mm, a1 = 1.980554336,
-  //                             a2 = -1.235687490, Ev2 = 225 / (a1 + a2 x 0.42) = 153.944510908 MN/m^2;
+  //                             a2 = -1.235687490, Ev2 = 225 / (a1 + a2 x 0.42) = 153.944510908
+  //                             MN/m^2;
   //   Ev2 / Ev1 = 2.530803898.
   const double MN = 1e6, mm = 1e-3;
-  const std::vector<std::pair<double, double>> first = {{0.01, 0.00}, {0.08, 0.42}, {0.16, 0.78}, {0.25, 1.12},
-                                                        {0.33, 1.38}, {0.42, 1.63}, {0.50, 1.84}};
+  const std::vector<std::pair<double, double>> first = {{0.01, 0.00}, {0.08, 0.42}, {0.16, 0.78},
+                                                        {0.25, 1.12}, {0.33, 1.38}, {0.42, 1.63},
+                                                        {0.50, 1.84}};
   const std::vector<std::pair<double, double>> unload = {{0.25, 1.72}, {0.125, 1.55}, {0.01, 1.18}};
-  const std::vector<std::pair<double, double>> reload = {{0.08, 1.32}, {0.16, 1.45}, {0.25, 1.58},
-                                                         {0.33, 1.68}, {0.42, 1.78}};
+  const std::vector<std::pair<double, double>> reload = {
+      {0.08, 1.32}, {0.16, 1.45}, {0.25, 1.58}, {0.33, 1.68}, {0.42, 1.78}};
   std::vector<Reading> readings;
   double t = 0.0;
   for (auto [x, y] : first) readings.push_back({1, 0, x * MN, y * mm, t += 1});

@@ -14,9 +14,9 @@
 
 namespace {
 
+using subgrade::Sphere;
 using subgrade::Vec3;
 using subgrade::scenarios::LoosePackingParams;
-using subgrade::Sphere;
 namespace fs = std::filesystem;
 namespace sc = subgrade::scenarios;
 

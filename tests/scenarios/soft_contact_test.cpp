@@ -1,9 +1,10 @@
 // The soft-contact validation (paper §2.2, Fig. 5) shortened to 0..2 s: the same acceptance
 // tolerances as the full command over the first three contact episodes.
+#include "scenarios/soft_contact.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "scenarios/soft_contact.hpp"
 
 using namespace subgrade;
 using namespace subgrade::scenarios;

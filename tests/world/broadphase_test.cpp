@@ -50,8 +50,10 @@ Scene makeScene(int spheres, unsigned seed) {
 
 void add(CollisionAdapter& c, const Scene& s, int from, int to) {
   for (int i = from; i < to; ++i) {
-    if (s.radius[i] > 0.0) c.addSphere(i, s.radius[i], s.pos[i]);
-    else c.addBox(i, s.box_half[i], s.pos[i], Quat::Identity());
+    if (s.radius[i] > 0.0)
+      c.addSphere(i, s.radius[i], s.pos[i]);
+    else
+      c.addBox(i, s.box_half[i], s.pos[i], Quat::Identity());
   }
 }
 
@@ -67,11 +69,14 @@ Pairs query(CollisionAdapter& c, const Scene& s, double margin, int threads = 1)
 Pairs bruteForce(const Scene& s, double margin) {
   Pairs out;
   const int n = static_cast<int>(s.pos.size());
-  auto half = [&](int i) { return s.radius[i] > 0.0 ? Vec3::Constant(s.radius[i]) : s.box_half[i]; };
+  auto half = [&](int i) {
+    return s.radius[i] > 0.0 ? Vec3::Constant(s.radius[i]) : s.box_half[i];
+  };
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
       if (s.radius[a] == 0.0 && s.radius[b] == 0.0) continue;
-      const Vec3 gap = (s.pos[a] - s.pos[b]).cwiseAbs() - half(a) - half(b) - Vec3::Constant(2 * margin);
+      const Vec3 gap =
+          (s.pos[a] - s.pos[b]).cwiseAbs() - half(a) - half(b) - Vec3::Constant(2 * margin);
       if ((gap.array() < 0.0).all()) out.emplace_back(a, b);
     }
   return out;
@@ -155,7 +160,8 @@ TEST(BulkBroadphase, HalvesFollowBodiesAcrossTheSplit) {
     const Pairs c = query(fresh, s, margin);
     EXPECT_EQ(a, c) << "round " << round;
     EXPECT_EQ(b, c) << "round " << round;
-    EXPECT_TRUE(std::adjacent_find(a.begin(), a.end()) == a.end()) << "round " << round << ": a pair twice";
+    EXPECT_TRUE(std::adjacent_find(a.begin(), a.end()) == a.end())
+        << "round " << round << ": a pair twice";
     const Pairs exact = bruteForce(s, margin);
     EXPECT_TRUE(std::includes(a.begin(), a.end(), exact.begin(), exact.end())) << "round " << round;
     if (round == 0) last_inserted = one.lateInsertions();

@@ -1,11 +1,13 @@
-// Tests of the candidate list without a world: orientation, order, filter, history merge, incidence.
+// Tests of the candidate list without a world: orientation, order, filter, history merge,
+// incidence.
+#include "world/candidate_list.hpp"
+
 #include <gtest/gtest.h>
 
 #include <utility>
 #include <vector>
 
 #include "world/body_store.hpp"
-#include "world/candidate_list.hpp"
 #include "world/contact_model.hpp"
 
 using namespace subgrade;
@@ -43,7 +45,8 @@ TEST(CandidateList, SortsOrientsAndDropsPairsBeyondTheSkin) {
   addSphere(b, Vec3(0, 0, 0));       // 0
   addSphere(b, Vec3(0.0205, 0, 0));  // 1: 0.5 mm gap to 0
   addSphere(b, Vec3(0.05, 0, 0));    // 2: far from both
-  const BodyId box = b.push(ShapeKind::Box, Vec3(0, 0, -1), Quat::Identity(), 0, DofMask::fixed());  // 3
+  const BodyId box =
+      b.push(ShapeKind::Box, Vec3(0, 0, -1), Quat::Identity(), 0, DofMask::fixed());  // 3
   const ContactModelTable models = linearModels();
   CandidateList list;
   list.broadphasePairs() = {{1, 0}, {2, 0}, {0, box}, {1, 2}};

@@ -1,10 +1,11 @@
 // Tests of the critical stiffness and time step of a contact, without a world.
+#include "world/critical_time_step.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "world/contact_model.hpp"
-#include "world/critical_time_step.hpp"
 
 using namespace subgrade;
 using namespace subgrade::world;

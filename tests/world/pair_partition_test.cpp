@@ -1,4 +1,7 @@
-// Tests of the pair partition without a world: cuts by measured cost, owner chunks, spanning bodies.
+// Tests of the pair partition without a world: cuts by measured cost, owner chunks, spanning
+// bodies.
+#include "world/pair_partition.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -6,7 +9,6 @@
 #include "world/body_store.hpp"
 #include "world/candidate_list.hpp"
 #include "world/contact_model.hpp"
-#include "world/pair_partition.hpp"
 
 using namespace subgrade;
 using namespace subgrade::world;

@@ -23,7 +23,9 @@ rheology::HertzMaterial grain() { return {1.0e9, 0.25, 0.577, 0.1}; }  // Table 
 
 void setYade(DemWorld& w, double kr, double eta) {
   const rheology::RollingParams r{rheology::RollingModel::YadeMindlin, kr, kr, eta};
-  w.setContactModel(kGrain, kGrain, ContactModel::makeHertz(rheology::makeHertzMindlinPair(grain(), grain(), 0.5, r)));
+  w.setContactModel(
+      kGrain, kGrain,
+      ContactModel::makeHertz(rheology::makeHertzMindlinPair(grain(), grain(), 0.5, r)));
 }
 
 double hertzOverlap(double force, double R_star) {
@@ -79,7 +81,8 @@ TEST(RollingResistance, SphereRollingOnAFaceStopsAfterTheCapDistance) {
   const double expected = 0.7 * v0 * v0 / (eta * g);
   // 1 %: the spring-up of the rolling and tangential springs is ~1e-5 of the distance; the
   // residual is the Verlet discretisation of the stop and the contact's small vertical ringing.
-  EXPECT_NEAR(stop_x / expected, 1.0, 0.01) << "stopped at " << stop_x << " m, expected " << expected << " m";
+  EXPECT_NEAR(stop_x / expected, 1.0, 0.01)
+      << "stopped at " << stop_x << " m, expected " << expected << " m";
   EXPECT_NEAR(w.position(ball).y(), 0.0, 1e-12);  // no sideways drift
 }
 
@@ -116,7 +119,8 @@ TEST(RollingResistance, TwoEqualSpheresCapTheMomentWithTheMeanRadius) {
   }
   const double expected = kInertia * w0 / (eta * kR * F);
   // 1 %: the elastic spring-up (M / kr = 2e-5 rad, 2 us) and the normal force's ringing about F.
-  EXPECT_NEAR(t_stop / expected, 1.0, 0.01) << "stopped at " << t_stop << " s, expected " << expected << " s";
+  EXPECT_NEAR(t_stop / expected, 1.0, 0.01)
+      << "stopped at " << t_stop << " s, expected " << expected << " s";
   EXPECT_NEAR(w.angularVelocity(ib).x(), -w.angularVelocity(ia).x(), 1e-9);  // symmetric braking
 }
 

@@ -6,8 +6,8 @@
 
 #include "core/error.hpp"
 #include "core/mesh.hpp"
-#include "world/contact_geometry.hpp"
 #include "world/burgers_support.hpp"
+#include "world/contact_geometry.hpp"
 #include "world/dem_world.hpp"
 
 using namespace subgrade;
@@ -69,7 +69,8 @@ TEST(DemWorld, FreeFallMatchesTheClosedForm) {
 
 TEST(DemWorld, ElasticBounceConservesEnergyOver20Bounces) {
   DemWorld w(settings(1e-5));
-  w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e5, .cn = 0.0, .kt = 0.0, .mu = 0.0}));
+  w.setContactModel(kWall, kBall,
+                    ContactModel::makeLinear({.kn = 1e5, .cn = 0.0, .kt = 0.0, .mu = 0.0}));
   addFloor(w);
   const double r = 0.05, h0 = 0.2;
   const BodyId b = addBall(w, Vec3(0, 0, r + h0));
@@ -108,7 +109,8 @@ TEST(DemWorld, ElasticBounceConservesEnergyOver20Bounces) {
   // sampling adds at most g dt^2 / 2 = 5e-10 m). 1e-5 m leaves room for round-off and is still
   // tight: a restitution of 0.9999 would lose 4e-5 m at the first bounce, 8e-4 m after 19.
   ASSERT_EQ(apex.size(), 19u);
-  for (size_t k = 0; k < apex.size(); ++k) EXPECT_NEAR(apex[k], r + h0, 1e-5) << "after bounce " << k + 1;
+  for (size_t k = 0; k < apex.size(); ++k)
+    EXPECT_NEAR(apex[k], r + h0, 1e-5) << "after bounce " << k + 1;
 }
 
 TEST(DemWorld, FirstStepForceUsesTheCurrentOverlap) {
@@ -121,11 +123,13 @@ TEST(DemWorld, FirstStepForceUsesTheCurrentOverlap) {
   const double r = 0.05, overlap = 1e-3;
   const BodyId b = addBall(w, Vec3(0, 0, r - overlap));
   stepOk(w, 1);
-  EXPECT_NEAR(w.contactForce(b).z(), kn * overlap, 1e-12 * kn * overlap);  // round-off of r - z only
+  EXPECT_NEAR(w.contactForce(b).z(), kn * overlap,
+              1e-12 * kn * overlap);  // round-off of r - z only
   const double expected2 = kn * (r - w.position(b).z());
   stepOk(w, 1);
   EXPECT_NEAR(w.contactForce(b).z(), expected2, 1e-9 * expected2);
-  EXPECT_DOUBLE_EQ(w.force(b).z(), w.contactForce(b).z());  // no gravity here: nothing counted twice
+  EXPECT_DOUBLE_EQ(w.force(b).z(),
+                   w.contactForce(b).z());  // no gravity here: nothing counted twice
 }
 
 TEST(DemWorld, SphereSphereCollisionConservesMomentumAndEnergy) {
@@ -188,8 +192,10 @@ TEST(DemWorld, SkinSizeDoesNotChangeTheResult) {
     WorldSettings s = settings(1e-5);
     s.verlet_distance = skin;
     DemWorld w(s);
-    w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e5, .cn = 5.0, .kt = 5e4, .mu = 0.5}));
-    w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = 1e5, .cn = 5.0, .kt = 5e4, .mu = 0.5}));
+    w.setContactModel(kWall, kBall,
+                      ContactModel::makeLinear({.kn = 1e5, .cn = 5.0, .kt = 5e4, .mu = 0.5}));
+    w.setContactModel(kBall, kBall,
+                      ContactModel::makeLinear({.kn = 1e5, .cn = 5.0, .kt = 5e4, .mu = 0.5}));
     addFloor(w);
     for (int i = 0; i < 5; ++i) {
       const BodyId b = addBall(w, Vec3(0.03 * i, 0.01 * i, 0.06 + 0.11 * i), 0.05);
@@ -242,11 +248,16 @@ TEST(DemWorld, SameInputSameStateForAnyThreadCount) {
     s.threads = threads;
     s.parallel_threshold = 64;  // so that two threads really split every loop of this small scene
     DemWorld w(s);
-    w.setContactModel(kBall, kBall, ContactModel::makeLinear({.kn = 1e4, .cn = 1.0, .kt = 5e3, .mu = 0.4}));
-    w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e4, .cn = 1.0, .kt = 5e3, .mu = 0.4}));
+    w.setContactModel(kBall, kBall,
+                      ContactModel::makeLinear({.kn = 1e4, .cn = 1.0, .kt = 5e3, .mu = 0.4}));
+    w.setContactModel(kWall, kBall,
+                      ContactModel::makeLinear({.kn = 1e4, .cn = 1.0, .kt = 5e3, .mu = 0.4}));
     addFloor(w);
     for (int i = 0; i < 600; ++i)
-      addBall(w, Vec3(-0.2 + 0.021 * (i % 20), -0.2 + 0.021 * ((i / 20) % 10), 0.011 + 0.0205 * (i / 200)), 0.01);
+      addBall(
+          w,
+          Vec3(-0.2 + 0.021 * (i % 20), -0.2 + 0.021 * ((i / 20) % 10), 0.011 + 0.0205 * (i / 200)),
+          0.01);
     for (int k = 0; k < 2000; ++k) EXPECT_TRUE(w.step().ok());
     std::vector<double> state;
     for (int i = 0; i < w.bodyCount(); ++i)
@@ -274,8 +285,8 @@ TEST(BurgersSupport, BallOnSupportedBoxSettlesToTheStaticDeflection) {
   const BodyId bx = w.addBox(box);
   const double r = 0.05;
   const BodyId b = addBall(w, Vec3(0, 0, r));
-  auto& support = w.emplaceCallback<BurgersSupport>(w, std::vector<BodyId>{bx},
-                                                    rheology::BurgersParams{k1, -1.0, k2, 50.0}, kVerticalAxis);
+  auto& support = w.emplaceCallback<BurgersSupport>(
+      w, std::vector<BodyId>{bx}, rheology::BurgersParams{k1, -1.0, k2, 50.0}, kVerticalAxis);
   stepOk(w, 300000);  // 3 s: many times the Zener time constant c2/k2 = 0.01 s
   const double m = w.mass(b), mb = w.mass(bx);
   const double expected = m * g * (1.0 / kn + 1.0 / k1 + 1.0 / k2) + mb * g * (1.0 / k1 + 1.0 / k2);
@@ -293,8 +304,8 @@ TEST(BurgersSupport, StoreReferenceRelaxesTheElements) {
   box.mass = 1.0;
   box.dofs = DofMask::verticalOnly();
   const BodyId bx = w.addBox(box);
-  auto& s = w.emplaceCallback<BurgersSupport>(w, std::vector<BodyId>{bx}, rheology::BurgersParams{1e3, -1, 1e3, -1},
-                                              kVerticalAxis);
+  auto& s = w.emplaceCallback<BurgersSupport>(
+      w, std::vector<BodyId>{bx}, rheology::BurgersParams{1e3, -1, 1e3, -1}, kVerticalAxis);
   stepOk(w, 2345);
   // Elastic (Winkler) support: the reaction is -k1 u at the force-evaluation positions.
   EXPECT_GT(s.displacement(0).norm(), 1e-3);
@@ -327,7 +338,8 @@ TEST(DemWorld, ReportsTimeStepAboveTheCriticalOne) {
   DemWorld w(s);
   w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e7}));
   addFloor(w);
-  addBall(w, Vec3(0, 0, 0.0499), 0.05, 1000.0);  // m = 0.52 kg: omega = 4.4e3 rad/s, dt_crit = 4.6e-4 s
+  addBall(w, Vec3(0, 0, 0.0499), 0.05,
+          1000.0);  // m = 0.52 kg: omega = 4.4e3 rad/s, dt_crit = 4.6e-4 s
   const StepReport r = w.step();
   EXPECT_EQ(r.status, StepReport::Status::TimeStepTooLarge);
   EXPECT_NEAR(r.value, 2.0 / std::sqrt(1e7 / (1000.0 * 4.0 / 3.0 * M_PI * 1.25e-4)), 1e-9);
@@ -379,12 +391,16 @@ TEST(DemWorld, RejectsInvalidSettingsAndBodies) {
 
 TEST(ContactGeometry, ClosestPointOnTriangleCoversEveryRegion) {
   const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  EXPECT_TRUE(closestPointOnTriangle(Vec3(0.2, 0.3, 5), a, b, c).isApprox(Vec3(0.2, 0.3, 0)));   // face
-  EXPECT_TRUE(closestPointOnTriangle(Vec3(-1, -1, 1), a, b, c).isApprox(a));                    // vertex a
-  EXPECT_TRUE(closestPointOnTriangle(Vec3(2, -0.5, 0), a, b, c).isApprox(b));                   // vertex b
-  EXPECT_TRUE(closestPointOnTriangle(Vec3(0.5, -2, 0), a, b, c).isApprox(Vec3(0.5, 0, 0)));     // edge ab
-  EXPECT_TRUE(closestPointOnTriangle(Vec3(1, 1, 0), a, b, c).isApprox(Vec3(0.5, 0.5, 0)));      // edge bc
-  EXPECT_TRUE(closestPointOnTriangle(Vec3(-3, 0.25, 0), a, b, c).isApprox(Vec3(0, 0.25, 0)));   // edge ca
+  EXPECT_TRUE(
+      closestPointOnTriangle(Vec3(0.2, 0.3, 5), a, b, c).isApprox(Vec3(0.2, 0.3, 0)));  // face
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(-1, -1, 1), a, b, c).isApprox(a));            // vertex a
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(2, -0.5, 0), a, b, c).isApprox(b));           // vertex b
+  EXPECT_TRUE(
+      closestPointOnTriangle(Vec3(0.5, -2, 0), a, b, c).isApprox(Vec3(0.5, 0, 0)));  // edge ab
+  EXPECT_TRUE(
+      closestPointOnTriangle(Vec3(1, 1, 0), a, b, c).isApprox(Vec3(0.5, 0.5, 0)));  // edge bc
+  EXPECT_TRUE(
+      closestPointOnTriangle(Vec3(-3, 0.25, 0), a, b, c).isApprox(Vec3(0, 0.25, 0)));  // edge ca
 }
 
 TEST(DemWorld, SphereRestsOnAFacetedMeshAtTheStaticOverlap) {
@@ -410,14 +426,15 @@ TEST(DemWorld, SphereRestsOnAFacetedMeshAtTheStaticOverlap) {
     const double expected = w.mass(b) * 10.0 / kn;
     EXPECT_NEAR(r - w.position(b).z(), expected, 1e-3 * expected) << xy.transpose();
     EXPECT_NEAR(w.position(b).x(), xy.x(), 1e-9);  // a flat face pushes straight up
-    EXPECT_EQ(w.activeContactCount(), 1);           // one contact, not one per triangle
+    EXPECT_EQ(w.activeContactCount(), 1);          // one contact, not one per triangle
   }
 }
 
 TEST(DemWorld, SphereOnAMeshEdgeIsPushedAlongTheEdgeNormal) {
   DemWorld w(settings(1e-5, 0.0));
   w.setContactModel(kWall, kBall, ContactModel::makeLinear({.kn = 1e5}));
-  const TriangleMesh prism = makePrism(4, std::sqrt(2.0) * 0.1, 0.2);  // a 0.2 m cube, rotated 45 deg
+  const TriangleMesh prism =
+      makePrism(4, std::sqrt(2.0) * 0.1, 0.2);  // a 0.2 m cube, rotated 45 deg
   MeshDef md;
   md.mesh = &prism;
   md.mass = 1.0;
@@ -456,7 +473,8 @@ TEST(DemWorld, BodiesAddedAfterTheFirstStepGetTheirContacts) {
   }
   stepOk(w, 1);
   EXPECT_EQ(w.activeContactCount(), kPairs);
-  for (const BodyId a : left) ASSERT_NEAR(w.contactForce(a).x(), -kn * overlap, 1e-9 * kn * overlap) << a;
+  for (const BodyId a : left)
+    ASSERT_NEAR(w.contactForce(a).x(), -kn * overlap, 1e-9 * kn * overlap) << a;
 }
 
 TEST(DemWorld, ABodyAddedLateInsideTheDomainIsRegisteredAloneAndGetsItsContacts) {
@@ -554,7 +572,8 @@ TEST(DemWorld, ARestoredStateContinuesBitwiseLikeTheOriginal) {
     box.material = kBall;
     box.dofs = DofMask{Vec3(1, 1, 0), Vec3::Ones()};  // no box-floor contact: it slides on z = 0.05
     w.addBox(box);
-    for (int k = 0; k < 4; ++k) addBall(w, Vec3(0.1 * k, 0.02 * k, 0.06 + 0.03 * k), 0.03 + 0.005 * k);
+    for (int k = 0; k < 4; ++k)
+      addBall(w, Vec3(0.1 * k, 0.02 * k, 0.06 + 0.03 * k), 0.03 + 0.005 * k);
   };
   DemWorld a(settings(1e-5)), b(settings(1e-5));
   build(a);

@@ -26,27 +26,30 @@ bool readMatchingCheckpoint(const fs::path& file, const std::string& fp, const s
     if (progress) {
       std::string why;
       for (const auto& p : e.problems()) why += (why.empty() ? "" : "; ") + p;
-      std::fprintf(progress, "plate-load: %s is damaged and not used (%s)\n", file.c_str(), why.c_str());
+      std::fprintf(progress, "plate-load: %s is damaged and not used (%s)\n", file.c_str(),
+                   why.c_str());
     }
     return false;
   }
   if (c.config_fingerprint != fp || c.label != label) {
     if (progress)
-      std::fprintf(progress, "plate-load: %s belongs to another configuration; not reused\n", file.c_str());
+      std::fprintf(progress, "plate-load: %s belongs to another configuration; not reused\n",
+                   file.c_str());
     return false;
   }
   out = std::move(c);
   return true;
 }
 
-bool readResumable(const fs::path& file, const std::string& fp, const std::string& label, io::Checkpoint& out,
-                   std::FILE* progress) {
+bool readResumable(const fs::path& file, const std::string& fp, const std::string& label,
+                   io::Checkpoint& out, std::FILE* progress) {
   if (readMatchingCheckpoint(file, fp, label, out, progress)) return true;
   const fs::path prev = previousOf(file);
   if (!readMatchingCheckpoint(prev, fp, label, out, progress)) return false;
   if (progress)
-    std::fprintf(progress, "plate-load: using the previous checkpoint %s (t = %.6g s) instead of %s\n", prev.c_str(),
-                 out.world.time, file.c_str());
+    std::fprintf(progress,
+                 "plate-load: using the previous checkpoint %s (t = %.6g s) instead of %s\n",
+                 prev.c_str(), out.world.time, file.c_str());
   return true;
 }
 
@@ -54,7 +57,9 @@ void writeRotatedCheckpoint(const fs::path& file, const io::Checkpoint& c) {
   std::error_code ec;
   if (fs::exists(file)) {
     fs::rename(file, previousOf(file), ec);
-    if (ec) throw IoError("cannot rename " + file.string() + " to " + previousOf(file).string() + ": " + ec.message());
+    if (ec)
+      throw IoError("cannot rename " + file.string() + " to " + previousOf(file).string() + ": " +
+                    ec.message());
   }
   io::writeCheckpoint(file, c);
 }
@@ -65,7 +70,8 @@ void removeCheckpoint(const fs::path& file) {
   fs::remove(previousOf(file), ec);
 }
 
-io::Checkpoint captureSettling(const PlateLoadSimulation& sim, const std::string& fp, const LayerInfo& layer) {
+io::Checkpoint captureSettling(const PlateLoadSimulation& sim, const std::string& fp,
+                               const LayerInfo& layer) {
   io::Checkpoint c = sim.capture("settling", fp);
   c.scalars.emplace_back("layer_particles", layer.particles);
   c.scalars.emplace_back("layer_thickness", layer.thickness);

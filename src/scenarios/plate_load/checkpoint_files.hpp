@@ -15,13 +15,13 @@ std::filesystem::path previousOf(const std::filesystem::path& file);
 
 /// Reads `file` if it exists and belongs to this configuration and phase. A damaged file (bad
 /// checksum, truncated) is reported and treated as absent.
-bool readMatchingCheckpoint(const std::filesystem::path& file, const std::string& fp, const std::string& label,
-                            io::Checkpoint& out, std::FILE* progress);
+bool readMatchingCheckpoint(const std::filesystem::path& file, const std::string& fp,
+                            const std::string& label, io::Checkpoint& out, std::FILE* progress);
 
 /// The newest usable checkpoint of a phase: `file`, else the one it replaced (`file`.prev), with
 /// a message saying which was used.
-bool readResumable(const std::filesystem::path& file, const std::string& fp, const std::string& label,
-                   io::Checkpoint& out, std::FILE* progress);
+bool readResumable(const std::filesystem::path& file, const std::string& fp,
+                   const std::string& label, io::Checkpoint& out, std::FILE* progress);
 
 /// Writes a checkpoint and keeps the one it replaces as `file`.prev: killed at any moment, one of
 /// the two is whole (each is renamed into place only once written; the checksum catches a file
@@ -32,7 +32,8 @@ void writeRotatedCheckpoint(const std::filesystem::path& file, const io::Checkpo
 void removeCheckpoint(const std::filesystem::path& file);
 
 /// The settling phase's checkpoint: the world plus the layer measured before the plate was placed.
-io::Checkpoint captureSettling(const PlateLoadSimulation& sim, const std::string& fp, const LayerInfo& layer);
+io::Checkpoint captureSettling(const PlateLoadSimulation& sim, const std::string& fp,
+                               const LayerInfo& layer);
 
 /// The layer stored in a checkpoint by captureSettling, or `fallback` if it holds none.
 LayerInfo layerOf(const io::Checkpoint& c, LayerInfo fallback);

@@ -257,12 +257,12 @@ std::string overrideProblem(PlateLoadConfig& c, const std::string& assignment) {
     case FieldKind::Choice:
       // The message validate() gave while the choices were strings: scripts match it.
       if (!setChoice(*b, c, text))
-        return b->key + " " + b->unit + " = \"" + text + "\" is invalid: allowed " + choicesAllowed(*b);
+        return b->key + " " + b->unit + " = \"" + text + "\" is invalid: allowed " +
+               choicesAllowed(*b);
       return {};
   }
   return {};
 }
-
 
 }  // namespace
 
@@ -327,7 +327,8 @@ bool inSections(std::string_view key, std::span<const std::string_view> sections
   });
 }
 
-PlateLoadConfig withSectionsReset(const PlateLoadConfig& c, std::span<const std::string_view> sections) {
+PlateLoadConfig withSectionsReset(const PlateLoadConfig& c,
+                                  std::span<const std::string_view> sections) {
   const PlateLoadConfig defaults{};
   PlateLoadConfig t = c;
   for (const Binding& b : bindings()) {

@@ -121,7 +121,8 @@ struct PlateLoadConfig {
   FaceRadius face_radius = FaceRadius::Hertz;
   double kr = 0.0;   ///< [materials] yade bending stiffness [N m/rad]; 0 = kt Rbar^2 per contact
   double ktw = 0.0;  ///< [materials] yade twisting stiffness [N m/rad]; 0 = kt Rbar^2 per contact
-  double eta = 0.3;  ///< [materials] yade bending cap coefficient, |Mr| <= eta Rbar Fn [-]; 0 = no cap
+  double eta =
+      0.3;  ///< [materials] yade bending cap coefficient, |Mr| <= eta Rbar Fn [-]; 0 = no cap
 
   // [plate]
   std::string plate_mesh = "assets/plate.obj";  ///< closed triangle mesh, centred, axis z [path]
@@ -158,11 +159,13 @@ struct PlateLoadConfig {
   double F_max = 17715.0;   ///< ramp: final plate load (250 kPa on 0.3 m) [N]
   double ramp_time = 1.78;  ///< ramp: time from the start of loading to F_max [s]
   double t_end = 5.0;       ///< ramp: end of the hold [s]
-  double din_preload = 1.0e4;     ///< din18134: preload, settlement zeroed there [Pa] (DIN: 0.01 MN/m^2)
-  double din_sigma_max = 2.5e5;   ///< din18134: top of the first loading [Pa] (paper: 250 kPa; DIN: 0.5 MN/m^2)
-  int din_steps = 6;              ///< din18134: equal steps of the first loading [-] (DIN: >= 6)
-  double din_change_time = 0.1;   ///< din18134: linear change to each step [s]
-  double din_hold = 0.2;          ///< din18134: hold of each step, settlement read at its end [s]
+  double din_preload =
+      1.0e4;  ///< din18134: preload, settlement zeroed there [Pa] (DIN: 0.01 MN/m^2)
+  double din_sigma_max =
+      2.5e5;          ///< din18134: top of the first loading [Pa] (paper: 250 kPa; DIN: 0.5 MN/m^2)
+  int din_steps = 6;  ///< din18134: equal steps of the first loading [-] (DIN: >= 6)
+  double din_change_time = 0.1;  ///< din18134: linear change to each step [s]
+  double din_hold = 0.2;         ///< din18134: hold of each step, settlement read at its end [s]
   /// din18134: a settlement since the preload above this during the first loading is reported as
   /// the layer failing before din_sigma_max [m] (10 % of the 0.3 m plate: the usual bearing-failure
   /// settlement of plate and footing tests)
@@ -202,11 +205,12 @@ struct PlateLoadConfig {
 /// t_end >= t_ref + ramp_time (F_max is reached); din18134 (scenarios/din18134.hpp): din_steps
 /// >= 3, din_hold, din_change_time, din_preload, din_failure_settlement > 0, din_sigma_max >
 /// din_preload and each of its steps (din_sigma_max / din_steps, / 4) above the preload;
-/// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are signed 64-bit),
-/// plate.mesh non-empty. Does not open the mesh file (the scene builder does), and does not depend
-/// on the machine: hostProblems() compares the particle count with this machine's memory. The
-/// choices (loading.protocol, plate.dofs, materials.face_radius, materials.rolling_model) are
-/// enums, checked where they are parsed (loadPlateLoadConfig, applyOverride).
+/// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are
+/// signed 64-bit), plate.mesh non-empty. Does not open the mesh file (the scene builder does), and
+/// does not depend on the machine: hostProblems() compares the particle count with this machine's
+/// memory. The choices (loading.protocol, plate.dofs, materials.face_radius,
+/// materials.rolling_model) are enums, checked where they are parsed (loadPlateLoadConfig,
+/// applyOverride).
 std::vector<std::string> validate(const PlateLoadConfig& c);
 
 /// What this machine cannot run (c valid): the particle count estimatedParticleCount() gives
@@ -254,7 +258,8 @@ bool inSections(std::string_view key, std::span<const std::string_view> sections
 /// c with every key of the listed sections ("output", "loading", ...; a section also covers its
 /// sub-tables: "materials" covers "materials.plate") copied from PlateLoadConfig{}, member by
 /// member through the key table, so keys added to those sections later are reset too.
-PlateLoadConfig withSectionsReset(const PlateLoadConfig& c, std::span<const std::string_view> sections);
+PlateLoadConfig withSectionsReset(const PlateLoadConfig& c,
+                                  std::span<const std::string_view> sections);
 
 /// The rolling law named by materials.rolling_model ("yade", "epsd2", "none"), or nullopt; the
 /// names are rheology::rollingModelName's.

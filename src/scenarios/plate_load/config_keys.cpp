@@ -18,8 +18,9 @@ namespace {
 constexpr LoadingProtocol kProtocols[] = {LoadingProtocol::Ramp, LoadingProtocol::Din18134};
 constexpr PlateDofs kPlateDofs[] = {PlateDofs::Guided, PlateDofs::Free, PlateDofs::Vertical};
 constexpr FaceRadius kFaceRadii[] = {FaceRadius::Hertz, FaceRadius::Yade};
-constexpr rheology::RollingModel kRollingModels[] = {
-    rheology::RollingModel::YadeMindlin, rheology::RollingModel::Epsd2, rheology::RollingModel::None};
+constexpr rheology::RollingModel kRollingModels[] = {rheology::RollingModel::YadeMindlin,
+                                                     rheology::RollingModel::Epsd2,
+                                                     rheology::RollingModel::None};
 
 const char* nameOf(LoadingProtocol v) { return loadingProtocolName(v); }
 const char* nameOf(PlateDofs v) { return plateDofsName(v); }
@@ -36,49 +37,68 @@ std::optional<E> parseChoice(const E (&values)[N], std::string_view name) {
 template <class E, std::size_t N>
 std::string allowedText(const E (&values)[N]) {
   std::string s;
-  for (std::size_t i = 0; i < N; ++i) s += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(nameOf(values[i]));
+  for (std::size_t i = 0; i < N; ++i)
+    s += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(nameOf(values[i]));
   return s;
 }
 
 template <class E>
-constexpr bool kIsChoice = std::is_same_v<E, LoadingProtocol> || std::is_same_v<E, PlateDofs> ||
-                           std::is_same_v<E, FaceRadius> || std::is_same_v<E, rheology::RollingModel>;
+constexpr bool kIsChoice =
+    std::is_same_v<E, LoadingProtocol> || std::is_same_v<E, PlateDofs> ||
+    std::is_same_v<E, FaceRadius> || std::is_same_v<E, rheology::RollingModel>;
 
 template <class E>
 const auto& choiceValues() {
-  if constexpr (std::is_same_v<E, LoadingProtocol>) return kProtocols;
-  else if constexpr (std::is_same_v<E, PlateDofs>) return kPlateDofs;
-  else if constexpr (std::is_same_v<E, FaceRadius>) return kFaceRadii;
-  else return kRollingModels;
+  if constexpr (std::is_same_v<E, LoadingProtocol>)
+    return kProtocols;
+  else if constexpr (std::is_same_v<E, PlateDofs>)
+    return kPlateDofs;
+  else if constexpr (std::is_same_v<E, FaceRadius>)
+    return kFaceRadii;
+  else
+    return kRollingModels;
 }
 
 }  // namespace
 
 const char* loadingProtocolName(LoadingProtocol p) {
   switch (p) {
-    case LoadingProtocol::Ramp: return "ramp";
-    case LoadingProtocol::Din18134: return "din18134";
+    case LoadingProtocol::Ramp:
+      return "ramp";
+    case LoadingProtocol::Din18134:
+      return "din18134";
   }
   return "?";
 }
 const char* plateDofsName(PlateDofs d) {
   switch (d) {
-    case PlateDofs::Guided: return "guided";
-    case PlateDofs::Free: return "free";
-    case PlateDofs::Vertical: return "vertical";
+    case PlateDofs::Guided:
+      return "guided";
+    case PlateDofs::Free:
+      return "free";
+    case PlateDofs::Vertical:
+      return "vertical";
   }
   return "?";
 }
 const char* faceRadiusName(FaceRadius f) {
   switch (f) {
-    case FaceRadius::Hertz: return "hertz";
-    case FaceRadius::Yade: return "yade";
+    case FaceRadius::Hertz:
+      return "hertz";
+    case FaceRadius::Yade:
+      return "yade";
   }
   return "?";
 }
-std::optional<LoadingProtocol> parseLoadingProtocol(std::string_view name) { return parseChoice(kProtocols, name); }
-std::optional<PlateDofs> parsePlateDofs(std::string_view name) { return parseChoice(kPlateDofs, name); }
-std::optional<FaceRadius> parseFaceRadius(std::string_view name) { return parseChoice(kFaceRadii, name); }
+std::optional<LoadingProtocol> parseLoadingProtocol(std::string_view name) {
+  return parseChoice(kProtocols, name);
+}
+std::optional<PlateDofs> parsePlateDofs(std::string_view name) {
+  return parseChoice(kPlateDofs, name);
+}
+std::optional<FaceRadius> parseFaceRadius(std::string_view name) {
+  return parseChoice(kFaceRadii, name);
+}
 std::optional<rheology::RollingModel> parseRollingModel(std::string_view name) {
   return parseChoice(kRollingModels, name);
 }
@@ -89,12 +109,17 @@ FieldKind kindOf(const Binding& b) {
   return std::visit(
       [](const auto& p) {
         using P = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, int PlateLoadConfig::*>) return FieldKind::Int;
-        else if constexpr (std::is_same_v<P, std::uint64_t PlateLoadConfig::*>) return FieldKind::UInt64;
-        else if constexpr (std::is_same_v<P, std::string PlateLoadConfig::*>) return FieldKind::String;
-        else if constexpr (std::is_same_v<P, double PlateLoadConfig::*> || std::is_same_v<P, MaterialField>)
+        if constexpr (std::is_same_v<P, int PlateLoadConfig::*>)
+          return FieldKind::Int;
+        else if constexpr (std::is_same_v<P, std::uint64_t PlateLoadConfig::*>)
+          return FieldKind::UInt64;
+        else if constexpr (std::is_same_v<P, std::string PlateLoadConfig::*>)
+          return FieldKind::String;
+        else if constexpr (std::is_same_v<P, double PlateLoadConfig::*> ||
+                           std::is_same_v<P, MaterialField>)
           return FieldKind::Double;  // a plain double or a material's double
-        else return FieldKind::Choice;
+        else
+          return FieldKind::Choice;
       },
       b.field);
 }
@@ -160,8 +185,10 @@ void copyField(const Binding& b, PlateLoadConfig& dst, const PlateLoadConfig& sr
   std::visit(
       [&dst, &src](const auto& p) {
         using P = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, MaterialField>) (dst.*p.first).*p.second = (src.*p.first).*p.second;
-        else dst.*p = src.*p;
+        if constexpr (std::is_same_v<P, MaterialField>)
+          (dst.*p.first).*p.second = (src.*p.first).*p.second;
+        else
+          dst.*p = src.*p;
       },
       b.field);
 }
@@ -207,26 +234,30 @@ std::vector<Binding> makeBindings() {
       "not in the paper; 0: frictionless deposition, a dense specimen)",
       &C::deposition_friction);
   add("particles.deposition_rolling_friction", "[-]",
-      "rolling resistance while the layer is deposited: epsd2 mu_r, whatever materials.rolling_model "
+      "rolling resistance while the layer is deposited: epsd2 mu_r, whatever "
+      "materials.rolling_model "
       "(not in the paper; 0: none)",
       &C::deposition_rolling_friction);
 
   add("materials.restitution", "[-]",
       "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);
   add("materials.rolling_model", "[-]",
-      "rolling/twisting law from t_plate on: yade (Yade's Mindlin with moments, kr ktw eta) | epsd2 "
+      "rolling/twisting law from t_plate on: yade (Yade's Mindlin with moments, kr ktw eta) | "
+      "epsd2 "
       "(LIGGGHTS, mu_r = rolling_friction) | none",
       &C::rolling_model);
   add("materials.face_radius", "[-]",
-      "Hertz radius of a sphere on a tile, wall or plate facet: hertz (R, the true value; default) | yade "
+      "Hertz radius of a sphere on a tile, wall or plate facet: hertz (R, the true value; default) "
+      "| yade "
       "(Yade's R/2 on boxes, 2R/3 on facets)",
       &C::face_radius);
-  add("materials.kr", "[N m/rad]", "yade: bending stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
-      &C::kr);
-  add("materials.ktw", "[N m/rad]", "yade: twisting stiffness; 0 = kt Rbar^2 per contact (not in the paper)",
-      &C::ktw);
+  add("materials.kr", "[N m/rad]",
+      "yade: bending stiffness; 0 = kt Rbar^2 per contact (not in the paper)", &C::kr);
+  add("materials.ktw", "[N m/rad]",
+      "yade: twisting stiffness; 0 = kt Rbar^2 per contact (not in the paper)", &C::ktw);
   add("materials.eta", "[-]",
-      "yade: bending moment cap eta Rbar |Fn|, Rbar = (Ra+Rb)/2 or R on a face; 0 = no cap (not in the paper)",
+      "yade: bending moment cap eta Rbar |Fn|, Rbar = (Ra+Rb)/2 or R on a face; 0 = no cap (not in "
+      "the paper)",
       &C::eta);
   const MaterialBinding materials[] = {
       {"materials.particles", "particles", &C::particles, true, {"2650", "1.0e9", "0.25", "0.577"}},
@@ -270,7 +301,8 @@ std::vector<Binding> makeBindings() {
   add("foundation.c2", "[N s/m]",
       "per-tile Kelvin-Voigt dashpot; negative = branch off (paper: 12500)", &C::c2);
   add("foundation.release_time", "[s]",
-      "the layer's weight is handed over to the supports linearly over this time from t_ref; 0 = the "
+      "the layer's weight is handed over to the supports linearly over this time from t_ref; 0 = "
+      "the "
       "paper's sudden release (the layer rings on its supports; not in the paper)",
       &C::release_time);
   add("foundation.kb1", "[N/m^3]",
@@ -329,7 +361,8 @@ std::vector<Binding> makeBindings() {
       &C::progress_interval);
   add("output.threads", "[-]", "OpenMP threads", &C::threads);
   add("output.scenario_jobs", "[-]",
-      "scenarios at once: 2 = side by side, threads split between them (faster; about twice the peak "
+      "scenarios at once: 2 = side by side, threads split between them (faster; about twice the "
+      "peak "
       "memory: paper preset 997 MB against 464 MB), 1 = one after the other",
       &C::scenario_jobs);
   return b;
@@ -376,7 +409,6 @@ const std::string& unitOf(const std::string& key) {
   SUBGRADE_ASSERT(b != nullptr, "validate() names a key that is not in the bindings table");
   return b->unit;
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // Value text in TOML syntax.

@@ -18,10 +18,10 @@ namespace subgrade::scenarios::detail {
 using MaterialField = std::pair<MaterialConfig PlateLoadConfig::*, double MaterialConfig::*>;
 /// The member a key binds.
 using FieldPtr =
-    std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*, std::uint64_t PlateLoadConfig::*,
-                 std::string PlateLoadConfig::*, MaterialField, LoadingProtocol PlateLoadConfig::*,
-                 PlateDofs PlateLoadConfig::*, FaceRadius PlateLoadConfig::*,
-                 rheology::RollingModel PlateLoadConfig::*>;
+    std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
+                 std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*, MaterialField,
+                 LoadingProtocol PlateLoadConfig::*, PlateDofs PlateLoadConfig::*,
+                 FaceRadius PlateLoadConfig::*, rheology::RollingModel PlateLoadConfig::*>;
 
 /// One configuration key.
 struct Binding {
@@ -34,8 +34,8 @@ struct Binding {
 /// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum.
 enum class FieldKind { Double, Int, UInt64, String, Choice };
 
-FieldKind kindOf(const Binding& b);  ///< the kind of the bound member
-double* doubleRef(const Binding& b, PlateLoadConfig& c);          ///< Double keys only
+FieldKind kindOf(const Binding& b);                              ///< the kind of the bound member
+double* doubleRef(const Binding& b, PlateLoadConfig& c);         ///< Double keys only
 double doubleValue(const Binding& b, const PlateLoadConfig& c);  ///< Double keys only
 
 /// The name of a Choice key's value ("ramp").

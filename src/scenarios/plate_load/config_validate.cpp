@@ -1,13 +1,13 @@
 // Validation of the plate-load configuration: validate() (machine-independent), hostProblems()
 // (this machine's memory), and the quantities derived from the configuration.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numbers>
 #include <utility>
-
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "rheology/hertz_mindlin.hpp"
@@ -105,10 +105,11 @@ double physicalMemory() {
 void validateDin(Checker& ck, const PlateLoadConfig& c) {
   const bool steps_ok = c.din_steps >= din18134::kMinSteps && c.din_steps <= 10000;
   if (!steps_ok) {
-    ck.fail("loading.din_steps", std::to_string(c.din_steps),
-            "an integer in [" + std::to_string(din18134::kMinSteps) +
-                ", 10000] (the reloading, to the last-but-one step, needs its start and two steps for "
-                "its parabola; DIN 18134 asks for at least 6)");
+    ck.fail(
+        "loading.din_steps", std::to_string(c.din_steps),
+        "an integer in [" + std::to_string(din18134::kMinSteps) +
+            ", 10000] (the reloading, to the last-but-one step, needs its start and two steps for "
+            "its parabola; DIN 18134 asks for at least 6)");
   }
   ck.positive("loading.din_change_time", c.din_change_time);
   ck.positive("loading.din_hold", c.din_hold);
@@ -117,8 +118,10 @@ void validateDin(Checker& ck, const PlateLoadConfig& c) {
   if (!ck.positive("loading.din_sigma_max", c.din_sigma_max) || !pre_ok) return;
   if (!(c.din_sigma_max > c.din_preload)) {
     ck.fail("loading.din_sigma_max", c.din_sigma_max,
-            "> loading.din_preload = " + formatValue(c.din_preload) + " (the test loads above its preload)");
-  } else if (steps_ok && !(c.din_sigma_max / c.din_steps > c.din_preload && c.din_sigma_max / 4.0 > c.din_preload)) {
+            "> loading.din_preload = " + formatValue(c.din_preload) +
+                " (the test loads above its preload)");
+  } else if (steps_ok && !(c.din_sigma_max / c.din_steps > c.din_preload &&
+                           c.din_sigma_max / 4.0 > c.din_preload)) {
     const double need = std::max(c.din_steps, 4) * c.din_preload;
     ck.fail("loading.din_sigma_max", c.din_sigma_max,
             "> max(loading.din_steps, 4) x loading.din_preload = " + formatValue(need) +
@@ -126,12 +129,11 @@ void validateDin(Checker& ck, const PlateLoadConfig& c) {
   }
 }
 
-
 // Whether the keys estimatedParticleCount() reads are valid (validate() reports them otherwise).
 bool countable(const PlateLoadConfig& c) {
   return c.box_size > 0.0 && std::isfinite(c.box_size) && c.r_min > 0.0 && std::isfinite(c.r_min) &&
-         c.r_max > 0.0 && std::isfinite(c.r_max) && c.porosity_estimate > 0.0 && c.porosity_estimate < 1.0 &&
-         std::isfinite(c.layer_thickness) && c.layer_thickness > 0.0;
+         c.r_max > 0.0 && std::isfinite(c.r_max) && c.porosity_estimate > 0.0 &&
+         c.porosity_estimate < 1.0 && std::isfinite(c.layer_thickness) && c.layer_thickness > 0.0;
 }
 
 std::string countText(double n) {
@@ -141,7 +143,8 @@ std::string countText(double n) {
 }
 
 constexpr const char* kCountKeys =
-    "particles.layer_thickness x geometry.box_size^2 with r in [particles.r_min, particles.r_max] gives about ";
+    "particles.layer_thickness x geometry.box_size^2 with r in [particles.r_min, particles.r_max] "
+    "gives about ";
 
 }  // namespace
 
@@ -171,7 +174,6 @@ double estimatedParticleCount(const PlateLoadConfig& c) {
   const double mean_volume = 4.0 / 3.0 * std::numbers::pi * mean_r3;
   return c.layer_thickness * c.box_size * c.box_size * (1.0 - c.porosity_estimate) / mean_volume;
 }
-
 
 std::vector<std::string> validate(const PlateLoadConfig& c) {
   Problems problems;
@@ -207,7 +209,8 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
     ck.fail("particles.layer_thickness", c.layer_thickness,
             "> 2 particles.r_max = " + formatValue(2.0 * c.r_max));
   }
-  const bool porosity_ok = ck.openInterval("particles.porosity_estimate", c.porosity_estimate, 0.0, 1.0);
+  const bool porosity_ok =
+      ck.openInterval("particles.porosity_estimate", c.porosity_estimate, 0.0, 1.0);
   // Sizes the broadphase must span: each at most kMaxSpanInRadii smallest radii.
   if (rmin_ok) {
     const double span = kMaxSpanInRadii * c.r_min;
@@ -217,17 +220,21 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
                                  {"particles.layer_thickness", c.layer_thickness}}) {
       if (std::isfinite(v) && v > span) {
         ck.fail(key, v,
-                "at most " + formatValue(kMaxSpanInRadii) + " particles.r_min = " + formatValue(span) +
-                    " m (the sweep-and-prune broadphase quantises its domain into 2^32 cells; beyond this a cell "
+                "at most " + formatValue(kMaxSpanInRadii) +
+                    " particles.r_min = " + formatValue(span) +
+                    " m (the sweep-and-prune broadphase quantises its domain into 2^32 cells; "
+                    "beyond this a cell "
                     "exceeds 1e-3 r_min)");
       }
     }
   }
   // Body ids are 32-bit: a limit independent of the machine (hostProblems() adds its memory).
-  if (box_ok && rmin_ok && rmax_ok && porosity_ok && std::isfinite(c.layer_thickness) && c.layer_thickness > 0.0) {
+  if (box_ok && rmin_ok && rmax_ok && porosity_ok && std::isfinite(c.layer_thickness) &&
+      c.layer_thickness > 0.0) {
     const double n = estimatedParticleCount(c);
     if (!(n <= kMaxParticlesHard)) {
-      problems.add(kCountKeys + countText(n) + " particles: allowed at most " + formatValue(std::floor(kMaxParticlesHard)) +
+      problems.add(kCountKeys + countText(n) + " particles: allowed at most " +
+                   formatValue(std::floor(kMaxParticlesHard)) +
                    " (32-bit body ids and broadphase handles)");
     }
   }
@@ -250,7 +257,8 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
     const std::string s = section;
     if (m != &c.walls) ck.positive(s + ".density", m->density);  // the walls are fixed
     ck.positive(s + ".young", m->young);
-    if (!rheology::validPoisson(m->poisson)) ck.fail(s + ".poisson", m->poisson, rheology::kPoissonRange);
+    if (!rheology::validPoisson(m->poisson))
+      ck.fail(s + ".poisson", m->poisson, rheology::kPoissonRange);
     ck.nonNegative(s + ".friction", m->friction);
     ck.nonNegative(s + ".rolling_friction", m->rolling_friction);
   }
@@ -337,11 +345,13 @@ std::vector<std::string> hostProblems(const PlateLoadConfig& c) {
   const double per_particle = side_by_side ? kBytesPerParticleSideBySide : kBytesPerParticle;
   const double by_memory = memory / per_particle;
   if (n <= by_memory) return {};
-  return {kCountKeys + countText(n) + " particles: allowed at most " + formatValue(std::floor(by_memory)) +
-          " (this machine's " + formatValue(std::round(memory / 1e8) / 10) + " GB of memory at ~" +
-          (side_by_side ? std::string("18 kB per particle with output.scenario_jobs = 2 (measured: "
-                                      "997 MB for the paper preset's 56,928); 8 kB with 1")
-                        : std::string("8 kB per particle, measured: 426 MB for the paper preset's 55,092")) +
+  return {kCountKeys + countText(n) + " particles: allowed at most " +
+          formatValue(std::floor(by_memory)) + " (this machine's " +
+          formatValue(std::round(memory / 1e8) / 10) + " GB of memory at ~" +
+          (side_by_side
+               ? std::string("18 kB per particle with output.scenario_jobs = 2 (measured: "
+                             "997 MB for the paper preset's 56,928); 8 kB with 1")
+               : std::string("8 kB per particle, measured: 426 MB for the paper preset's 55,092")) +
           ")"};
 }
 

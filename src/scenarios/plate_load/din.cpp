@@ -27,7 +27,8 @@ std::string mm(double s) {
 }
 
 nlohmann::json fitJson(const din18134::BranchFit& f) {
-  return {{"a0", f.a0}, {"a1", f.a1}, {"a2", f.a2}, {"sigma_max", f.sigma_max}, {"Ev", f.Ev}, {"points", f.points}};
+  return {{"a0", f.a0}, {"a1", f.a1},        {"a2", f.a2}, {"sigma_max", f.sigma_max},
+          {"Ev", f.Ev}, {"points", f.points}};
 }
 }  // namespace
 
@@ -75,38 +76,52 @@ DinResult writeDinResults(const PlateLoadConfig& c, const std::vector<din18134::
     const auto& q = readings[k];
     if (q.cycle != 1 || q.branch != 0 || !(q.settlement > c.din_failure_settlement)) continue;
     res.failed = true;
-    res.failure = "the layer failed before loading.din_sigma_max = " + kPa(c.din_sigma_max) + ": settlement " +
-                  mm(q.settlement) + " > loading.din_failure_settlement = " + mm(c.din_failure_settlement) +
-                  " at sigma = " + kPa(q.sigma) + " (first loading, step " + std::to_string(k) + " of " +
-                  std::to_string(c.din_steps) + ")";
+    res.failure = "the layer failed before loading.din_sigma_max = " + kPa(c.din_sigma_max) +
+                  ": settlement " + mm(q.settlement) +
+                  " > loading.din_failure_settlement = " + mm(c.din_failure_settlement) +
+                  " at sigma = " + kPa(q.sigma) + " (first loading, step " + std::to_string(k) +
+                  " of " + std::to_string(c.din_steps) + ")";
     break;
   }
-  if (!res.complete) res.failure = "incomplete: " + std::to_string(readings.size()) + " of " +
-                                   std::to_string(steps.size()) + " readings";
+  if (!res.complete)
+    res.failure = "incomplete: " + std::to_string(readings.size()) + " of " +
+                  std::to_string(steps.size()) + " readings";
   // A parabola that does not rise at the branch's maximum gives no modulus (JSON null).
   for (const auto* f : {&res.ev.first, &res.ev.reload}) {
     if (!res.complete || (std::isfinite(f->Ev) && f->Ev > 0.0)) continue;
-    res.failure += std::string(res.failure.empty() ? "" : "; ") + (f == &res.ev.first ? "Ev1" : "Ev2") +
-                   " is not a positive number: the fitted settlement does not grow at the branch's sigma_max";
+    res.failure +=
+        std::string(res.failure.empty() ? "" : "; ") + (f == &res.ev.first ? "Ev1" : "Ev2") +
+        " is not a positive number: the fitted settlement does not grow at the branch's sigma_max";
   }
 
   io::makeDirectories(dir);
   {
     io::OutputFile f(dir / io::LoadSettlementCsv::file);
     f.printf("%s\n", io::csvHeader(io::LoadSettlementCsv::columns).c_str());
-    for (const auto& q : readings) f.printf("%d,%d,%.9g,%.9g,%.9g\n", q.cycle, q.branch, q.sigma, q.settlement, q.t);
+    for (const auto& q : readings)
+      f.printf("%d,%d,%.9g,%.9g,%.9g\n", q.cycle, q.branch, q.sigma, q.settlement, q.t);
     f.commit();
   }
-  nlohmann::json j = {
-      {"protocol", loadingProtocolName(LoadingProtocol::Din18134)},
-      {"units", {{"Ev1", "Pa"}, {"Ev2", "Pa"}, {"a0", "m"}, {"a1", "m/Pa"}, {"a2", "m/Pa^2"}, {"sigma_max", "Pa"},
-                 {"permanent_settlement", "m"}}},
-      {"plate_radius", r},
-      {"schedule", {{"sigma_preload", c.din_preload}, {"sigma_max", c.din_sigma_max}, {"steps", c.din_steps},
-                    {"change_time", c.din_change_time}, {"hold", c.din_hold}, {"readings", steps.size()}}},
-      {"complete", res.complete},
-      {"failed", res.failed},
-      {"failure", res.failure}};
+  nlohmann::json j = {{"protocol", loadingProtocolName(LoadingProtocol::Din18134)},
+                      {"units",
+                       {{"Ev1", "Pa"},
+                        {"Ev2", "Pa"},
+                        {"a0", "m"},
+                        {"a1", "m/Pa"},
+                        {"a2", "m/Pa^2"},
+                        {"sigma_max", "Pa"},
+                        {"permanent_settlement", "m"}}},
+                      {"plate_radius", r},
+                      {"schedule",
+                       {{"sigma_preload", c.din_preload},
+                        {"sigma_max", c.din_sigma_max},
+                        {"steps", c.din_steps},
+                        {"change_time", c.din_change_time},
+                        {"hold", c.din_hold},
+                        {"readings", steps.size()}}},
+                      {"complete", res.complete},
+                      {"failed", res.failed},
+                      {"failure", res.failure}};
   if (res.complete) {
     j["Ev1"] = res.ev.first.Ev;
     j["Ev2"] = res.ev.reload.Ev;

@@ -12,7 +12,8 @@ namespace fs = std::filesystem;
 namespace subgrade::scenarios {
 
 FrameSeries::FrameSeries(fs::path dir, double interval, double dt, long first_step)
-    : m_dir(std::move(dir)), m_every(interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : 0),
+    : m_dir(std::move(dir)),
+      m_every(interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : 0),
       m_first(first_step) {}
 
 void FrameSeries::reset() {

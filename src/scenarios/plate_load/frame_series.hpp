@@ -1,5 +1,6 @@
 #pragma once
-/// The ParaView series of a plate-load phase (settling, or one scenario): its frames and .pvd files.
+/// The ParaView series of a plate-load phase (settling, or one scenario): its frames and .pvd
+/// files.
 #include <filesystem>
 #include <vector>
 
@@ -13,7 +14,8 @@ namespace subgrade::scenarios {
 /// (atomically) after each frame, so a killed run leaves a series readable to its last frame.
 class FrameSeries {
  public:
-  /// A series in dir, a frame every `interval` [s] (0 = none) of steps of dt [s] from first_step on.
+  /// A series in dir, a frame every `interval` [s] (0 = none) of steps of dt [s] from first_step
+  /// on.
   FrameSeries(std::filesystem::path dir, double interval, double dt, long first_step);
 
   /// Starts afresh: removes the frames and collections of an earlier run in dir.

@@ -11,16 +11,19 @@ namespace subgrade::scenarios {
 
 /// The metrics of one scenario (summary.json's balance and plate blocks).
 struct ScenarioMetrics {
-  double expected_tiles_force = 0.0;      ///< weight of particles and plate plus the final load [N]
-  double relative_error = 0.0;            ///< final tiles_force_z / expected_tiles_force - 1 [-]
+  double expected_tiles_force = 0.0;  ///< weight of particles and plate plus the final load [N]
+  double relative_error = 0.0;        ///< final tiles_force_z / expected_tiles_force - 1 [-]
   /// tiles_force_z averaged over the second half of the hold; NaN: no sample there [N]
   double hold_mean_tiles_force = 0.0;
   double hold_mean_relative_error = 0.0;  ///< hold_mean_tiles_force / expected_tiles_force - 1 [-]
   double final_load_reached_at = 0.0;     ///< finalHoldStart: when the final load is reached [s]
-  double settlement_at_F_max = 0.0;       ///< plate settlement at the first sample from then on; NaN: none [m]
-  double creep_from = 0.0;                ///< start of the creep window: the last 0.5 s of the hold, within it [s]
-  double creep_window = 0.0;              ///< final row's t minus creep_from [s]
-  double creep_end_of_hold = 0.0;         ///< final settlement minus that at the first sample from creep_from on [m]
+  double settlement_at_F_max =
+      0.0;  ///< plate settlement at the first sample from then on; NaN: none [m]
+  double creep_from =
+      0.0;  ///< start of the creep window: the last 0.5 s of the hold, within it [s]
+  double creep_window = 0.0;  ///< final row's t minus creep_from [s]
+  double creep_end_of_hold =
+      0.0;  ///< final settlement minus that at the first sample from creep_from on [m]
   double settlement_over_layer_thickness = 0.0;  ///< final settlement / layer thickness [-]
 };
 

@@ -46,14 +46,16 @@ std::string specimenFingerprint(const PlateLoadConfig& cfg) {
   return configFingerprint(withSectionsReset(cfg, kNotSpecimen));
 }
 
-std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here, ConfigSections ignored) {
+std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here,
+                          ConfigSections ignored) {
   const auto a = keyValues(there), b = keyValues(here);
   std::vector<std::string> diff;
   for (const auto& [key, value] : b) {
     if (inSections(key, ignored)) continue;
     const auto it = a.find(key);
     if (it == a.end() || it->second != value)
-      diff.push_back(key + " = " + (it == a.end() ? std::string("?") : it->second) + " there, " + value + " here");
+      diff.push_back(key + " = " + (it == a.end() ? std::string("?") : it->second) + " there, " +
+                     value + " here");
   }
   std::string s;
   for (std::size_t i = 0; i < diff.size() && i < 6; ++i) s += (i ? "; " : "") + diff[i];
@@ -69,7 +71,8 @@ std::optional<PlateLoadConfig> savedConfig(const fs::path& file, std::string& wh
     if (!ec) c.plate_mesh = mesh.string();
     return c;
   } catch (const InputError& e) {
-    why = file.string() + " does not read as a configuration of this version (" + e.problems().front() + ")";
+    why = file.string() + " does not read as a configuration of this version (" +
+          e.problems().front() + ")";
   } catch (const IoError& e) {
     why = e.what();
   }
@@ -81,18 +84,22 @@ OutputFolder inspectOutputFolder(const PlateLoadConfig& cfg, const PlateLoadRunO
   if (!fs::exists(file)) return OutputFolder::Fresh;
   std::string why;
   if (const auto old = savedConfig(file, why)) {
-    if (trajectoryFingerprint(*old) == trajectoryFingerprint(cfg)) return OutputFolder::SameConfiguration;
+    if (trajectoryFingerprint(*old) == trajectoryFingerprint(cfg))
+      return OutputFolder::SameConfiguration;
     why = "differs in " + differingKeys(*old, cfg, kNotTrajectory);
   }
   if (opt.force) {
     if (opt.progress)
-      std::fprintf(opt.progress, "plate-load: --force: replacing the results of another configuration in %s (%s)\n",
-                   opt.out_dir.c_str(), why.c_str());
+      std::fprintf(
+          opt.progress,
+          "plate-load: --force: replacing the results of another configuration in %s (%s)\n",
+          opt.out_dir.c_str(), why.c_str());
     return OutputFolder::ReplaceOther;
   }
-  throw InputError({opt.out_dir.string() + " holds the results of another configuration (" + why +
-                    "); nothing was changed" + (opt.resume ? ", nothing to resume" : "") +
-                    ": write this run elsewhere with --out NEW_DIR, or replace those results with --force"});
+  throw InputError(
+      {opt.out_dir.string() + " holds the results of another configuration (" + why +
+       "); nothing was changed" + (opt.resume ? ", nothing to resume" : "") +
+       ": write this run elsewhere with --out NEW_DIR, or replace those results with --force"});
 }
 
 }  // namespace subgrade::scenarios

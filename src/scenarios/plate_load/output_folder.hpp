@@ -25,7 +25,8 @@ inline constexpr std::string_view kNotSpecimen[] = {"loading", "foundation", "ou
 std::string trajectoryFingerprint(const PlateLoadConfig& c);
 
 /// The keys (outside `ignored`) whose values differ: "key = there / here", at most 6 named.
-std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here, ConfigSections ignored);
+std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here,
+                          ConfigSections ignored);
 
 /// The configuration saved beside a result (DIR/config.toml), or a reason why there is none.
 std::optional<PlateLoadConfig> savedConfig(const std::filesystem::path& file, std::string& why);

@@ -21,12 +21,14 @@
 
 namespace subgrade::scenarios {
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
-const char* scenarioName(PlateScenario s) { return s == PlateScenario::Fixed ? "fixed" : "viscoelastic"; }
+const char* scenarioName(PlateScenario s) {
+  return s == PlateScenario::Fixed ? "fixed" : "viscoelastic";
+}
 
-PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const TriangleMesh& plate_mesh) : m_cfg(cfg) {
+PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const TriangleMesh& plate_mesh)
+    : m_cfg(cfg) {
   Problems pr;
   pr.addAll(validate(cfg));
   pr.addAll(checkClosed(plate_mesh), "plate.mesh " + cfg.plate_mesh + ": ");
@@ -38,16 +40,20 @@ PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const Trian
   m_plate_inertia = scaledToMass(unit, cfg.plate_mass).inertia;
   const Aabb bb = boundingBox(m_mesh);
   m_plate_thickness = bb.max.z() - bb.min.z();
-  for (const Vec3& v : m_mesh.vertices) m_plate_radius = std::max(m_plate_radius, v.head<2>().norm());
+  for (const Vec3& v : m_mesh.vertices)
+    m_plate_radius = std::max(m_plate_radius, v.head<2>().norm());
   if (std::abs(2.0 * m_plate_radius - cfg.plate_diameter) > 0.01 * cfg.plate_diameter)
-    pr.add("plate.mesh " + cfg.plate_mesh + " has a diameter of " + formatValue(2.0 * m_plate_radius) +
+    pr.add("plate.mesh " + cfg.plate_mesh + " has a diameter of " +
+           formatValue(2.0 * m_plate_radius) +
            " m but plate.diameter = " + formatValue(cfg.plate_diameter) + " m: allowed within 1 %");
   if (2.0 * m_plate_radius >= cfg.box_size)
-    pr.add("plate.mesh " + cfg.plate_mesh + " does not fit in the box (geometry.box_size = " + formatValue(cfg.box_size) + " m)");
+    pr.add("plate.mesh " + cfg.plate_mesh +
+           " does not fit in the box (geometry.box_size = " + formatValue(cfg.box_size) + " m)");
   pr.throwIfAny();
 
   // Time step: a fraction of the Rayleigh time step of the smallest particle.
-  m_dt_rayleigh = rheology::rayleighTimeStep(cfg.r_min, cfg.particles.density, cfg.particles.young, cfg.particles.poisson);
+  m_dt_rayleigh = rheology::rayleighTimeStep(cfg.r_min, cfg.particles.density, cfg.particles.young,
+                                             cfg.particles.poisson);
   const double dt = cfg.dt > 0.0 ? cfg.dt : cfg.dt_fraction * m_dt_rayleigh;
 
   // The loose packing above the tiles (top faces at z = 0), sized to the target layer.
@@ -117,7 +123,8 @@ void PlateLoadSimulation::placePlate() {
   for (int k = 0; k < m_n_particles; ++k) {
     const BodyId i = m_first_particle + k;
     const Vec3& x = w.position(i);
-    if ((x - c).head<2>().norm() < m_plate_radius + w.radius(i)) z_top = std::max(z_top, x.z() + w.radius(i));
+    if ((x - c).head<2>().norm() < m_plate_radius + w.radius(i))
+      z_top = std::max(z_top, x.z() + w.radius(i));
   }
   world::MeshDef md;
   md.mesh = &m_mesh;
@@ -128,9 +135,15 @@ void PlateLoadSimulation::placePlate() {
   md.material = kPlate;
   // A plate load test's jack holds the plate centred and its ball seat lets it tilt ("guided").
   switch (m_cfg.plate_dofs) {
-    case PlateDofs::Free: md.dofs = world::DofMask::free(); break;
-    case PlateDofs::Vertical: md.dofs = world::DofMask::verticalOnly(); break;
-    case PlateDofs::Guided: md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()}; break;
+    case PlateDofs::Free:
+      md.dofs = world::DofMask::free();
+      break;
+    case PlateDofs::Vertical:
+      md.dofs = world::DofMask::verticalOnly();
+      break;
+    case PlateDofs::Guided:
+      md.dofs = world::DofMask{Vec3(0, 0, 1), Vec3::Ones()};
+      break;
   }
   m_plate = w.addMesh(md);
 }
@@ -144,7 +157,8 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
   for (int i = 0; i < w.bodyCount(); ++i) m_reference[i] = w.position(i);
   if (s == PlateScenario::Viscoelastic) {
     for (BodyId t : m_tiles) w.setDofs(t, world::DofMask::verticalOnly());
-    m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg), world::kVerticalAxis);
+    m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg),
+                                                          world::kVerticalAxis);
     if (m_cfg.release_time > 0.0) {
       m_release_pending = true;
       w.addCallback([this](world::DemWorld& wd) { applyRelease(wd); });
@@ -167,7 +181,8 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
 
 double PlateLoadSimulation::plateLoad(double t) const {
   if (!m_started_scenario || t < m_cfg.t_ref) return 0.0;
-  if (!m_schedule.empty()) return din18134::stressAt(m_schedule, t - m_cfg.t_ref) * plateArea(m_cfg);
+  if (!m_schedule.empty())
+    return din18134::stressAt(m_schedule, t - m_cfg.t_ref) * plateArea(m_cfg);
   return m_cfg.F_max * std::min(1.0, (t - m_cfg.t_ref) / m_cfg.ramp_time);
 }
 
@@ -196,7 +211,8 @@ void PlateLoadSimulation::applyRelease(world::DemWorld& w) {
   }
   const double s = releaseFraction(w.time());
   if (s <= 0.0) return;
-  for (size_t k = 0; k < m_tiles.size(); ++k) w.addForce(m_tiles[k], Vec3(0, 0, s * m_release_hold[k]));
+  for (size_t k = 0; k < m_tiles.size(); ++k)
+    w.addForce(m_tiles[k], Vec3(0, 0, s * m_release_hold[k]));
 }
 
 double PlateLoadSimulation::releaseFraction(double t) const {
@@ -219,7 +235,8 @@ TimeSeriesRow PlateLoadSimulation::sample() const {
   TimeSeriesRow r;
   r.t = w.forceTime();
   r.F = plateLoad(r.t);
-  if (hasPlate()) r.plate_settlement = referencePosition(m_plate).z() - w.positionAtForces(m_plate).z();
+  if (hasPlate())
+    r.plate_settlement = referencePosition(m_plate).z() - w.positionAtForces(m_plate).z();
   double sum_uz = 0.0;
   for (BodyId t : m_tiles) {
     r.tiles_force_z += -w.contactForce(t).z();
@@ -234,8 +251,8 @@ TimeSeriesRow PlateLoadSimulation::sample() const {
   // Sampled inside the time loop: the world sums the contact forces in place (no allocation).
   const double contact = w.contactForceMagnitudeSum();
   const int n_contacts = w.activeContactCount();
-  r.unbalanced_force = (n_contacts == 0 || contact == 0.0) ? 0.0
-                       : (net / m_n_particles) / (contact / n_contacts);
+  r.unbalanced_force =
+      (n_contacts == 0 || contact == 0.0) ? 0.0 : (net / m_n_particles) / (contact / n_contacts);
   return r;
 }
 
@@ -276,25 +293,30 @@ LayerInfo PlateLoadSimulation::measureLayer() const {
   return info;
 }
 
-io::Checkpoint PlateLoadSimulation::capture(const std::string& label, const std::string& fingerprint) const {
+io::Checkpoint PlateLoadSimulation::capture(const std::string& label,
+                                            const std::string& fingerprint) const {
   io::Checkpoint c;
   c.label = label;
   c.config_fingerprint = fingerprint;
   c.world = m_world->captureState();
   if (m_support) {
-    for (int k = 0; k < m_support->size(); ++k) c.support_reference.push_back(m_support->reference(k));
+    for (int k = 0; k < m_support->size(); ++k)
+      c.support_reference.push_back(m_support->reference(k));
     c.support_states = m_support->states();
   }
   c.scalars.emplace_back("has_plate", hasPlate() ? 1.0 : 0.0);
   // The release of the tiles (viscoelastic, release_time > 0): pending, or each tile's hold.
   if (m_support && m_cfg.release_time > 0.0) {
     c.scalars.emplace_back("release_pending", m_release_pending ? 1.0 : 0.0);
-    if (!m_release_hold.empty()) c.arrays.emplace_back(std::string(io::kReleaseHoldArray), m_release_hold);
+    if (!m_release_hold.empty())
+      c.arrays.emplace_back(std::string(io::kReleaseHoldArray), m_release_hold);
   }
   // din18134: the readings taken so far (settlement since t_ref and time of each).
-  if (!m_schedule.empty()) c.scalars.emplace_back("din_readings", static_cast<double>(m_readings.size()));
+  if (!m_schedule.empty())
+    c.scalars.emplace_back("din_readings", static_cast<double>(m_readings.size()));
   for (size_t k = 0; k < m_readings.size(); ++k) {
-    c.scalars.emplace_back("din_reading_" + std::to_string(k) + "_settlement", m_readings[k].settlement);
+    c.scalars.emplace_back("din_reading_" + std::to_string(k) + "_settlement",
+                           m_readings[k].settlement);
     c.scalars.emplace_back("din_reading_" + std::to_string(k) + "_t", m_readings[k].t);
   }
   return c;
@@ -312,7 +334,8 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
     m_support->restore(c.support_reference, c.support_states);
     if (m_cfg.release_time > 0.0) {
       const auto pending = scalars.find("release_pending");
-      if (!pending) throw InputError({"checkpoint '" + c.label + "' has no state of the tiles' release"});
+      if (!pending)
+        throw InputError({"checkpoint '" + c.label + "' has no state of the tiles' release"});
       m_release_pending = *pending > 0.5;
       m_release_hold.clear();
       if (!m_release_pending) {
@@ -329,11 +352,14 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
   const auto n = scalars.find("din_readings");
   if (n && !m_schedule.empty()) {
     if (*n > static_cast<double>(m_schedule.size()))
-      throw InputError({"checkpoint '" + c.label + "' has more DIN 18134 readings than the schedule has steps"});
+      throw InputError(
+          {"checkpoint '" + c.label + "' has more DIN 18134 readings than the schedule has steps"});
     for (size_t k = 0; k < static_cast<size_t>(*n); ++k) {
       const auto s = scalars.find("din_reading_" + std::to_string(k) + "_settlement");
       const auto t = scalars.find("din_reading_" + std::to_string(k) + "_t");
-      if (!s || !t) throw InputError({"checkpoint '" + c.label + "' lacks DIN 18134 reading " + std::to_string(k)});
+      if (!s || !t)
+        throw InputError(
+            {"checkpoint '" + c.label + "' lacks DIN 18134 reading " + std::to_string(k)});
       const din18134::Step& st = m_schedule[k];
       m_readings.push_back({st.cycle, st.branch, st.sigma, *s, *t});
     }
@@ -361,11 +387,13 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
     tile_h[k] = w.halfExtents(m_tiles[k]);
   }
-  writeCsvRows(dir / io::TilesCsv::file, io::csvHeader(io::TilesCsv::columns), [&](io::OutputFile& f) {
-    for (size_t k = 0; k < m_tiles.size(); ++k)
-      f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
-               static_cast<int>(k) / m_cfg.tiles_nx, tile_c[k].x(), tile_c[k].y(), fz[k], uz[k]);
-  });
+  writeCsvRows(dir / io::TilesCsv::file, io::csvHeader(io::TilesCsv::columns),
+               [&](io::OutputFile& f) {
+                 for (size_t k = 0; k < m_tiles.size(); ++k)
+                   f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
+                            static_cast<int>(k) / m_cfg.tiles_nx, tile_c[k].x(), tile_c[k].y(),
+                            fz[k], uz[k]);
+               });
   std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
   std::vector<double> rad(pos.size()), dmag(pos.size());
   for (int k = 0; k < m_n_particles; ++k) {
@@ -376,15 +404,18 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     rad[k] = w.radius(i);
     dmag[k] = disp[k].norm();
   }
-  writeCsvRows(dir / io::ParticlesCsv::file, io::csvHeader(io::ParticlesCsv::columns), [&](io::OutputFile& f) {
-    for (int k = 0; k < m_n_particles; ++k)
-      f.printf("%d,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", m_first_particle + k, pos[k].x(), pos[k].y(),
-               pos[k].z(), rad[k], disp[k].x(), disp[k].y(), disp[k].z(), vel[k].x(), vel[k].y(), vel[k].z());
-  });
-  io::writeVtkPoints(dir / "particles.vtk", pos,
-                     {{"radius", rad}, {"displacement_magnitude", dmag}},
-                     {{"displacement", disp}, {"velocity", vel}},
-                     std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario));
+  writeCsvRows(dir / io::ParticlesCsv::file, io::csvHeader(io::ParticlesCsv::columns),
+               [&](io::OutputFile& f) {
+                 for (int k = 0; k < m_n_particles; ++k)
+                   f.printf("%d,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                            m_first_particle + k, pos[k].x(), pos[k].y(), pos[k].z(), rad[k],
+                            disp[k].x(), disp[k].y(), disp[k].z(), vel[k].x(), vel[k].y(),
+                            vel[k].z());
+               });
+  io::writeVtkPoints(
+      dir / "particles.vtk", pos, {{"radius", rad}, {"displacement_magnitude", dmag}},
+      {{"displacement", disp}, {"velocity", vel}},
+      std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario));
   io::writeVtkBoxes(dir / "tiles.vtk", tile_c, tile_h, {{"Fz", fz}, {"uz", uz}},
                     std::string("subgrade plate-load tiles, scenario ") + scenarioName(m_scenario));
   nlohmann::json plate = nullptr;
@@ -420,7 +451,8 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
   f.commit();
 }
 
-PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::filesystem::path& dir, int index) const {
+PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::filesystem::path& dir,
+                                                                int index) const {
   const world::DemWorld& w = *m_world;
   const double t = w.forceTime();
   char num[16];
@@ -440,8 +472,8 @@ PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::files
     rad[k] = w.radius(i);
     ids[k] = i;
   }
-  io::writeVtpPoints(dir / files.particles, pos, {{"radius", rad}}, {{"displacement", disp}, {"velocity", vel}},
-                     {{"id", ids}}, t);
+  io::writeVtpPoints(dir / files.particles, pos, {{"radius", rad}},
+                     {{"displacement", disp}, {"velocity", vel}}, {{"id", ids}}, t);
   const std::vector<Vec3> tile_c = tileCentres();
   std::vector<Vec3> tile_h(m_tiles.size());
   std::vector<double> uz(m_tiles.size());
@@ -459,7 +491,8 @@ PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::files
     const Quat q = w.orientation(m_plate);
     for (const Vec3& v : m_mesh.vertices) verts.push_back(pc + q * v);
   }
-  io::writeVtpMesh(dir / files.plate, verts, hasPlate() ? m_mesh.triangles : std::vector<std::array<int, 3>>{}, t);
+  io::writeVtpMesh(dir / files.plate, verts,
+                   hasPlate() ? m_mesh.triangles : std::vector<std::array<int, 3>>{}, t);
   return files;
 }
 
@@ -481,8 +514,8 @@ double PlateLoadSimulation::particleWeight() const {
   return m * m_cfg.gravity;
 }
 
-double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres, const Vec3& plate_centre,
-                        double plate_radius) {
+double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres,
+                        const Vec3& plate_centre, double plate_radius) {
   double s = 0.0, s2 = 0.0;
   int n = 0;
   for (size_t k = 0; k < fz.size(); ++k) {

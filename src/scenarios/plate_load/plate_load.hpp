@@ -26,9 +26,11 @@ struct TimeSeriesRow {
   double t = 0.0;                 ///< [s]
   double F = 0.0;                 ///< load applied to the plate (downward) [N]
   double plate_settlement = 0.0;  ///< plate displacement since t_ref, positive down [m]
-  double tiles_force_z = 0.0;     ///< sum of the vertical forces the tiles receive from the layer, positive down [N]
-  double tiles_mean_uz = 0.0;     ///< mean tile displacement since t_ref, negative down [m]
-  double tiles_max_uz = 0.0;      ///< displacement of the tile that moved most (signed, negative down) [m]
+  double tiles_force_z =
+      0.0;  ///< sum of the vertical forces the tiles receive from the layer, positive down [N]
+  double tiles_mean_uz = 0.0;  ///< mean tile displacement since t_ref, negative down [m]
+  double tiles_max_uz =
+      0.0;  ///< displacement of the tile that moved most (signed, negative down) [m]
   double kinetic_energy = 0.0;    ///< of all bodies [J]
   double unbalanced_force = 0.0;  ///< mean |net force| on particles / mean |contact force| [-]
 };
@@ -130,9 +132,9 @@ class PlateLoadSimulation {
   bool m_release_pending = false;
   PlateScenario m_scenario = PlateScenario::Fixed;
   bool m_started_scenario = false;
-  std::vector<Vec3> m_reference;  // every body at t_ref (empty before)
-  std::vector<din18134::Step> m_schedule;      // din18134 only
-  std::vector<din18134::Reading> m_readings;   // settlement since t_ref, in schedule order
+  std::vector<Vec3> m_reference;              // every body at t_ref (empty before)
+  std::vector<din18134::Step> m_schedule;     // din18134 only
+  std::vector<din18134::Reading> m_readings;  // settlement since t_ref, in schedule order
 };
 
 /// The DIN 18134 parameters of the [loading] keys, plate radius aside.

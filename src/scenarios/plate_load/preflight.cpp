@@ -33,24 +33,28 @@ std::string g4(double v) {
 
 std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundation) {
   Problems pr;
-  const double dt_r = rheology::rayleighTimeStep(c.r_min, c.particles.density, c.particles.young, c.particles.poisson);
+  const double dt_r = rheology::rayleighTimeStep(c.r_min, c.particles.density, c.particles.young,
+                                                 c.particles.poisson);
   const bool automatic = !(c.dt > 0.0);
   const double dt = automatic ? c.dt_fraction * dt_r : c.dt;
-  const std::string what = automatic ? "time.dt_fraction [-] = " + g4(c.dt_fraction) + " gives dt = " +
-                                           g4(dt) + " s, which"
+  const std::string what = automatic ? "time.dt_fraction [-] = " + g4(c.dt_fraction) +
+                                           " gives dt = " + g4(dt) + " s, which"
                                      : "time.dt [s] = " + g4(dt);
-  const std::string advice = "; recommended: time.dt = 0, i.e. time.dt_fraction = 0.25 of the Rayleigh step = " +
-                             g4(0.25 * dt_r) + " s";
+  const std::string advice =
+      "; recommended: time.dt = 0, i.e. time.dt_fraction = 0.25 of the Rayleigh step = " +
+      g4(0.25 * dt_r) + " s";
   if (dt > dt_r) {
-    pr.add(what + " is above the Rayleigh time step " + g4(dt_r) + " s of the smallest particle (r = " +
-           g4(c.r_min) + " m, " + g4(dt / dt_r) + " times it): allowed at most that" + advice);
+    pr.add(what + " is above the Rayleigh time step " + g4(dt_r) +
+           " s of the smallest particle (r = " + g4(c.r_min) + " m, " + g4(dt / dt_r) +
+           " times it): allowed at most that" + advice);
     return pr.items();  // the estimates below are stricter still
   }
   // The health check's estimate (world/critical_time_step.hpp, the functions it uses) for one
   // contact of an r_min particle at the overlap the health check still accepts: the stiffest
   // single contact a run may meet.
   const double overlap = world::WorldSettings{}.max_overlap_fraction * c.r_min;
-  const double m_p = c.particles.density * 4.0 / 3.0 * std::numbers::pi * c.r_min * c.r_min * c.r_min;
+  const double m_p =
+      c.particles.density * 4.0 / 3.0 * std::numbers::pi * c.r_min * c.r_min * c.r_min;
   const double m_tile = c.tiles.density * tileTopArea(c) * c.tile_height;
   struct Partner {
     const char* name;
@@ -64,10 +68,12 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
   double dt_c = kInf;
   const char* worst = "";
   for (const Partner& q : partners) {
-    const auto pair = rheology::makeHertzMindlinPair(hertzMaterial(c.particles), hertzMaterial(q.material), c.restitution);
+    const auto pair = rheology::makeHertzMindlinPair(hertzMaterial(c.particles),
+                                                     hertzMaterial(q.material), c.restitution);
     // The pair's face_radius_factor is 1 here: with materials.face_radius = "yade" the world's
     // faces are softer (a smaller R*), so this estimate stays on the safe side.
-    const double kc = world::criticalStiffness(pair, world::hertzEffectiveRadius(pair, q.radius, c.r_min), overlap);
+    const double kc = world::criticalStiffness(
+        pair, world::hertzEffectiveRadius(pair, q.radius, c.r_min), overlap);
     const double dt_q = world::singleContactCriticalTimeStep(kc, m_p, q.mass);
     if (dt_q < dt_c) {
       dt_c = dt_q;
@@ -76,17 +82,19 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
   }
   if (dt > dt_c)
     pr.add(what + " is above the critical time step " + g4(dt_c) + " s (" + g4(dt_c / dt_r) +
-           " of the Rayleigh step) of one particle-" + worst + " contact at the overlap limit of the health check (" +
-           g4(overlap / c.r_min * 100.0) + " % of r_min = " + g4(c.r_min) +
-           " m): allowed at most that" + advice);
+           " of the Rayleigh step) of one particle-" + worst +
+           " contact at the overlap limit of the health check (" + g4(overlap / c.r_min * 100.0) +
+           " % of r_min = " + g4(c.r_min) + " m): allowed at most that" + advice);
   if (foundation) {
     const double k = rheology::BurgersStepper(tileBurgersParams(c), dt).effectiveStiffness();
     const double dt_s = world::criticalTimeStep(k / m_tile);
     if (dt > dt_s)
       pr.add(what + " is above the critical time step " + g4(dt_s) + " s of a tile (" + g4(m_tile) +
              " kg) on its Burgers support (stiffness " + g4(k) +
-             " N/m per step at this dt, the health check's estimate): allowed at most that; reduce time.dt or the "
-             "foundation's stiffness or damping (a rigid k1 makes the Kelvin-Voigt dashpot act as c2/dt)");
+             " N/m per step at this dt, the health check's estimate): allowed at most that; reduce "
+             "time.dt or the "
+             "foundation's stiffness or damping (a rigid k1 makes the Kelvin-Voigt dashpot act as "
+             "c2/dt)");
   }
   return pr.items();
 }
@@ -100,10 +108,11 @@ CheckedInput checkInput(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions
     pr.addAll(validate(cfg));
     pr.addAll(hostProblems(cfg));
     if (opt.stop_at < 0.0 || !std::isfinite(opt.stop_at))
-      pr.add("--stop-at [s] = " + formatValue(opt.stop_at) + " is invalid: allowed >= 0 (0 = run to the end)");
+      pr.add("--stop-at [s] = " + formatValue(opt.stop_at) +
+             " is invalid: allowed >= 0 (0 = run to the end)");
     if (pr.empty()) {
-      const bool foundation = std::find(opt.scenarios.begin(), opt.scenarios.end(), PlateScenario::Viscoelastic) !=
-                              opt.scenarios.end();
+      const bool foundation = std::find(opt.scenarios.begin(), opt.scenarios.end(),
+                                        PlateScenario::Viscoelastic) != opt.scenarios.end();
       pr.addAll(timeStepProblems(cfg, foundation));
     }
     pr.throwIfAny();
@@ -119,8 +128,9 @@ CheckedInput checkInput(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions
   // The step count must stay countable and finite in time.
   const double steps = cfg.t_end / probe.dt();
   if (!(steps <= kMaxSteps))
-    throw InputError({"loading.t_end / dt = " + formatValue(cfg.t_end) + " s / " + formatValue(probe.dt()) +
-                      " s = " + formatValue(steps) + " steps is invalid: allowed at most " + formatValue(kMaxSteps) +
+    throw InputError({"loading.t_end / dt = " + formatValue(cfg.t_end) + " s / " +
+                      formatValue(probe.dt()) + " s = " + formatValue(steps) +
+                      " steps is invalid: allowed at most " + formatValue(kMaxSteps) +
                       " (weeks of wall time; raise time.dt or time.dt_fraction)"});
   in.particles = probe.particleCount();
   in.dt = probe.dt();
@@ -138,14 +148,17 @@ CheckedFolder checkFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions&
     f.settled = io::readCheckpoint(opt.specimen);
     const io::Checkpoint& settled = f.settled;
     if (settled.label != "settled" || settled.config_fingerprint != specimen_fp) {
-      std::string why, diff = "its specimen key " + settled.config_fingerprint + ", this run's " + specimen_fp;
+      std::string why,
+          diff = "its specimen key " + settled.config_fingerprint + ", this run's " + specimen_fp;
       if (const auto there = savedConfig(opt.specimen.parent_path() / "config.toml", why))
         diff = differingKeys(*there, cfg, kNotSpecimen);
-      throw InputError({"--specimen " + opt.specimen.string() +
-                        (settled.label != "settled" ? " is not a settled state (label '" + settled.label + "')"
-                                                    : " holds another specimen (" + diff + ")") +
-                        ": allowed a settled.ckpt of the same geometry, particles, materials, plate, gravity, time "
-                        "step and times up to t_ref (the loading, foundation and outputs may differ)"});
+      throw InputError(
+          {"--specimen " + opt.specimen.string() +
+           (settled.label != "settled" ? " is not a settled state (label '" + settled.label + "')"
+                                       : " holds another specimen (" + diff + ")") +
+           ": allowed a settled.ckpt of the same geometry, particles, materials, plate, gravity, "
+           "time "
+           "step and times up to t_ref (the loading, foundation and outputs may differ)"});
     }
     f.specimen_from = opt.specimen;
   }
@@ -159,12 +172,14 @@ CheckedFolder checkFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions&
       }
     } else if (f.folder == OutputFolder::Fresh && !opt.force) {
       // No config.toml to compare with, but a settled state that a new one would replace.
-      throw InputError({settled_file.string() + " holds another specimen (label '" + c.label + "', key " +
-                        c.config_fingerprint + ", this run's " + specimen_fp +
-                        "); nothing was changed: write this run elsewhere with --out NEW_DIR, or replace it with "
+      throw InputError({settled_file.string() + " holds another specimen (label '" + c.label +
+                        "', key " + c.config_fingerprint + ", this run's " + specimen_fp +
+                        "); nothing was changed: write this run elsewhere with --out NEW_DIR, or "
+                        "replace it with "
                         "--force"});
     } else if (opt.progress) {
-      std::fprintf(opt.progress, "plate-load: %s holds another specimen; settling anew\n", settled_file.c_str());
+      std::fprintf(opt.progress, "plate-load: %s holds another specimen; settling anew\n",
+                   settled_file.c_str());
     }
   }
   return f;

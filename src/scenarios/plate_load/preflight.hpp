@@ -18,11 +18,11 @@ inline constexpr double kMaxSteps = 1e9;
 
 /// A run's input, checked.
 struct CheckedInput {
-  PlateLoadConfig cfg;  ///< as given, with the plate mesh by its canonical path when it exists
-  TriangleMesh mesh;    ///< the plate mesh, loaded
-  int particles = 0;    ///< particles of the scene built from cfg [-]
-  double dt = 0.0;            ///< the time step of that scene [s]
-  double dt_rayleigh = 0.0;   ///< its Rayleigh time step [s]
+  PlateLoadConfig cfg;       ///< as given, with the plate mesh by its canonical path when it exists
+  TriangleMesh mesh;         ///< the plate mesh, loaded
+  int particles = 0;         ///< particles of the scene built from cfg [-]
+  double dt = 0.0;           ///< the time step of that scene [s]
+  double dt_rayleigh = 0.0;  ///< its Rayleigh time step [s]
 };
 
 /// Validates cfg and opt.stop_at (every problem at once), the time step (timeStepProblems), loads
@@ -35,7 +35,8 @@ struct CheckedFolder {
   std::string fp;           ///< trajectoryFingerprint of the config: the key of the checkpoints
   std::string specimen_fp;  ///< specimenFingerprint of the config: the key of settled.ckpt
   io::Checkpoint settled;   ///< the specimen to reuse when specimen_from is set
-  std::filesystem::path specimen_from;  ///< the settled.ckpt to reuse (opt.specimen or out_dir's); empty: settle
+  std::filesystem::path
+      specimen_from;  ///< the settled.ckpt to reuse (opt.specimen or out_dir's); empty: settle
   OutputFolder folder = OutputFolder::Fresh;  ///< what out_dir holds
 };
 

@@ -28,7 +28,8 @@ namespace {
 
 /// Input checked: from here on the folder is written. Clears another configuration's results
 /// (when replacing them) and saves this run's config.toml.
-void prepareFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt, OutputFolder folder) {
+void prepareFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt,
+                   OutputFolder folder) {
   io::makeDirectories(opt.out_dir);
   if (folder == OutputFolder::ReplaceOther) {
     std::error_code ec;
@@ -41,16 +42,18 @@ void prepareFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt, O
 
 /// Reuses the settled specimen of f.specimen_from: copies it into out_dir/settled.ckpt (unless it
 /// is that file) and fills the layer and time steps of info.
-void reuseSpecimen(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoadRunOptions& opt,
-                   const CheckedFolder& f, PlateLoadRunInfo& info) {
+void reuseSpecimen(const PlateLoadConfig& cfg, const TriangleMesh& mesh,
+                   const PlateLoadRunOptions& opt, const CheckedFolder& f, PlateLoadRunInfo& info) {
   const fs::path settled_file = opt.out_dir / "settled.ckpt";
   if (opt.progress)
     std::fprintf(opt.progress,
-                 "plate-load: reusing the settled specimen of %s (same geometry, particles, materials, plate, "
+                 "plate-load: reusing the settled specimen of %s (same geometry, particles, "
+                 "materials, plate, "
                  "gravity, time step and times to t_ref)\n",
                  info.specimen_from.c_str());
   std::error_code ec;
-  if (!fs::equivalent(info.specimen_from, settled_file, ec)) io::writeCheckpoint(settled_file, f.settled);
+  if (!fs::equivalent(info.specimen_from, settled_file, ec))
+    io::writeCheckpoint(settled_file, f.settled);
   PlateLoadSimulation sim(cfg, mesh);
   sim.restore(f.settled);
   info.layer = layerOf(f.settled, sim.measureLayer());
@@ -72,10 +75,11 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
   info.dt_rayleigh = sim.rayleighTimeStep();
   if (opt.progress)
     std::fprintf(opt.progress,
-                 "plate-load: %d particles, r in [%g, %g] m, dt = %.4g s (%.3g of the Rayleigh step %.4g s), "
+                 "plate-load: %d particles, r in [%g, %g] m, dt = %.4g s (%.3g of the Rayleigh "
+                 "step %.4g s), "
                  "%d threads\n",
-                 sim.particleCount(), cfg.r_min, cfg.r_max, sim.dt(), sim.dt() / sim.rayleighTimeStep(),
-                 sim.rayleighTimeStep(), cfg.threads);
+                 sim.particleCount(), cfg.r_min, cfg.r_max, sim.dt(),
+                 sim.dt() / sim.rayleighTimeStep(), sim.rayleighTimeStep(), cfg.threads);
   FrameSeries series(opt.out_dir / "settling", cfg.vtk_interval, sim.dt(), 0);
   io::Checkpoint part;
   if (opt.resume && readResumable(settling_file, specimen_fp, "settling", part, opt.progress)) {
@@ -88,7 +92,8 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
     series.reset();
   }
   const long ref_step = stepIndex(cfg.t_ref, sim.dt());
-  const long every_ckpt = cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, sim.dt())) : 0;
+  const long every_ckpt =
+      cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, sim.dt())) : 0;
   auto on_step = [&] {
     series.onStep(sim);
     const long n = sim.world().stepCount();
@@ -101,9 +106,11 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
     info.layer = sim.measureLayer();
     if (opt.progress)
       std::fprintf(opt.progress,
-                   "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number %.2f; switching to "
+                   "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number "
+                   "%.2f; switching to "
                    "the materials' friction and rolling law (%s), placing the plate\n",
-                   info.layer.thickness, info.layer.porosity, info.layer.coordination, rheology::rollingModelName(cfg.rolling_model));
+                   info.layer.thickness, info.layer.porosity, info.layer.coordination,
+                   rheology::rollingModelName(cfg.rolling_model));
     sim.placePlate();
   }
   done = done && st.runTo(ref_step, "plate settling", on_step);
@@ -132,9 +139,10 @@ ScenarioOutcome runScenario(const ScenarioShared& shared, PlateScenario s, int t
   return run.outcome();
 }
 
-/// Runs opt.scenarios, each from the settled specimen f.settled, and records their outcomes in info.
-void runScenarios(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoadRunOptions& opt,
-                  const CheckedFolder& f, PlateLoadRunInfo& info) {
+/// Runs opt.scenarios, each from the settled specimen f.settled, and records their outcomes in
+/// info.
+void runScenarios(const PlateLoadConfig& cfg, const TriangleMesh& mesh,
+                  const PlateLoadRunOptions& opt, const CheckedFolder& f, PlateLoadRunInfo& info) {
   std::atomic<bool> abort_all{false};
   const ScenarioShared shared{cfg, mesh, opt, f.settled, f.fp, f.specimen_fp, info, &abort_all};
   // Both scenarios start from the same specimen and share nothing mutable: with two or more
@@ -146,7 +154,9 @@ void runScenarios(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const Pl
   if (n_scen >= 2 && cfg.threads >= 2 && cfg.scenario_jobs >= 2) {
     const int per = std::max(1, cfg.threads / n_scen);
     if (opt.progress)
-      std::fprintf(opt.progress, "plate-load: running %d scenarios side by side, %d thread(s) each\n", n_scen, per);
+      std::fprintf(opt.progress,
+                   "plate-load: running %d scenarios side by side, %d thread(s) each\n", n_scen,
+                   per);
     std::vector<std::exception_ptr> errors(static_cast<size_t>(n_scen));
     std::vector<std::thread> workers;
     for (int i = 0; i < n_scen; ++i)
@@ -194,8 +204,10 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
   info.specimen_from = f.specimen_from;
 
   prepareFolder(cfg, opt, f.folder);
-  if (!info.specimen_from.empty()) reuseSpecimen(cfg, in.mesh, opt, f, info);
-  else if (!settle(cfg, in.mesh, opt, f.specimen_fp, f.settled, info)) return info;
+  if (!info.specimen_from.empty())
+    reuseSpecimen(cfg, in.mesh, opt, f, info);
+  else if (!settle(cfg, in.mesh, opt, f.specimen_fp, f.settled, info))
+    return info;
   runScenarios(cfg, in.mesh, opt, f, info);
   return info;
 }

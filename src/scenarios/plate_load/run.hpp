@@ -20,30 +20,34 @@ namespace subgrade::scenarios {
 struct PlateLoadRunInfo {
   LayerInfo layer;  ///< the settled layer as deposited, before the plate was placed
   double dt = 0.0, dt_rayleigh = 0.0;  ///< [s]
-  double settle_wall_seconds = 0.0;  ///< wall time of the settling (zero if reused) [s]
+  double settle_wall_seconds = 0.0;    ///< wall time of the settling (zero if reused) [s]
   world::StepTimes settle_phases;  ///< wall time per step phase of the settling (zero if reused)
   /// What one scenario did.
   struct Scenario {
-    std::string name;            ///< "fixed" or "viscoelastic"
+    std::string name;           ///< "fixed" or "viscoelastic"
     double wall_seconds = 0.0;  ///< wall time of its loading [s]
-    world::StepTimes phases;  ///< wall time per step phase of the loading
-    long steps = 0;                          ///< steps taken by this run (not those before a resume) [-]
+    world::StepTimes phases;    ///< wall time per step phase of the loading
+    long steps = 0;             ///< steps taken by this run (not those before a resume) [-]
     double particle_steps_per_second = 0.0;  ///< particles times steps over wall_seconds [1/s]
     TimeSeriesRow final_row;                 ///< the last sample of the loading
-    double expected_tiles_force = 0.0;      ///< weight of particles and plate plus F_max [N]
-    double hold_mean_tiles_force = 0.0;     ///< tiles_force_z averaged over the second half of the hold [N]
-    double tiles_force_cv_footprint = 0.0;  ///< coefficient of variation of tile forces under the plate [-]
-    double settlement_at_F_max = 0.0;       ///< plate settlement when F_max is first reached [m]
-    double creep_end_of_hold = 0.0;         ///< plate settlement over the last 0.5 s of the hold [m]
-    bool stopped_early = false;             ///< --stop-at reached or interrupted: resumable
-    bool din = false;                       ///< protocol din18134: `din` holds its result
-    DinResult din_result;                   ///< the DIN 18134 evaluation (protocol din18134)
+    double expected_tiles_force = 0.0;       ///< weight of particles and plate plus F_max [N]
+    double hold_mean_tiles_force =
+        0.0;  ///< tiles_force_z averaged over the second half of the hold [N]
+    double tiles_force_cv_footprint =
+        0.0;  ///< coefficient of variation of tile forces under the plate [-]
+    double settlement_at_F_max = 0.0;  ///< plate settlement when F_max is first reached [m]
+    double creep_end_of_hold = 0.0;    ///< plate settlement over the last 0.5 s of the hold [m]
+    bool stopped_early = false;        ///< --stop-at reached or interrupted: resumable
+    bool din = false;                  ///< protocol din18134: `din` holds its result
+    DinResult din_result;              ///< the DIN 18134 evaluation (protocol din18134)
   };
-  std::vector<Scenario> scenarios;  ///< in the order of PlateLoadRunOptions::scenarios, those that ran
+  std::vector<Scenario>
+      scenarios;  ///< in the order of PlateLoadRunOptions::scenarios, those that ran
   /// The settled.ckpt whose specimen was reused (this folder's or --specimen); empty: settled here.
   std::filesystem::path specimen_from;
-  bool interrupted = false;        ///< PlateLoadRunOptions::interrupt was raised: stopped with a checkpoint
-  double interrupted_at = 0.0;     ///< simulated time of that checkpoint [s]
+  bool interrupted =
+      false;  ///< PlateLoadRunOptions::interrupt was raised: stopped with a checkpoint
+  double interrupted_at = 0.0;       ///< simulated time of that checkpoint [s]
   std::filesystem::path checkpoint;  ///< the checkpoint written when interrupted
 };
 
@@ -52,8 +56,8 @@ struct PlateLoadRunOptions {
   std::filesystem::path out_dir = "out/plate-load";  ///< the result folder
   /// The scenarios to run, each from the same settled specimen.
   std::vector<PlateScenario> scenarios{PlateScenario::Fixed, PlateScenario::Viscoelastic};
-  bool resume = false;       ///< continue from the checkpoints in out_dir when they match
-  double stop_at = 0.0;      ///< stop (with a checkpoint) at this simulated time [s]; 0 = run to t_end
+  bool resume = false;   ///< continue from the checkpoints in out_dir when they match
+  double stop_at = 0.0;  ///< stop (with a checkpoint) at this simulated time [s]; 0 = run to t_end
   /// Replace the results of another configuration in out_dir (without it such a run is refused).
   bool force = false;
   /// A settled.ckpt to start from (it must hold the same specimen); empty = out_dir's or settle.
@@ -62,7 +66,8 @@ struct PlateLoadRunOptions {
   /// Raised (e.g. by a SIGINT/SIGTERM handler) to stop after the current step with a checkpoint
   /// that --resume continues from; nullptr = never.
   const volatile std::sig_atomic_t* interrupt = nullptr;
-  bool check_only = false;  ///< validate everything (config, mesh, scene) and return without writing
+  bool check_only =
+      false;  ///< validate everything (config, mesh, scene) and return without writing
 };
 
 /// Settles (or reuses a settled.ckpt of the same specimen: out_dir's or opt.specimen), runs each
@@ -85,7 +90,7 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& cfg, bool found
 std::string specimenFingerprint(const PlateLoadConfig& cfg);
 
 /// Coefficient of variation (std / mean) of the tile forces whose centres lie under the plate.
-double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres, const Vec3& plate_centre,
-                        double plate_radius);
+double footprintForceCv(const std::vector<double>& fz, const std::vector<Vec3>& centres,
+                        const Vec3& plate_centre, double plate_radius);
 
 }  // namespace subgrade::scenarios

@@ -22,9 +22,9 @@ namespace {
 
 /// Wall time per step phase, for summary.json's performance block [s].
 nlohmann::json phaseJson(const world::StepTimes& t) {
-  return {{"rebuild", t.rebuild}, {"pairs", t.pairs},         {"gather", t.gather},
+  return {{"rebuild", t.rebuild},     {"pairs", t.pairs},         {"gather", t.gather},
           {"callbacks", t.callbacks}, {"integrate", t.integrate}, {"observers", t.observers},
-          {"health", t.health},   {"steps", t.steps},         {"rebuilds", t.rebuilds}};
+          {"health", t.health},       {"steps", t.steps},         {"rebuilds", t.rebuilds}};
 }
 
 /// out_dir/name, made.
@@ -44,8 +44,12 @@ PlateLoadConfig withThreads(const PlateLoadConfig& cfg, int threads) {
 }  // namespace
 
 ScenarioRun::ScenarioRun(const ScenarioShared& shared, PlateScenario s, int threads)
-    : m_shared(shared), m_scenario(s), m_threads(threads), m_name(scenarioName(s)),
-      m_dir(madeDirectory(shared.opt.out_dir, m_name)), m_sim(withThreads(shared.cfg, threads), shared.mesh) {
+    : m_shared(shared),
+      m_scenario(s),
+      m_threads(threads),
+      m_name(scenarioName(s)),
+      m_dir(madeDirectory(shared.opt.out_dir, m_name)),
+      m_sim(withThreads(shared.cfg, threads), shared.mesh) {
   const PlateLoadConfig& cfg = m_shared.cfg;
   m_sim.restore(m_shared.settled);
   m_sim.beginScenario(s);
@@ -55,16 +59,20 @@ ScenarioRun::ScenarioRun(const ScenarioShared& shared, PlateScenario s, int thre
   m_ref_step = m_shared.settled.world.steps;
   m_series.emplace(m_dir, cfg.vtk_interval, m_dt, m_ref_step);
   m_every_sample = std::max(1L, stepIndex(cfg.sample_interval, m_dt));
-  m_every_ckpt = cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, m_dt)) : 0;
+  m_every_ckpt =
+      cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, m_dt)) : 0;
   m_end_step = m_ref_step + stepIndex(loadingEndTime(cfg) - cfg.t_ref, m_dt);
-  m_stop_step = m_shared.opt.stop_at > 0.0 ? std::min(m_end_step, stepIndex(m_shared.opt.stop_at, m_dt)) : m_end_step;
+  m_stop_step = m_shared.opt.stop_at > 0.0
+                    ? std::min(m_end_step, stepIndex(m_shared.opt.stop_at, m_dt))
+                    : m_end_step;
 }
 
 void ScenarioRun::resume() {
   const PlateLoadRunOptions& opt = m_shared.opt;
   io::Checkpoint ck;
   bool resumed = false;
-  if (opt.resume && fs::exists(m_ck_rows) && readResumable(m_ck_file, m_shared.fp, m_name, ck, opt.progress)) {
+  if (opt.resume && fs::exists(m_ck_rows) &&
+      readResumable(m_ck_file, m_shared.fp, m_name, ck, opt.progress)) {
     // The rows are written before each checkpoint, so they reach at least its step: keep
     // those sampled up to it (samples at steps ref_step + 1 + k every_sample).
     std::vector<TimeSeriesRow> saved;
@@ -72,25 +80,30 @@ void ScenarioRun::resume() {
       saved = readTimeSeries(m_ck_rows);
     } catch (const InputError& e) {
       if (opt.progress)
-        std::fprintf(opt.progress, "plate-load: %s is damaged and not used (%s)\n", m_ck_rows.c_str(),
-                     e.problems().empty() ? "" : e.problems().front().c_str());
+        std::fprintf(opt.progress, "plate-load: %s is damaged and not used (%s)\n",
+                     m_ck_rows.c_str(), e.problems().empty() ? "" : e.problems().front().c_str());
     }
     const long after = ck.world.steps - m_ref_step;  // steps done since t_ref
-    const std::size_t want = after > 0 ? static_cast<std::size_t>((after - 1) / m_every_sample + 1) : 0;
+    const std::size_t want =
+        after > 0 ? static_cast<std::size_t>((after - 1) / m_every_sample + 1) : 0;
     if (after > 0 && saved.size() >= want) {
       saved.resize(want);
       m_rows = std::move(saved);
       m_sim.restore(ck);
       resumed = true;
       if (opt.progress)
-        std::fprintf(opt.progress, "plate-load: [%s] resuming from t = %.4f s\n", m_name.c_str(), m_sim.time());
+        std::fprintf(opt.progress, "plate-load: [%s] resuming from t = %.4f s\n", m_name.c_str(),
+                     m_sim.time());
     } else if (after > 0 && opt.progress) {
-      std::fprintf(opt.progress, "plate-load: [%s] %s does not reach the checkpoint; starting from t_ref\n",
+      std::fprintf(opt.progress,
+                   "plate-load: [%s] %s does not reach the checkpoint; starting from t_ref\n",
                    m_name.c_str(), m_ck_rows.c_str());
     }
   }
-  if (resumed) m_series->resumeBefore(m_sim.time(), m_dt);
-  else m_series->reset();
+  if (resumed)
+    m_series->resumeBefore(m_sim.time(), m_dt);
+  else
+    m_series->reset();
 }
 
 void ScenarioRun::writeCheckpoint() {
@@ -104,19 +117,22 @@ void ScenarioRun::onStep() {
   if (n % m_every_sample == 0) m_rows.push_back(m_sim.sample());
   m_series->onStep(m_sim);
   const long done = m_sim.world().stepCount() - m_ref_step;
-  if (m_every_ckpt > 0 && done % m_every_ckpt == 0 && m_sim.world().stepCount() < m_end_step) writeCheckpoint();
+  if (m_every_ckpt > 0 && done % m_every_ckpt == 0 && m_sim.world().stepCount() < m_end_step)
+    writeCheckpoint();
 }
 
 bool ScenarioRun::run() {
   const PlateLoadRunOptions& opt = m_shared.opt;
   const auto t0 = Clock::now();
   Stepper st(m_sim, m_shared.cfg, opt.progress, m_name, opt.interrupt, m_shared.abort);
-  const bool completed = st.runTo(m_stop_step + (m_stop_step == m_end_step ? 1 : 0), "loading", [this] { onStep(); });
+  const bool completed =
+      st.runTo(m_stop_step + (m_stop_step == m_end_step ? 1 : 0), "loading", [this] { onStep(); });
   PlateLoadRunInfo::Scenario& si = m_outcome.si;
   si.name = m_name;
   si.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   si.steps = st.steps();
-  si.particle_steps_per_second = static_cast<double>(si.steps) * m_sim.particleCount() / si.wall_seconds;
+  si.particle_steps_per_second =
+      static_cast<double>(si.steps) * m_sim.particleCount() / si.wall_seconds;
   si.phases = m_sim.world().stepTimes();
   if (completed && m_stop_step == m_end_step) return true;
   writeCheckpoint();
@@ -129,8 +145,8 @@ bool ScenarioRun::run() {
     return false;
   }
   if (opt.progress)
-    std::fprintf(opt.progress, "plate-load: [%s] stopped at t = %.4f s; continue with --resume\n", m_name.c_str(),
-                 m_sim.time());
+    std::fprintf(opt.progress, "plate-load: [%s] stopped at t = %.4f s; continue with --resume\n",
+                 m_name.c_str(), m_sim.time());
   return false;
 }
 
@@ -143,8 +159,8 @@ void ScenarioRun::write() {
   m_sim.writeState(m_dir);
   // Smoothness of the reaction map: coefficient of variation of the tile forces under the plate.
   si.tiles_force_cv_footprint =
-      footprintForceCv(m_sim.tileForces(), m_sim.tileCentres(), Vec3(0.5 * cfg.box_size, 0.5 * cfg.box_size, 0),
-                       0.5 * cfg.plate_diameter);
+      footprintForceCv(m_sim.tileForces(), m_sim.tileCentres(),
+                       Vec3(0.5 * cfg.box_size, 0.5 * cfg.box_size, 0), 0.5 * cfg.plate_diameter);
   const ScenarioMetrics m = scenarioMetrics(m_rows, si.final_row, cfg, m_dt, m_sim.particleWeight(),
                                             m_shared.info.layer.thickness);
   si.expected_tiles_force = m.expected_tiles_force;
@@ -175,40 +191,60 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
       {"parameters_toml", toToml(cfg)},
       {"config_fingerprint", m_shared.fp},
       {"specimen", {{"fingerprint", m_shared.specimen_fp}}},
-      {"counts", {{"particles", m_sim.particleCount()}, {"tiles", cfg.tiles_nx * cfg.tiles_ny},
-                  {"bodies", m_sim.world().bodyCount()}, {"contacts_at_end", m_sim.world().activeContactCount()}}},
-      {"layer", {{"thickness_m", info.layer.thickness}, {"porosity", info.layer.porosity},
-                 {"coordination_number", info.layer.coordination},
-                 {"measured_at_s", cfg.t_plate},
-                 {"preparation", {{"deposition_friction", cfg.deposition_friction},
-                                  {"deposition_rolling_friction", cfg.deposition_rolling_friction},
-                                  {"rolling_model", rheology::rollingModelName(cfg.rolling_model)}}}}},
+      {"counts",
+       {{"particles", m_sim.particleCount()},
+        {"tiles", cfg.tiles_nx * cfg.tiles_ny},
+        {"bodies", m_sim.world().bodyCount()},
+        {"contacts_at_end", m_sim.world().activeContactCount()}}},
+      {"layer",
+       {{"thickness_m", info.layer.thickness},
+        {"porosity", info.layer.porosity},
+        {"coordination_number", info.layer.coordination},
+        {"measured_at_s", cfg.t_plate},
+        {"preparation",
+         {{"deposition_friction", cfg.deposition_friction},
+          {"deposition_rolling_friction", cfg.deposition_rolling_friction},
+          {"rolling_model", rheology::rollingModelName(cfg.rolling_model)}}}}},
       {"time_step", {{"dt_s", m_dt}, {"rayleigh_dt_s", info.dt_rayleigh}}},
-      {"final", {{"t_s", fr.t}, {"F_N", fr.F}, {"plate_settlement_m", fr.plate_settlement},
-                 {"tiles_force_z_N", fr.tiles_force_z}, {"tiles_mean_uz_m", fr.tiles_mean_uz},
-                 {"tiles_max_uz_m", fr.tiles_max_uz}, {"kinetic_energy_J", fr.kinetic_energy},
-                 {"unbalanced_force", fr.unbalanced_force}}},
-      {"balance", {{"tiles_force_z_N", fr.tiles_force_z},
-                   {"weight_particles_plate_plus_F_max_N", m.expected_tiles_force},
-                   {"relative_error", m.relative_error},
-                   {"hold_mean_tiles_force_z_N", m.hold_mean_tiles_force},
-                   {"hold_mean_relative_error", m.hold_mean_relative_error}}},
+      {"final",
+       {{"t_s", fr.t},
+        {"F_N", fr.F},
+        {"plate_settlement_m", fr.plate_settlement},
+        {"tiles_force_z_N", fr.tiles_force_z},
+        {"tiles_mean_uz_m", fr.tiles_mean_uz},
+        {"tiles_max_uz_m", fr.tiles_max_uz},
+        {"kinetic_energy_J", fr.kinetic_energy},
+        {"unbalanced_force", fr.unbalanced_force}}},
+      {"balance",
+       {{"tiles_force_z_N", fr.tiles_force_z},
+        {"weight_particles_plate_plus_F_max_N", m.expected_tiles_force},
+        {"relative_error", m.relative_error},
+        {"hold_mean_tiles_force_z_N", m.hold_mean_tiles_force},
+        {"hold_mean_relative_error", m.hold_mean_relative_error}}},
       {"tiles_force_cv_under_plate", si.tiles_force_cv_footprint},
-      {"plate", {{"settlement_at_F_max_m", m.settlement_at_F_max}, {"final_load_N", finalPlateLoad(cfg)},
-                 {"final_load_reached_at_s", m.final_load_reached_at}, {"settlement_end_m", fr.plate_settlement},
-                 {"creep_window_s", m.creep_window}, {"creep_m", m.creep_end_of_hold},
-                 {"settlement_over_layer_thickness", m.settlement_over_layer_thickness}}},
-      {"performance", {{"wall_seconds", si.wall_seconds}, {"steps", si.steps},
-                       {"particle_steps_per_second", si.particle_steps_per_second}, {"threads", cfg.threads},
-                       {"scenario_threads", m_threads},
-                       {"phase_seconds", phaseJson(si.phases)},
-                       {"settle_phase_seconds", phaseJson(info.settle_phases)},
-                       {"settle_wall_seconds", info.settle_wall_seconds},
-                       // How this run got its specimen (a resumed or repeated run reuses its own).
-                       {"specimen_reused_from", info.specimen_from.string()}}}};
+      {"plate",
+       {{"settlement_at_F_max_m", m.settlement_at_F_max},
+        {"final_load_N", finalPlateLoad(cfg)},
+        {"final_load_reached_at_s", m.final_load_reached_at},
+        {"settlement_end_m", fr.plate_settlement},
+        {"creep_window_s", m.creep_window},
+        {"creep_m", m.creep_end_of_hold},
+        {"settlement_over_layer_thickness", m.settlement_over_layer_thickness}}},
+      {"performance",
+       {{"wall_seconds", si.wall_seconds},
+        {"steps", si.steps},
+        {"particle_steps_per_second", si.particle_steps_per_second},
+        {"threads", cfg.threads},
+        {"scenario_threads", m_threads},
+        {"phase_seconds", phaseJson(si.phases)},
+        {"settle_phase_seconds", phaseJson(info.settle_phases)},
+        {"settle_wall_seconds", info.settle_wall_seconds},
+        // How this run got its specimen (a resumed or repeated run reuses its own).
+        {"specimen_reused_from", info.specimen_from.string()}}}};
   summary["loading_protocol"] = loadingProtocolName(cfg.protocol);
   if (m_scenario == PlateScenario::Viscoelastic)
-    summary["foundation"] = {{"release_time_s", cfg.release_time}, {"release_held_total_N", m_sim.releaseHeldTotal()}};
+    summary["foundation"] = {{"release_time_s", cfg.release_time},
+                             {"release_held_total_N", m_sim.releaseHeldTotal()}};
   if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);
   return summary.dump(2);
 }

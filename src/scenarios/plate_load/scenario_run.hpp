@@ -19,23 +19,24 @@ namespace subgrade::scenarios {
 
 /// What the scenarios of a run share; read only while they run (side by side, on two threads).
 struct ScenarioShared {
-  const PlateLoadConfig& cfg;       ///< the run's configuration (its threads: the whole run's)
-  const TriangleMesh& mesh;         ///< the plate mesh
-  const PlateLoadRunOptions& opt;   ///< out_dir, resume, stop_at, progress, interrupt
-  const io::Checkpoint& settled;    ///< the settled specimen every scenario starts from
-  const std::string& fp;            ///< trajectoryFingerprint: the key of the scenario checkpoints
-  const std::string& specimen_fp;   ///< specimenFingerprint, for summary.json
-  const PlateLoadRunInfo& info;     ///< the settling's figures (layer, time steps, wall times, specimen)
-  const std::atomic<bool>* abort;   ///< raised when a scenario running beside this one failed
+  const PlateLoadConfig& cfg;      ///< the run's configuration (its threads: the whole run's)
+  const TriangleMesh& mesh;        ///< the plate mesh
+  const PlateLoadRunOptions& opt;  ///< out_dir, resume, stop_at, progress, interrupt
+  const io::Checkpoint& settled;   ///< the settled specimen every scenario starts from
+  const std::string& fp;           ///< trajectoryFingerprint: the key of the scenario checkpoints
+  const std::string& specimen_fp;  ///< specimenFingerprint, for summary.json
+  const PlateLoadRunInfo&
+      info;  ///< the settling's figures (layer, time steps, wall times, specimen)
+  const std::atomic<bool>* abort;  ///< raised when a scenario running beside this one failed
 };
 
 /// What one scenario hands back to the run info.
 struct ScenarioOutcome {
-  PlateLoadRunInfo::Scenario si;           ///< what it did
-  bool recorded = false;                   ///< si belongs in info.scenarios
-  bool interrupted = false;                ///< stopped by a signal or by the other scenario's failure
-  double interrupted_at = 0.0;             ///< simulated time of the checkpoint then written [s]
-  std::filesystem::path checkpoint;        ///< that checkpoint
+  PlateLoadRunInfo::Scenario si;     ///< what it did
+  bool recorded = false;             ///< si belongs in info.scenarios
+  bool interrupted = false;          ///< stopped by a signal or by the other scenario's failure
+  double interrupted_at = 0.0;       ///< simulated time of the checkpoint then written [s]
+  std::filesystem::path checkpoint;  ///< that checkpoint
 };
 
 /// One scenario: built at t_ref from the settled specimen, in out_dir/NAME. Call resume(), then

@@ -29,9 +29,14 @@ class Stepper {
  public:
   /// Steps sim (cfg gives the progress interval); progress lines to `progress` (nullptr: none)
   /// labelled `label`; stops when *interrupt or *abort is raised (either may be nullptr).
-  Stepper(PlateLoadSimulation& sim, const PlateLoadConfig& cfg, std::FILE* progress, std::string label,
-          const volatile std::sig_atomic_t* interrupt, const std::atomic<bool>* abort = nullptr)
-      : m_sim(sim), m_cfg(cfg), m_progress(progress), m_label(std::move(label)), m_interrupt(interrupt),
+  Stepper(PlateLoadSimulation& sim, const PlateLoadConfig& cfg, std::FILE* progress,
+          std::string label, const volatile std::sig_atomic_t* interrupt,
+          const std::atomic<bool>* abort = nullptr)
+      : m_sim(sim),
+        m_cfg(cfg),
+        m_progress(progress),
+        m_label(std::move(label)),
+        m_interrupt(interrupt),
         m_abort(abort) {}
 
   /// Runs until world step count == target, calling on_step after each step. Returns false if
@@ -42,10 +47,12 @@ class Stepper {
     auto last = t0;
     const long start = m_sim.world().stepCount();
     for (long s = start; s < target; ++s) {
-      if ((m_interrupt && *m_interrupt) || (m_abort && m_abort->load(std::memory_order_relaxed))) return false;
+      if ((m_interrupt && *m_interrupt) || (m_abort && m_abort->load(std::memory_order_relaxed)))
+        return false;
       const world::StepReport r = m_sim.step();
       if (!r.ok())
-        throw std::runtime_error("[" + m_label + "] " + phase + ": the run became unhealthy at t = " +
+        throw std::runtime_error("[" + m_label + "] " + phase +
+                                 ": the run became unhealthy at t = " +
                                  formatValue(m_sim.world().forceTime()) + " s: " + r.message);
       on_step();
       ++m_steps;
@@ -57,19 +64,23 @@ class Stepper {
           const double el = std::chrono::duration<double>(now - t0).count();
           const double done = static_cast<double>(s + 1 - start);
           const double rate = done / el;
-          std::fprintf(m_progress, "plate-load: [%s] %s t = %.4f s (to %.3f s), %.3g particle-steps/s, ETA %s\n",
-                       m_label.c_str(), phase, m_sim.world().time(),
-                       static_cast<double>(target) * m_sim.dt(), rate * m_sim.particleCount(),
-                       formatDuration(static_cast<double>(target - s - 1) / rate).c_str());
+          std::fprintf(
+              m_progress,
+              "plate-load: [%s] %s t = %.4f s (to %.3f s), %.3g particle-steps/s, ETA %s\n",
+              m_label.c_str(), phase, m_sim.world().time(),
+              static_cast<double>(target) * m_sim.dt(), rate * m_sim.particleCount(),
+              formatDuration(static_cast<double>(target - s - 1) / rate).c_str());
         }
       }
     }
     if (m_progress && target > start) {
       const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-      std::fprintf(m_progress, "plate-load: [%s] %s done: %ld steps in %.1f s, %.3g particle-steps/s, %d contacts\n",
-                   m_label.c_str(), phase, target - start, el,
-                   static_cast<double>(target - start) * m_sim.particleCount() / el,
-                   m_sim.world().activeContactCount());
+      std::fprintf(
+          m_progress,
+          "plate-load: [%s] %s done: %ld steps in %.1f s, %.3g particle-steps/s, %d contacts\n",
+          m_label.c_str(), phase, target - start, el,
+          static_cast<double>(target - start) * m_sim.particleCount() / el,
+          m_sim.world().activeContactCount());
     }
     return true;
   }

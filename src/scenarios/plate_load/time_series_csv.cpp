@@ -18,21 +18,28 @@ void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& row
   const char* fmt = exact ? "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
                           : "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g\n";
   for (const auto& r : rows)
-    f.printf(fmt, r.t, r.F, r.plate_settlement, r.tiles_force_z, r.tiles_mean_uz, r.tiles_max_uz, r.kinetic_energy,
-             r.unbalanced_force);
+    f.printf(fmt, r.t, r.F, r.plate_settlement, r.tiles_force_z, r.tiles_mean_uz, r.tiles_max_uz,
+             r.kinetic_energy, r.unbalanced_force);
   f.commit();
 }
 
 std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
   static const std::vector<std::string> kColumns = io::columnNames(io::TimeSeriesCsv::columns);
   Problems pr;
-  auto cols = io::readNumericCsv(file, kColumns, pr, {.allow_non_finite = true, .allow_empty = true});
+  auto cols =
+      io::readNumericCsv(file, kColumns, pr, {.allow_non_finite = true, .allow_empty = true});
   pr.throwIfAny();
   std::vector<TimeSeriesRow> rows(cols[std::string(io::TimeSeriesCsv::t)].size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     TimeSeriesRow& r = rows[k];
-    double* fields[] = {&r.t, &r.F, &r.plate_settlement, &r.tiles_force_z, &r.tiles_mean_uz, &r.tiles_max_uz,
-                        &r.kinetic_energy, &r.unbalanced_force};
+    double* fields[] = {&r.t,
+                        &r.F,
+                        &r.plate_settlement,
+                        &r.tiles_force_z,
+                        &r.tiles_mean_uz,
+                        &r.tiles_max_uz,
+                        &r.kinetic_energy,
+                        &r.unbalanced_force};
     for (std::size_t c = 0; c < kColumns.size(); ++c) *fields[c] = cols[kColumns[c]][k];
   }
   return rows;

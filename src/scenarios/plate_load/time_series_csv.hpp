@@ -11,7 +11,8 @@ namespace subgrade::scenarios {
 
 /// Writes rows to file (atomically): `exact` with 17 significant digits, for a resume that must
 /// read back the same bits; otherwise with the digits of the published results.
-void writeTimeSeries(const std::filesystem::path& file, const std::vector<TimeSeriesRow>& rows, bool exact);
+void writeTimeSeries(const std::filesystem::path& file, const std::vector<TimeSeriesRow>& rows,
+                     bool exact);
 
 /// Reads the exact rows of a checkpoint (written by writeTimeSeries with exact = true). Throws
 /// InputError for a damaged file.

@@ -40,9 +40,12 @@ class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
   BulkSweepAndPrune(const btVector3& lo, const btVector3& hi, unsigned max_handles)
       : bt32BitAxisSweep3(lo, hi, max_handles, nullptr, /*disableRaycastAccelerator=*/true) {}
 
-  btBroadphaseProxy* createProxy(const btVector3& aabb_min, const btVector3& aabb_max, int shape_type, void* user,
-                                 int group, int mask, btDispatcher* dispatcher) override {
-    if (!m_deferring) return bt32BitAxisSweep3::createProxy(aabb_min, aabb_max, shape_type, user, group, mask, dispatcher);
+  btBroadphaseProxy* createProxy(const btVector3& aabb_min, const btVector3& aabb_max,
+                                 int shape_type, void* user, int group, int mask,
+                                 btDispatcher* dispatcher) override {
+    if (!m_deferring)
+      return bt32BitAxisSweep3::createProxy(aabb_min, aabb_max, shape_type, user, group, mask,
+                                            dispatcher);
     const unsigned h = allocHandle();
     Handle* p = getHandle(h);
     p->m_uniqueId = static_cast<int>(h);
@@ -91,14 +94,17 @@ class BulkSweepAndPrune final : public bt32BitAxisSweep3 {
       }
       // A minimum is even and a maximum odd, so no minimum ties a maximum: any order of ties is
       // the sorted order Bullet's insertions keep. Stable, so the build is reproducible.
-      std::stable_sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.m_pos < b.m_pos; });
+      std::stable_sort(edges.begin(), edges.end(),
+                       [](const Edge& a, const Edge& b) { return a.m_pos < b.m_pos; });
       Edge* out = m_pEdges[axis];
       out[0] = Edge{0, 0};
       for (unsigned e = 0; e < 2 * n; ++e) {
         out[e + 1] = edges[e];
         Handle* p = getHandle(edges[e].m_handle);
-        if (edges[e].IsMax()) p->m_maxEdges[axis] = e + 1;
-        else p->m_minEdges[axis] = e + 1;
+        if (edges[e].IsMax())
+          p->m_maxEdges[axis] = e + 1;
+        else
+          p->m_minEdges[axis] = e + 1;
       }
       out[2 * n + 1] = Edge{m_handleSentinel, 0};
       m_pHandles[0].m_minEdges[axis] = 0;
@@ -150,7 +156,7 @@ struct Slab {
   std::vector<BodyId> members;            // bodies with a proxy here, in the order they got it
   std::vector<BodyId> unparked;           // scratch: bodies made live again in this query
   std::vector<std::pair<BodyId, BodyId>> found;  // this query's pairs owned by the slab
-  long inserted = 0;                      // bodies Bullet inserted after the bulk build
+  long inserted = 0;                             // bodies Bullet inserted after the bulk build
 };
 
 struct CollisionAdapter::Impl {
@@ -185,7 +191,8 @@ struct CollisionAdapter::Impl {
       slabs.push_back(std::make_unique<Slab>(toBt(lo), toBt(hi), static_cast<unsigned>(capacity)));
   }
 
-  void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos, const Quat& rot) {
+  void add(BodyId id, std::unique_ptr<btCollisionShape> shape, bool sphere, const Vec3& pos,
+           const Quat& rot) {
     SUBGRADE_ASSERT(id == static_cast<BodyId>(objects.size()), "bodies must be added in id order");
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape.get());
@@ -194,7 +201,8 @@ struct CollisionAdapter::Impl {
     tr.setRotation(toBt(rot));
     obj->setWorldTransform(tr);
     obj->setUserIndex(id);
-    sphere_radius.push_back(sphere ? static_cast<const btSphereShape*>(shape.get())->getRadius() : -1.0);
+    sphere_radius.push_back(sphere ? static_cast<const btSphereShape*>(shape.get())->getRadius()
+                                   : -1.0);
     group.push_back(sphere ? kGroupSphere : kGroupOther);
     mask.push_back(sphere ? (kGroupSphere | kGroupOther) : kGroupSphere);
     aabb_lo.emplace_back();
@@ -209,12 +217,14 @@ struct CollisionAdapter::Impl {
 
   /// Whether body i's box reaches into slab k's half, widened by `widen` on the split side.
   bool reaches(int k, BodyId i, double widen) const {
-    return k == 0 ? aabb_lo[i][split_axis] < split + widen : aabb_hi[i][split_axis] >= split - widen;
+    return k == 0 ? aabb_lo[i][split_axis] < split + widen
+                  : aabb_hi[i][split_axis] >= split - widen;
   }
 
   btBroadphaseProxy* createIn(Slab& sl, BodyId i) {
-    btBroadphaseProxy* p = sl.sap.createProxy(aabb_lo[i], aabb_hi[i], objects[i]->getCollisionShape()->getShapeType(),
-                                              objects[i].get(), group[i], mask[i], &dispatcher);
+    btBroadphaseProxy* p =
+        sl.sap.createProxy(aabb_lo[i], aabb_hi[i], objects[i]->getCollisionShape()->getShapeType(),
+                           objects[i].get(), group[i], mask[i], &dispatcher);
     const unsigned h = sl.sap.handleIndex(p);
     if (sl.handle_body.size() <= h) sl.handle_body.resize(static_cast<size_t>(h) + 1, kNoBody);
     sl.handle_body[h] = i;
@@ -271,7 +281,8 @@ struct CollisionAdapter::Impl {
     sl.sap.calculateOverlappingPairs(&dispatcher);
     // The pairs this slab owns: both live, their boxes overlapping along the split axis (the
     // quantised test may also pair boxes that only just miss) from a low end on this side.
-    const btBroadphasePairArray& pairs = sl.sap.getOverlappingPairCache()->getOverlappingPairArray();
+    const btBroadphasePairArray& pairs =
+        sl.sap.getOverlappingPairCache()->getOverlappingPairArray();
     sl.found.clear();
     sl.found.reserve(static_cast<size_t>(pairs.size()));
     const int ax = split_axis;
@@ -288,7 +299,8 @@ struct CollisionAdapter::Impl {
   }
 };
 
-CollisionAdapter::CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies, int split_axis)
+CollisionAdapter::CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies,
+                                   int split_axis)
     : m_impl(std::make_unique<Impl>(world_min, world_max, max_bodies, split_axis)) {}
 
 CollisionAdapter::~CollisionAdapter() = default;
@@ -297,7 +309,8 @@ void CollisionAdapter::addSphere(BodyId id, double radius, const Vec3& position)
   m_impl->add(id, std::make_unique<btSphereShape>(radius), true, position, Quat::Identity());
 }
 
-void CollisionAdapter::addBox(BodyId id, const Vec3& half_extents, const Vec3& position, const Quat& orientation) {
+void CollisionAdapter::addBox(BodyId id, const Vec3& half_extents, const Vec3& position,
+                              const Quat& orientation) {
   // The world computes box contacts itself; the shape only bounds the AABB. A zero margin keeps
   // Bullet's AABB equal to the true box.
   auto shape = std::make_unique<btBoxShape>(toBt(half_extents));
@@ -335,12 +348,14 @@ void CollisionAdapter::setPose(BodyId id, const Vec3& position, const Quat& orie
   obj.setWorldTransform(tr);
 }
 
-void CollisionAdapter::setPoses(const Vec3* positions, const Quat* orientations, int n, int threads) {
+void CollisionAdapter::setPoses(const Vec3* positions, const Quat* orientations, int n,
+                                int threads) {
 #pragma omp parallel for num_threads(std::max(threads, 1)) schedule(static) if (threads > 1)
   for (int i = 0; i < n; ++i) setPose(i, positions[i], orientations[i]);
 }
 
-void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out, int threads) {
+void CollisionAdapter::candidatePairs(double margin, std::vector<std::pair<BodyId, BodyId>>& out,
+                                      int threads) {
   Impl& m = *m_impl;
   const btVector3 pad(margin, margin, margin);
   const int n = static_cast<int>(m.objects.size());
@@ -387,9 +402,11 @@ class TriangleCollector final : public btTriangleCallback {
 };
 }  // namespace
 
-ContactGeometry CollisionAdapter::meshContact(BodyId mesh, const Vec3& mesh_pos, const Quat& mesh_rot,
-                                              const Vec3& centre, double radius) const {
-  const auto* shape = static_cast<const btBvhTriangleMeshShape*>(m_impl->objects[mesh]->getCollisionShape());
+ContactGeometry CollisionAdapter::meshContact(BodyId mesh, const Vec3& mesh_pos,
+                                              const Quat& mesh_rot, const Vec3& centre,
+                                              double radius) const {
+  const auto* shape =
+      static_cast<const btBvhTriangleMeshShape*>(m_impl->objects[mesh]->getCollisionShape());
   const Vec3 c_local = mesh_rot.conjugate() * (centre - mesh_pos);
   SphereMeshQuery query(c_local, radius);
   TriangleCollector collect(query);
@@ -415,7 +432,8 @@ int CollisionAdapter::bodyCount() const { return static_cast<int>(m_impl->object
 
 bool CollisionAdapter::canAdd(int more, const Vec3& lo, const Vec3& hi) const {
   // Bullet keeps one handle as a sentinel; stay well clear of the limit.
-  return bodyCount() + more < m_impl->capacity - 1 && (lo.array() >= m_impl->domain_lo.array()).all() &&
+  return bodyCount() + more < m_impl->capacity - 1 &&
+         (lo.array() >= m_impl->domain_lo.array()).all() &&
          (hi.array() <= m_impl->domain_hi.array()).all();
 }
 

@@ -22,7 +22,8 @@ class CollisionAdapter {
   /// The domain is split at its middle along split_axis (0, 1, 2: x, y, z) into two halves with a
   /// sweep and prune each, updated side by side; pick an axis bodies rarely cross (a horizontal
   /// one under gravity): a body's first visit to the other half costs an insertion, O(N).
-  CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies, int split_axis = 0);
+  CollisionAdapter(const Vec3& world_min, const Vec3& world_max, int max_bodies,
+                   int split_axis = 0);
   ~CollisionAdapter();
   CollisionAdapter(const CollisionAdapter&) = delete;
   CollisionAdapter& operator=(const CollisionAdapter&) = delete;
@@ -49,8 +50,8 @@ class CollisionAdapter {
   /// Contact of a sphere with a mesh body at the given poses: Bullet's BVH (midphase) picks the
   /// triangles near the sphere, the distance is computed exactly in double. Read-only on Bullet's
   /// structures, so safe to call from several threads at once. World frame, normal mesh -> sphere.
-  ContactGeometry meshContact(BodyId mesh, const Vec3& mesh_pos, const Quat& mesh_rot, const Vec3& centre,
-                              double radius) const;
+  ContactGeometry meshContact(BodyId mesh, const Vec3& mesh_pos, const Quat& mesh_rot,
+                              const Vec3& centre, double radius) const;
 
   /// Number of broadphase runs so far.
   long broadphaseRuns() const;

@@ -1,7 +1,5 @@
 // The config choices parsed once into enums, the machine-dependent pre-run check, and the reset
 // of sections by value.
-#include "scenarios/plate_load/config.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +16,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "scenarios/plate_load/config.hpp"
 
 namespace {
 
@@ -75,7 +74,8 @@ TEST(PlateLoadConfig, HostProblemsCompareTheParticleCountWithThisMachine) {
   // Beyond the ids validate() reports the count, hostProblems() does not repeat it.
   c.box_size = 10.0;
   c.layer_thickness = 10.0;
-  EXPECT_TRUE(anyContains(sc::validate(c), "particles: allowed at most 1e+09 (32-bit body ids and broadphase handles)"))
+  EXPECT_TRUE(anyContains(
+      sc::validate(c), "particles: allowed at most 1e+09 (32-bit body ids and broadphase handles)"))
       << joined(sc::validate(c));
   EXPECT_TRUE(sc::hostProblems(c).empty()) << joined(sc::hostProblems(c));
   // The paper's 55,000 particles fit, and an invalid count is validate()'s to report.
@@ -110,9 +110,11 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
 
   // A name not allowed: one line naming the value and what is allowed; c unchanged.
   const std::pair<const char*, const char*> bad[] = {
-      {"loading.protocol=astm", "loading.protocol [-] = \"astm\" is invalid: allowed ramp or din18134"},
+      {"loading.protocol=astm",
+       "loading.protocol [-] = \"astm\" is invalid: allowed ramp or din18134"},
       {"plate.dofs=tilt", "plate.dofs [-] = \"tilt\" is invalid: allowed guided, free or vertical"},
-      {"materials.face_radius=Yade", "materials.face_radius [-] = \"Yade\" is invalid: allowed hertz or yade"},
+      {"materials.face_radius=Yade",
+       "materials.face_radius [-] = \"Yade\" is invalid: allowed hertz or yade"},
       {"materials.rolling_model=yadee",
        "materials.rolling_model [-] = \"yadee\" is invalid: allowed yade, epsd2 or none"},
   };
@@ -127,12 +129,15 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
     }
     EXPECT_EQ(sc::toToml(d), text) << assignment;
   }
-  const auto problems = loadProblems("bad_choices", "[loading]\nprotocol = \"astm\"\n[plate]\ndofs = 3\n");
+  const auto problems =
+      loadProblems("bad_choices", "[loading]\nprotocol = \"astm\"\n[plate]\ndofs = 3\n");
   ASSERT_EQ(problems.size(), 2u) << joined(problems);
   EXPECT_TRUE(anyContains(problems, "loading.protocol [-] = \"astm\" in ")) << joined(problems);
-  EXPECT_TRUE(anyContains(problems, ":2:1 is invalid: allowed ramp or din18134")) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, ":2:1 is invalid: allowed ramp or din18134"))
+      << joined(problems);
   EXPECT_TRUE(anyContains(problems, "plate.dofs [-] = 3 in ")) << joined(problems);
-  EXPECT_TRUE(anyContains(problems, "has the wrong type (integer): expected a string")) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, "has the wrong type (integer): expected a string"))
+      << joined(problems);
 }
 
 namespace {
@@ -141,11 +146,13 @@ PlateLoadConfig resetByText(const PlateLoadConfig& c, std::span<const std::strin
   PlateLoadConfig t = c;
   for (const sc::ConfigKeyInfo& k : sc::configKeys()) {
     const bool listed = std::any_of(sections.begin(), sections.end(), [&k](std::string_view s) {
-      return k.key.size() > s.size() && k.key.compare(0, s.size(), s) == 0 && k.key[s.size()] == '.';
+      return k.key.size() > s.size() && k.key.compare(0, s.size(), s) == 0 &&
+             k.key[s.size()] == '.';
     });
     if (!listed) continue;
     std::string v = k.default_value;
-    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);  // a TOML string
+    if (v.size() >= 2 && v.front() == '"' && v.back() == '"')
+      v = v.substr(1, v.size() - 2);  // a TOML string
     sc::applyOverride(t, k.key + "=" + v);
   }
   return t;
@@ -156,9 +163,9 @@ TEST(PlateLoadConfig, WithSectionsResetEqualsTheTextRouteForEveryKey) {
   // Every key away from its default: "3" for numbers and paths, another name for the choices.
   PlateLoadConfig c;
   for (const sc::ConfigKeyInfo& k : sc::configKeys()) {
-    const std::string other = k.key == "loading.protocol"        ? "din18134"
-                              : k.key == "plate.dofs"             ? "free"
-                              : k.key == "materials.face_radius"  ? "yade"
+    const std::string other = k.key == "loading.protocol"          ? "din18134"
+                              : k.key == "plate.dofs"              ? "free"
+                              : k.key == "materials.face_radius"   ? "yade"
                               : k.key == "materials.rolling_model" ? "none"
                                                                    : "3";
     sc::applyOverride(c, k.key + "=" + other);
@@ -186,10 +193,12 @@ TEST(PlateLoadConfig, WithSectionsResetEqualsTheTextRouteForEveryKey) {
   }
   // The driver's two lists, and every section at once.
   const std::string_view not_specimen[] = {"loading", "foundation", "output"};
-  EXPECT_EQ(sc::toToml(sc::withSectionsReset(c, not_specimen)), sc::toToml(resetByText(c, not_specimen)));
+  EXPECT_EQ(sc::toToml(sc::withSectionsReset(c, not_specimen)),
+            sc::toToml(resetByText(c, not_specimen)));
   std::vector<std::string_view> all(sections.begin(), sections.end());
   EXPECT_EQ(sc::toToml(sc::withSectionsReset(c, all)), sc::toToml(PlateLoadConfig{}));
-  EXPECT_EQ(sc::configFingerprint(sc::withSectionsReset(c, all)), sc::configFingerprint(PlateLoadConfig{}));
+  EXPECT_EQ(sc::configFingerprint(sc::withSectionsReset(c, all)),
+            sc::configFingerprint(PlateLoadConfig{}));
   // Nothing listed: nothing changes; a section name is not a prefix of another's keys.
   EXPECT_EQ(sc::toToml(sc::withSectionsReset(c, {})), sc::toToml(c));
   const std::string_view partial[] = {"mat"};

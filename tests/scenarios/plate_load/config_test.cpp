@@ -404,7 +404,8 @@ TEST(PlateLoadConfig, ValidateCatchesMaterialAndFoundationProblems) {
   // are undefined, so the rheology check waits until kb2 is fixed.
   const auto problems = sc::validate(c);
   EXPECT_EQ(problems.size(), 5u) << joined(problems);
-  EXPECT_TRUE(anyContains(problems, "materials.particles.poisson [-] = 0.51 is invalid: allowed (-1, 0.5]"));
+  EXPECT_TRUE(anyContains(problems,
+                          "materials.particles.poisson [-] = 0.51 is invalid: allowed (-1, 0.5]"));
   EXPECT_TRUE(anyContains(problems, "materials.walls.friction [-] = -0.1"));
   EXPECT_TRUE(
       anyContains(problems, "materials.restitution [-] = 0 is invalid: allowed in [0.01, 1]"));
@@ -420,11 +421,13 @@ TEST(PlateLoadConfig, ValidateCatchesMaterialAndFoundationProblems) {
   c.release_time = -0.1;
   const auto p2 = sc::validate(c);
   EXPECT_EQ(p2.size(), 1u) << joined(p2);
-  EXPECT_TRUE(anyContains(p2, "foundation.release_time [s] = -0.1 is invalid: allowed finite >= 0"));
+  EXPECT_TRUE(
+      anyContains(p2, "foundation.release_time [s] = -0.1 is invalid: allowed finite >= 0"));
   c.release_time = std::numeric_limits<double>::quiet_NaN();
   c.face_radius = sc::FaceRadius::Yade;
   EXPECT_TRUE(anyContains(sc::validate(c), "foundation.release_time [s] = nan"));
-  EXPECT_EQ(PlateLoadConfig{}.release_time, 0.2);  // not in the paper: README "Release onto the supports"
+  EXPECT_EQ(PlateLoadConfig{}.release_time,
+            0.2);  // not in the paper: README "Release onto the supports"
   EXPECT_EQ(PlateLoadConfig{}.face_radius, sc::FaceRadius::Hertz);
 }
 
@@ -474,7 +477,8 @@ TEST(PlateLoadConfig, ConfigKeysListEveryKeyWithUnitAndDefault) {
     // Each key's override with its own default text is accepted and changes nothing.
     PlateLoadConfig c;
     const bool quoted = !k.default_value.empty() && k.default_value.front() == '"';  // string keys
-    const std::string value = quoted ? k.default_value.substr(1, k.default_value.size() - 2) : k.default_value;
+    const std::string value =
+        quoted ? k.default_value.substr(1, k.default_value.size() - 2) : k.default_value;
     sc::applyOverride(c, k.key + "=" + value);
     EXPECT_EQ(sc::configFingerprint(c), sc::configFingerprint(PlateLoadConfig{})) << k.key;
   }
@@ -514,17 +518,21 @@ TEST(PlateLoadConfig, ValidateBoundsAbsurdlyLargeSizesAndParticleCounts) {
   PlateLoadConfig c;
   c.layer_thickness = 1e308;
   auto problems = sc::validate(c);
-  EXPECT_TRUE(anyContains(problems, "particles.layer_thickness [m] = 1e+308 is invalid: allowed at most 4e+06 "
-                                    "particles.r_min = 32000 m (the sweep-and-prune broadphase"))
+  EXPECT_TRUE(
+      anyContains(problems,
+                  "particles.layer_thickness [m] = 1e+308 is invalid: allowed at most 4e+06 "
+                  "particles.r_min = 32000 m (the sweep-and-prune broadphase"))
       << joined(problems);
   c = PlateLoadConfig{};
   c.box_size = 1e308;
   problems = sc::validate(c);
-  EXPECT_TRUE(anyContains(problems, "geometry.box_size [m] = 1e+308 is invalid: allowed at most")) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, "geometry.box_size [m] = 1e+308 is invalid: allowed at most"))
+      << joined(problems);
   EXPECT_TRUE(anyContains(problems, "particles: allowed at most")) << joined(problems);
   c = PlateLoadConfig{};
   c.tile_height = 1e300;
-  EXPECT_TRUE(anyContains(sc::validate(c), "geometry.tile_height [m] = 1e+300 is invalid: allowed at most"));
+  EXPECT_TRUE(anyContains(sc::validate(c),
+                          "geometry.tile_height [m] = 1e+300 is invalid: allowed at most"));
   // Finite sizes inside the broadphase's span but far beyond any machine: 1.4e11 particles of
   // r = 1 mm in a 10 m box, 10 m deep: beyond the 32-bit ids, whatever the machine.
   c = PlateLoadConfig{};
@@ -533,7 +541,8 @@ TEST(PlateLoadConfig, ValidateBoundsAbsurdlyLargeSizesAndParticleCounts) {
   c.layer_thickness = 10.0;
   problems = sc::validate(c);
   ASSERT_EQ(problems.size(), 1u) << joined(problems);
-  EXPECT_TRUE(anyContains(problems, "gives about 1.48e+11 particles: allowed at most")) << joined(problems);
+  EXPECT_TRUE(anyContains(problems, "gives about 1.48e+11 particles: allowed at most"))
+      << joined(problems);
   // The paper's 55,000 particles pass.
   EXPECT_TRUE(sc::validate(PlateLoadConfig{}).empty());
 }
@@ -551,14 +560,21 @@ TEST(PlateLoadConfig, DinProtocolBadInputGivesOneLineEach) {
     const char* expected;
   };
   const Case cases[] = {
-      {[](PlateLoadConfig& c) { c.din_steps = 2; }, "loading.din_steps [-] = 2 is invalid: allowed an integer in [3, 10000]"},
-      {[](PlateLoadConfig& c) { c.din_hold = 0.0; }, "loading.din_hold [s] = 0 is invalid: allowed finite > 0"},
-      {[](PlateLoadConfig& c) { c.din_change_time = -0.1; }, "loading.din_change_time [s] = -0.1 is invalid"},
+      {[](PlateLoadConfig& c) { c.din_steps = 2; },
+       "loading.din_steps [-] = 2 is invalid: allowed an integer in [3, 10000]"},
+      {[](PlateLoadConfig& c) { c.din_hold = 0.0; },
+       "loading.din_hold [s] = 0 is invalid: allowed finite > 0"},
+      {[](PlateLoadConfig& c) { c.din_change_time = -0.1; },
+       "loading.din_change_time [s] = -0.1 is invalid"},
       {[](PlateLoadConfig& c) { c.din_sigma_max = 5000.0; },
        "loading.din_sigma_max [Pa] = 5000 is invalid: allowed > loading.din_preload = 10000"},
-      {[](PlateLoadConfig& c) { c.din_sigma_max = 5.0e4; },  // the first of 6 steps: 8.3 kPa < 10 kPa
-       "loading.din_sigma_max [Pa] = 50000 is invalid: allowed > max(loading.din_steps, 4) x loading.din_preload = 60000"},
-      {[](PlateLoadConfig& c) { c.din_failure_settlement = 0.0; }, "loading.din_failure_settlement [m] = 0"},
+      {[](PlateLoadConfig& c) {
+         c.din_sigma_max = 5.0e4;
+       },  // the first of 6 steps: 8.3 kPa < 10 kPa
+       "loading.din_sigma_max [Pa] = 50000 is invalid: allowed > max(loading.din_steps, 4) x "
+       "loading.din_preload = 60000"},
+      {[](PlateLoadConfig& c) { c.din_failure_settlement = 0.0; },
+       "loading.din_failure_settlement [m] = 0"},
   };
   for (const auto& k : cases) {
     PlateLoadConfig c;

@@ -1,12 +1,13 @@
 // A scenario's metrics from a synthetic time series, against hand computations: a known ramp with
 // a known creep and a ringing reaction, no simulation.
+#include "scenarios/plate_load/metrics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "scenarios/plate_load/config.hpp"
-#include "scenarios/plate_load/metrics.hpp"
 
 using namespace subgrade::scenarios;
 
@@ -35,7 +36,8 @@ std::vector<TimeSeriesRow> rampRows(double t_end, double before = 0.0) {
     r.t = 2.0 + k / 8.0;
     r.F = r.t < 3.0 ? 1000.0 * (r.t - 2.0) : 1000.0;
     r.plate_settlement = r.t < 3.0 ? 1e-3 * (r.t - 2.0) : 1e-3 + 2e-4 * (r.t - 3.0);
-    r.tiles_force_z = r.t >= 0.5 * (3.0 + t_end) ? (rows.size() % 2 == 0 ? 1640.0 : 1560.0) : before;
+    r.tiles_force_z =
+        r.t >= 0.5 * (3.0 + t_end) ? (rows.size() % 2 == 0 ? 1640.0 : 1560.0) : before;
     rows.push_back(r);
   }
   return rows;

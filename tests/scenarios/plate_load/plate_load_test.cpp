@@ -1,20 +1,19 @@
 // The plate-load test on the tiny preset (a 0.5 m box, ~330 coarse particles, shortened timeline):
 // the qualitative behaviour of the paper's test, checkpoint/resume identity, bad input.
-#include <gtest/gtest.h>
+#include "scenarios/plate_load/plate_load.hpp"
 
-#include <nlohmann/json.hpp>
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
-#include "scenarios/plate_load/plate_load.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -36,7 +35,8 @@ std::vector<TileRow> readTiles(const fs::path& p) {
   while (std::getline(in, line)) {
     TileRow r{};
     int i, j;
-    EXPECT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf", &i, &j, &r.x, &r.y, &r.Fz, &r.uz), 6);
+    EXPECT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf", &i, &j, &r.x, &r.y, &r.Fz, &r.uz),
+              6);
     rows.push_back(r);
   }
   return rows;
@@ -124,12 +124,14 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
     ASSERT_GT(cfg.release_time, 0.0);
     const auto summary = nlohmann::json::parse(slurp(dir / "viscoelastic/summary.json"));
     const double held = summary.at("foundation").at("release_held_total_N").get<double>();
-    EXPECT_NEAR(held, ts0TilesForce(dir), 0.05 * held);  // the first sample: what the tiles carry at t_ref
+    EXPECT_NEAR(held, ts0TilesForce(dir),
+                0.05 * held);  // the first sample: what the tiles carry at t_ref
     auto support_force = [&](double t, double R) {
       return R - held * std::clamp(1.0 - (t - cfg.t_ref) / cfg.release_time, 0.0, 1.0);
     };
     Problems pr;
-    auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv", {"t", "tiles_force_z", "tiles_mean_uz"}, pr);
+    auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv",
+                                 {"t", "tiles_force_z", "tiles_mean_uz"}, pr);
     ASSERT_TRUE(pr.empty());
     const auto& t = ts["t"];
     const auto& R = ts["tiles_force_z"];
@@ -142,7 +144,8 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
       const double Rs0 = support_force(t[k - 1], R[k - 1]), Rs1 = support_force(t[k], R[k]);
       x = x * a + (1.0 - a) * 0.5 * (Rs0 + Rs1) / bp.k2;
       const double predicted = -(Rs1 / bp.k1 + x) / n_tiles;
-      if (t[k] < cfg.t_ref + 0.05) continue;  // the first samples: the supports are still picking up the weight
+      if (t[k] < cfg.t_ref + 0.05)
+        continue;  // the first samples: the supports are still picking up the weight
       const double ratio = mean_uz[k] / predicted;
       sum += ratio;
       sq += (ratio - 1.0) * (ratio - 1.0);
@@ -177,7 +180,8 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
   EXPECT_LT(under / n_under, 2.0 * edge / n_edge);  // uz < 0 is down: at least twice as deep
   EXPECT_LT(under / n_under, -1e-3);
   // The plate settles more on the soft foundation.
-  EXPECT_GT(info.scenarios[1].final_row.plate_settlement, info.scenarios[0].final_row.plate_settlement);
+  EXPECT_GT(info.scenarios[1].final_row.plate_settlement,
+            info.scenarios[0].final_row.plate_settlement);
 }
 
 // The layer's weight handed over to the supports over foundation.release_time: the tiles' force
@@ -197,12 +201,16 @@ TEST(PlateLoad, GradualReleaseKeepsTheTilesForceOnTheLayersWeight) {
     runPlateLoad(cfg, opt);
     scatter[gradual] = forceScatter(d / "viscoelastic");
     held[gradual] = nlohmann::json::parse(slurp(d / "viscoelastic/summary.json"))
-                        .at("foundation").at("release_held_total_N").get<double>();
+                        .at("foundation")
+                        .at("release_held_total_N")
+                        .get<double>();
     if (gradual) {
-      EXPECT_NEAR(held[gradual], ts0TilesForce(d), 0.05 * held[gradual]);  // what the tiles carry at t_ref
+      EXPECT_NEAR(held[gradual], ts0TilesForce(d),
+                  0.05 * held[gradual]);  // what the tiles carry at t_ref
     }
   }
-  std::printf("rms scatter of the tiles' force: sudden release %.4f, gradual %.4f\n", scatter[0], scatter[1]);
+  std::printf("rms scatter of the tiles' force: sudden release %.4f, gradual %.4f\n", scatter[0],
+              scatter[1]);
   EXPECT_LT(scatter[1], 0.25 * scatter[0]);
   EXPECT_LT(scatter[1], 0.06);
   EXPECT_EQ(held[0], 0.0);
@@ -217,7 +225,8 @@ TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
   auto particles = io::readNumericCsv(dir / "viscoelastic/particles.csv", {"r"}, pr);
   ASSERT_TRUE(pr.empty());
   double weight = cfg.plate_mass * cfg.gravity;
-  for (const double r : particles["r"]) weight += cfg.particles.density * 4.0 / 3.0 * M_PI * r * r * r * cfg.gravity;
+  for (const double r : particles["r"])
+    weight += cfg.particles.density * 4.0 / 3.0 * M_PI * r * r * r * cfg.gravity;
   for (const auto& s : info.scenarios) {
     EXPECT_NEAR(s.expected_tiles_force, weight + cfg.F_max, 1e-9 * weight) << s.name;
     // Static equilibrium of the settled layer and plate at t_ref, before any load: the
@@ -234,11 +243,12 @@ TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
     EXPECT_NEAR(s.hold_mean_tiles_force / s.expected_tiles_force, 1.0, 0.02) << s.name;
     EXPECT_DOUBLE_EQ(s.final_row.F, 17715.0) << s.name;
   }
-  for (const char* f : {"timeseries.csv", "tiles.csv", "particles.csv", "particles.vtk", "tiles.vtk", "plate.vtk",
-                        "scene.json", "summary.json"})
+  for (const char* f : {"timeseries.csv", "tiles.csv", "particles.csv", "particles.vtk",
+                        "tiles.vtk", "plate.vtk", "scene.json", "summary.json"})
     EXPECT_TRUE(fs::exists(dir / "viscoelastic" / f)) << f;
   EXPECT_TRUE(fs::exists(dir / "settled.ckpt"));
-  EXPECT_FALSE(fs::exists(dir / "viscoelastic/checkpoint.ckpt"));  // removed once a scenario completes
+  EXPECT_FALSE(
+      fs::exists(dir / "viscoelastic/checkpoint.ckpt"));  // removed once a scenario completes
 }
 
 TEST(PlateLoad, ResumedRunIsIdenticalToAnUninterruptedOne) {
@@ -260,8 +270,10 @@ TEST(PlateLoad, ResumedRunIsIdenticalToAnUninterruptedOne) {
   opt.resume = true;
   const auto second = runPlateLoad(cfg, opt);
   ASSERT_FALSE(second.scenarios.at(0).stopped_early);
-  EXPECT_EQ(slurp(dir / "viscoelastic/timeseries.csv"), slurp(dir_full / "viscoelastic/timeseries.csv"));
-  EXPECT_EQ(slurp(dir / "viscoelastic/particles.csv"), slurp(dir_full / "viscoelastic/particles.csv"));
+  EXPECT_EQ(slurp(dir / "viscoelastic/timeseries.csv"),
+            slurp(dir_full / "viscoelastic/timeseries.csv"));
+  EXPECT_EQ(slurp(dir / "viscoelastic/particles.csv"),
+            slurp(dir_full / "viscoelastic/particles.csv"));
   EXPECT_EQ(slurp(dir / "viscoelastic/tiles.csv"), slurp(dir_full / "viscoelastic/tiles.csv"));
 }
 
@@ -353,7 +365,8 @@ TEST(PlateLoad, DinReadingsSurviveAStopAndResume) {
   opt.stop_at = 0.0;
   opt.resume = true;
   ASSERT_FALSE(runPlateLoad(cfg, opt).scenarios.at(0).stopped_early);
-  EXPECT_EQ(slurp(dir / "fixed/load_settlement.csv"), slurp(dir_full / "fixed/load_settlement.csv"));
+  EXPECT_EQ(slurp(dir / "fixed/load_settlement.csv"),
+            slurp(dir_full / "fixed/load_settlement.csv"));
   EXPECT_EQ(slurp(dir / "fixed/ev.json"), slurp(dir_full / "fixed/ev.json"));
 }
 

@@ -53,7 +53,7 @@ TEST(Specimen, DepositionIsFrictionlessAndTheMaterialsFrictionStartsAtThePlate) 
   sim.placePlate();
   stepTo(sim, cfg.t_plate + 0.05);
   const double ratio = maxTangentialRatio(sim);
-  EXPECT_GT(ratio, 0.05);                                    // friction is on
+  EXPECT_GT(ratio, 0.05);                                   // friction is on
   EXPECT_LE(ratio, cfg.particles.friction * (1.0 + 1e-9));  // and Coulomb holds
 }
 
@@ -98,9 +98,12 @@ TEST(Specimen, LayerStatisticsMatchAnIndependentCountFromTheGeometry) {
   const double independent = static_cast<double>(ends) / sim.particleCount();
   EXPECT_GE(layer.coordination, independent - 1e-12);
   EXPECT_LT(layer.coordination, independent + 0.5);
-  EXPECT_GT(layer.coordination, 2.0);  // a bed, not a gas (tiny's thin layer: ~2.8, half of it surface)
+  EXPECT_GT(layer.coordination,
+            2.0);  // a bed, not a gas (tiny's thin layer: ~2.8, half of it surface)
   // Porosity: 1 - V / (L^2 H) with the reported thickness.
-  EXPECT_NEAR(layer.porosity, 1.0 - volume / (cfg.box_size * cfg.box_size * layer.thickness), 1e-12);
-  EXPECT_GT(layer.porosity, 0.3);  // no packing of spheres is denser than 0.26; a bed with walls ~0.36-0.45
+  EXPECT_NEAR(layer.porosity, 1.0 - volume / (cfg.box_size * cfg.box_size * layer.thickness),
+              1e-12);
+  EXPECT_GT(layer.porosity,
+            0.3);  // no packing of spheres is denser than 0.26; a bed with walls ~0.36-0.45
   EXPECT_LT(layer.porosity, 0.5);
 }

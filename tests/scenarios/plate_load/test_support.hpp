@@ -8,15 +8,16 @@
 #include <sstream>
 #include <string>
 
-#include "scenarios/plate_load/plate_load.hpp"
 #include "scenarios/plate_load/config.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios::testing {
 
 /// The tiny preset with the committed plate mesh; `threads` 2 also runs the scenarios side by side.
 inline PlateLoadConfig tinyConfig(int threads = 2) {
   namespace fs = std::filesystem;
-  PlateLoadConfig c = loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
+  PlateLoadConfig c =
+      loadPlateLoadConfig(fs::path(SUBGRADE_SOURCE_DIR) / "assets/presets/tiny.toml");
   c.plate_mesh = (fs::path(SUBGRADE_SOURCE_DIR) / "assets/plate.obj").string();
   c.threads = threads;
   return c;
@@ -24,8 +25,8 @@ inline PlateLoadConfig tinyConfig(int threads = 2) {
 
 /// An empty folder for this test: ctest runs each test in its own process, two at a time.
 inline std::filesystem::path freshDir(const std::string& name) {
-  const std::filesystem::path d =
-      std::filesystem::temp_directory_path() / ("subgrade_test_" + name + "_" + std::to_string(::getpid()));
+  const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                  ("subgrade_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d;
 }
