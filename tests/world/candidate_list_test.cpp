@@ -9,28 +9,13 @@
 
 #include "world/body_store.hpp"
 #include "world/contact_model.hpp"
+#include "world_parts_support.hpp"
 
 using namespace subgrade;
 using namespace subgrade::world;
+using namespace subgrade::world::test;
 
 namespace {
-
-constexpr double kSkin = 1e-3;  // [m]
-
-/// A sphere of radius 0.01 m and mass 1 kg at x.
-BodyId addSphere(BodyStore& b, const Vec3& x, MaterialId mat = 0) {
-  const BodyId id = b.push(ShapeKind::Sphere, x, Quat::Identity(), mat, DofMask::free());
-  b.mass[id] = 1.0;
-  b.inv_mass[id] = 1.0;
-  b.radius[id] = 0.01;
-  return id;
-}
-
-ContactModelTable linearModels() {
-  ContactModelTable t;
-  t.set(0, 0, ContactModel::makeLinear({}));
-  return t;
-}
 
 std::vector<std::pair<BodyId, BodyId>> pairsOf(const CandidateList& list) {
   std::vector<std::pair<BodyId, BodyId>> out;

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "config_test_support.hpp"
 #include "core/error.hpp"
 #include "scenarios/plate_load/config.hpp"
 
@@ -25,36 +26,7 @@ namespace sc = subgrade::scenarios;
 using sc::PlateLoadConfig;
 using subgrade::InputError;
 
-// One file per test name, so that tests run in parallel by ctest do not share files.
-fs::path writeTemp(const std::string& name, const std::string& text) {
-  const fs::path p =
-      fs::temp_directory_path() / ("subgrade_plate_load_config_test_" + name + ".toml");
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-// The problems of loading `text` as a config file (empty: it loaded).
-std::vector<std::string> loadProblems(const std::string& name, const std::string& text) {
-  try {
-    sc::loadPlateLoadConfig(writeTemp(name, text));
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  return {};
-}
-
-bool anyContains(const std::vector<std::string>& problems, const std::string& part) {
-  for (const auto& p : problems) {
-    if (p.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
-
-std::string joined(const std::vector<std::string>& problems) {
-  std::string s;
-  for (const auto& p : problems) s += p + "\n";
-  return s;
-}
+using namespace subgrade::scenarios::test;
 
 }  // namespace
 

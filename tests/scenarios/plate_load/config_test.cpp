@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "config_test_support.hpp"
 #include "core/error.hpp"
 
 namespace {
@@ -28,36 +29,7 @@ fs::path presetPath(const std::string& name) {
   return fs::path(SUBGRADE_SOURCE_DIR) / "assets" / "presets" / (name + ".toml");
 }
 
-// One file per test name, so that tests run in parallel by ctest do not share files.
-fs::path writeTemp(const std::string& name, const std::string& text) {
-  const fs::path p =
-      fs::temp_directory_path() / ("subgrade_plate_load_config_test_" + name + ".toml");
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-// The problems of loading `text` as a config file (empty: it loaded).
-std::vector<std::string> loadProblems(const std::string& name, const std::string& text) {
-  try {
-    sc::loadPlateLoadConfig(writeTemp(name, text));
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  return {};
-}
-
-bool anyContains(const std::vector<std::string>& problems, const std::string& part) {
-  for (const auto& p : problems) {
-    if (p.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
-
-std::string joined(const std::vector<std::string>& problems) {
-  std::string s;
-  for (const auto& p : problems) s += p + "\n";
-  return s;
-}
+using namespace subgrade::scenarios::test;
 
 TEST(PlateLoadConfig, DefaultsAreThePapersParameters) {
   const PlateLoadConfig c;
