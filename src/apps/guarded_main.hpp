@@ -7,21 +7,25 @@
 #include <cstdio>
 #include <exception>
 #include <optional>
+#include <string>
 
 #include "apps/exit_codes.hpp"
 #include "core/error.hpp"
+#include "core/version.hpp"
 
 namespace subgrade::apps {
 
-/// Parses the command line. Nothing: go on. Otherwise the status to exit with: kExitSuccess after
-/// --help was printed, kExitBadInput after a bad option, reported in one line as
-/// "PROGRAM: MESSAGE" followed by `hint`.
+/// Parses the command line (with --version, printing "PROGRAM VERSION"). Nothing: go on.
+/// Otherwise the status to exit with: kExitSuccess after --help or --version was printed,
+/// kExitBadInput after a bad option, reported in one line as "PROGRAM: MESSAGE" followed by `hint`.
 inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv,
                                            const char* program, const char* hint = "") {
+  app.set_version_flag("--version", std::string(program) + " " + version(),
+                       "print the version and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::fprintf(stderr, "%s: %s%s\n", program, e.what(), hint);
     return kExitBadInput;
   }

@@ -153,5 +153,15 @@ if "$pl" --help | grep -q "particles.r_min  *\[m\]" && "$pl" --help | grep -q "f
 else
   echo "FAIL: plate-load --help does not list the parameters with units"; fails=$((fails + 1))
 fi
+# Every executable prints "NAME VERSION" with --version, the version of CMakeLists.txt's project().
+want_version=$(sed -n 's/^project(subgrade VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
+for exe in "$sc" "$pl" "$mp" "$rf"; do
+  out=$("$exe" --version); got=$?
+  if [ "$got" -eq 0 ] && [ -n "$want_version" ] && [ "$out" = "$(basename "$exe") $want_version" ]; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL: $exe --version (status $got) printed '$out', want '$(basename "$exe") $want_version'"; fails=$((fails + 1))
+  fi
+done
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

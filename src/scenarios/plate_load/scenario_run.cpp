@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/version.hpp"
 #include "io/output_file.hpp"
 #include "scenarios/plate_load/checkpoint_files.hpp"
 #include "scenarios/plate_load/stepper.hpp"
@@ -241,6 +242,7 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
         {"settle_wall_seconds", info.settle_wall_seconds},
         // How this run got its specimen (a resumed or repeated run reuses its own).
         {"specimen_reused_from", info.specimen_from.string()}}}};
+  summary["subgrade_version"] = version();
   summary["loading_protocol"] = loadingProtocolName(cfg.protocol);
   if (m_scenario == PlateScenario::Viscoelastic)
     summary["foundation"] = {{"release_time_s", cfg.release_time},
