@@ -2,7 +2,7 @@
 # Sensitivity of the plate load test (quick preset, fixed bottom) to the specimen preparation and
 # the rolling resistance: 2 preparations x 3 bending-cap coefficients eta of the
 # Yade-type rolling law, plus the epsd2 law for reference. Prints a Markdown table
-# (README "Sensitivity"). Every run is an ordinary plate-load run; rerun any line by hand.
+# (docs/validation.md, "What the result depends on"). Every run is an ordinary plate-load run; rerun any line by hand.
 # Usage: scripts/rolling_sensitivity.sh [BUILD_DIR] [OUT_DIR] [PARALLEL_RUNS]
 # Wall time: about 10 single-thread plate-load runs of the quick preset (~3 min each on a free core).
 set -euo pipefail

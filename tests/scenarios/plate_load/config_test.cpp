@@ -399,7 +399,7 @@ TEST(PlateLoadConfig, ValidateCatchesMaterialAndFoundationProblems) {
   c.face_radius = sc::FaceRadius::Yade;
   EXPECT_TRUE(anyContains(sc::validate(c), "foundation.release_time [s] = nan"));
   EXPECT_EQ(PlateLoadConfig{}.release_time,
-            0.2);  // not in the paper: README "Release onto the supports"
+            0.2);  // not in the paper: docs/validation.md, "Release onto the supports"
   EXPECT_EQ(PlateLoadConfig{}.face_radius, sc::FaceRadius::Hertz);
 }
 
