@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <thread>
 
 #include "apps/exit_codes.hpp"
@@ -15,6 +16,7 @@
 #include "core/error.hpp"
 #include "render/figures.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
+#include "scenarios/plate_load/preflight.hpp"
 
 namespace fs = std::filesystem;
 using namespace subgrade;
@@ -97,6 +99,39 @@ void printDinResult(const std::string& name, const scenarios::DinResult& d) {
         name.c_str(), d.ev.first.Ev / 1e6, d.ev.reload.Ev / 1e6, d.ev.ratio,
         d.ev.permanent_settlement * 1e3);
   if (!d.failure.empty()) std::printf("  %-13s DIN 18134: %s\n", name.c_str(), d.failure.c_str());
+}
+
+/// Wall time in words: "2.5 s", "40 s", "12 min", "1.3 h".
+std::string duration(double s) {
+  char buf[32];
+  if (s < 10.0)
+    std::snprintf(buf, sizeof buf, "%.2g s", s);
+  else if (s < 120.0)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200.0)
+    std::snprintf(buf, sizeof buf, "%.0f min", s / 60.0);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600.0);
+  return buf;
+}
+
+/// What --check estimates a run costs (scenarios::estimateRun).
+void printEstimate(const scenarios::RunEstimate& e, const scenarios::CheckedFolder& f) {
+  const std::string settling =
+      e.settle_steps > 0.0
+          ? std::to_string(static_cast<long long>(e.settle_steps)) + " steps of settling, "
+          : f.specimen_from.string() + " reused, no settling, ";
+  std::printf(
+      "plate-load: estimated wall time %s: %.4g particle-steps (%s%d x %.4g steps of the "
+      "scenarios) at %.2g particle-steps/s, the rate measured on the paper preset with 2 threads "
+      "alone on the machine (README \"Wall time\"; a shared machine runs slower)\n",
+      duration(e.wall_seconds).c_str(), e.particle_steps, settling.c_str(), e.scenarios, e.scenario_steps, e.rate);
+  std::printf(
+      "plate-load: estimated disk use %.3g MB (%.3g MB during the run): %.0f ParaView frames of "
+      "%.3g kB (%.3g MB), checkpoints of %.3g MB each, final CSV and VTK files %.3g MB; sizes per "
+      "particle and per tile measured on the tiny and quick presets' outputs\n",
+      e.total_bytes / 1e6, e.peak_bytes / 1e6, e.frames, e.frame_bytes / 1e3,
+      e.frames * e.frame_bytes / 1e6, e.checkpoint_bytes / 1e6, e.result_bytes / 1e6);
 }
 
 }  // namespace
@@ -255,13 +290,18 @@ int main(int argc, char** argv) {
     else if (scenario != "both")
       throw InputError(
           {"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both"});
-    const auto info = scenarios::runPlateLoad(cfg, opt);
     if (check) {
-      std::printf("plate-load: %s is valid: %d particles, dt = %.4g s, %.4g steps to t_end\n",
-                  config_file.empty() ? file.c_str() : config_file.c_str(), info.layer.particles,
-                  info.dt, cfg.t_end / info.dt);
+      // The same checks as a run, in the same order (runPlateLoad), and nothing written.
+      const scenarios::CheckedInput in = scenarios::checkInput(cfg, opt);
+      const scenarios::CheckedFolder f = scenarios::checkFolder(in.cfg, opt);
+      const scenarios::RunEstimate e = scenarios::estimateRun(in, f, opt);
+      std::printf("plate-load: %s is valid: %d particles, dt = %.4g s, %.4g steps to the end\n",
+                  config_file.empty() ? file.c_str() : config_file.c_str(), in.particles, in.dt,
+                  scenarios::loadingEndTime(in.cfg) / in.dt);
+      printEstimate(e, f);
       return apps::kExitSuccess;
     }
+    const auto info = scenarios::runPlateLoad(cfg, opt);
     if (info.interrupted) {
       std::fprintf(stderr,
                    "plate-load: interrupted by %s at t = %.6g s; checkpoint written to %s\n"

@@ -98,6 +98,24 @@ if (cd "$tmp" && "$pl" --preset tiny --check --out "$tmp/out" 2>"$tmp/err" >/dev
 else
   echo "FAIL: plate-load --check from another directory: $(cat "$tmp/err")"; fails=$((fails + 1))
 fi
+# --check makes every check of a run: a folder holding another configuration and a missing
+# --specimen are refused as the run refuses them (exit 2, the folder left as it was).
+err=$("$pl" --preset tiny --check --out "$tmp/other" 2>&1 >/dev/null); got=$?
+if [ "$got" -eq 2 ] && grep -q "holds the results of another configuration" <<<"$err" &&
+   [ "$(ls "$tmp/other")" = "config.toml" ]; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --check into another configuration's folder -> status $got, stderr: $err"; fails=$((fails + 1))
+fi
+expect 2 "nothing.ckpt" -- "$pl" --preset tiny --check --specimen "$tmp/nothing.ckpt" --out "$tmp/out"
+# --check ends with the estimated wall time and disk use (tiny: 77 frames, about 6.7 MB).
+out=$("$pl" --preset tiny --check --out "$tmp/out" 2>/dev/null); got=$?
+if [ "$got" -eq 0 ] && grep -q "estimated wall time .* particle-steps/s" <<<"$out" &&
+   grep -q "estimated disk use 6\.[0-9]* MB .*: 77 ParaView frames" <<<"$out" && [ ! -e "$tmp/out" ]; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --check does not print the estimates (status $got): $out"; fails=$((fails + 1))
+fi
 # The main command without the soft-contact CSV: Fig. 5 is skipped with a message saying why,
 # the other figures are drawn (a tiny run on a 0.03 s timeline).
 short=(--set time.t_plate=0.01 --set time.t_ref=0.02 --set loading.ramp_time=0.01 --set loading.t_end=0.03)

@@ -185,4 +185,65 @@ CheckedFolder checkFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions&
   return f;
 }
 
+namespace {
+
+// The rate of the paper preset's whole run alone on the machine, two threads, both scenarios in
+// turn (README "Wall time", commit a95d085): 453,802 steps of 55,092 particles in 1 h 16 min 33 s
+// are 5.4e6 particle-steps/s, its phases 5.5e6 to 6.0e6. Smaller scenes and a shared machine run
+// slower (the tiny preset: 2.6e6 at one thread).
+constexpr double kParticleStepsPerSecond = 5.4e6;
+
+// Sizes measured on the outputs of the tiny (331 particles, 400 tiles) and quick (3,526
+// particles, 1,600 tiles) presets, fitted as bytes per item plus a fixed header; the quick
+// preset's folder, 139.2 MB, is predicted within 0.1 %. Frames (32-bit values, constant in time):
+// particles_*.vtp 18,524 / 184,672 bytes, tiles_*.vtu 57,504 / 226,710, plate_*.vtp 2,605 (797
+// before t_plate).
+constexpr double kFrameBytesPerParticle = 52.0, kFrameParticleHeader = 1312.0;
+constexpr double kFrameBytesPerTile = 141.0, kFrameTileHeader = 1104.0;
+constexpr double kFramePlateBytes = 2605.0;
+// settled.ckpt: 235,999 / 2,075,970 bytes (each particle's state and contact history, each tile's
+// state and support).
+constexpr double kCheckpointBytesPerParticle = 514.0, kCheckpointBytesPerTile = 165.0;
+// The final files of one scenario: particles.csv and particles.vtk 128 + 96 bytes per particle,
+// tiles.csv and tiles.vtk 27 + 248 per tile (timeseries.csv and the rest: tens of kB).
+constexpr double kResultBytesPerParticle = 224.0, kResultBytesPerTile = 275.0;
+
+}  // namespace
+
+RunEstimate estimateRun(const CheckedInput& in, const CheckedFolder& f,
+                        const PlateLoadRunOptions& opt) {
+  const PlateLoadConfig& c = in.cfg;
+  RunEstimate e;
+  const double n = in.particles;
+  const double tiles = static_cast<double>(c.tiles_nx) * static_cast<double>(c.tiles_ny);
+  const bool stop = opt.stop_at > 0.0;
+  const double end = stop ? std::min(opt.stop_at, loadingEndTime(c)) : loadingEndTime(c);
+  const bool settles = f.specimen_from.empty();
+  const double settle_end = stop ? std::min(opt.stop_at, c.t_ref) : c.t_ref;
+  e.settle_steps = settles ? std::ceil(settle_end / in.dt) : 0.0;
+  e.scenario_steps = std::max(0.0, std::ceil((end - c.t_ref) / in.dt));
+  e.scenarios = static_cast<int>(opt.scenarios.size());
+  e.particle_steps = n * (e.settle_steps + e.scenarios * e.scenario_steps);
+  e.rate = kParticleStepsPerSecond;
+  e.wall_seconds = e.particle_steps / e.rate;
+  // Frames on the grid of vtk_interval from 0 (settling) and from t_ref, and each scenario's
+  // last state (measured: tiny 25 + 2 x 26 frames, quick 81 + 2 x 122); the grid is one of steps,
+  // so a quotient a rounding below an integer (0.6 / 0.025) still counts that frame.
+  if (c.vtk_interval > 0.0) {
+    auto grid = [&c](double span) { return std::floor(span / c.vtk_interval + 1e-6); };
+    const double settle_frames = settles ? grid(settle_end) + 1.0 : 0.0;
+    const double scenario_frames = end > c.t_ref ? grid(end - c.t_ref) + 2.0 : 0.0;
+    e.frames = settle_frames + e.scenarios * scenario_frames;
+  }
+  e.frame_bytes = kFrameBytesPerParticle * n + kFrameParticleHeader + kFrameBytesPerTile * tiles +
+                  kFrameTileHeader + kFramePlateBytes;
+  e.checkpoint_bytes = kCheckpointBytesPerParticle * n + kCheckpointBytesPerTile * tiles;
+  e.result_bytes = e.scenarios * (kResultBytesPerParticle * n + kResultBytesPerTile * tiles);
+  e.total_bytes = e.frames * e.frame_bytes + e.checkpoint_bytes + e.result_bytes;
+  // settling.ckpt or, side by side, every scenario's checkpoint.ckpt, each with its .prev.
+  const int at_once = c.scenario_jobs >= 2 ? e.scenarios : 1;
+  e.peak_bytes = e.total_bytes + 2.0 * std::max(at_once, 1) * e.checkpoint_bytes;
+  return e;
+}
+
 }  // namespace subgrade::scenarios

@@ -46,4 +46,27 @@ struct CheckedFolder {
 /// IoError; reads only.
 CheckedFolder checkFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt);
 
+/// What a checked run will cost, for --check: the work from the step counts, the wall time at a
+/// measured rate, and the disk use of its outputs from sizes per particle and per tile measured
+/// on the presets (preflight.cpp says where each number comes from).
+struct RunEstimate {
+  double settle_steps = 0.0;      ///< steps from 0 to t_ref; 0 when a specimen is reused [-]
+  double scenario_steps = 0.0;    ///< steps from t_ref to the end (or --stop-at), each [-]
+  int scenarios = 0;              ///< scenarios run [-]
+  double particle_steps = 0.0;    ///< particles times every step of the run [-]
+  double rate = 0.0;              ///< particle-steps per second assumed [1/s]
+  double wall_seconds = 0.0;      ///< particle_steps / rate [s]
+  double frames = 0.0;            ///< ParaView frames of every series (particles, tiles, plate) [-]
+  double frame_bytes = 0.0;       ///< one frame of the three series [bytes]
+  double checkpoint_bytes = 0.0;  ///< one checkpoint (settled.ckpt, checkpoint.ckpt) [bytes]
+  double result_bytes = 0.0;      ///< the final CSV and VTK files of every scenario [bytes]
+  double total_bytes = 0.0;       ///< frames, settled.ckpt and results at the end of the run [bytes]
+  /// During the run: the settling's or each scenario's checkpoint and its .prev on top [bytes].
+  double peak_bytes = 0.0;
+};
+
+/// The estimate of a run that checkInput and checkFolder passed (in, f) with options opt.
+RunEstimate estimateRun(const CheckedInput& in, const CheckedFolder& f,
+                        const PlateLoadRunOptions& opt);
+
 }  // namespace subgrade::scenarios
