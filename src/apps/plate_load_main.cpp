@@ -125,7 +125,8 @@ void printEstimate(const scenarios::RunEstimate& e, const scenarios::CheckedFold
       "plate-load: estimated wall time %s: %.4g particle-steps (%s%d x %.4g steps of the "
       "scenarios) at %.2g particle-steps/s, the rate measured on the paper preset with 2 threads "
       "alone on the machine (README \"Wall time\"; a shared machine runs slower)\n",
-      duration(e.wall_seconds).c_str(), e.particle_steps, settling.c_str(), e.scenarios, e.scenario_steps, e.rate);
+      duration(e.wall_seconds).c_str(), e.particle_steps, settling.c_str(), e.scenarios,
+      e.scenario_steps, e.rate);
   std::printf(
       "plate-load: estimated disk use %.3g MB (%.3g MB during the run): %.0f ParaView frames of "
       "%.3g kB (%.3g MB), checkpoints of %.3g MB each, final CSV and VTK files %.3g MB; sizes per "

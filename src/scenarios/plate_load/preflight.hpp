@@ -60,7 +60,7 @@ struct RunEstimate {
   double frame_bytes = 0.0;       ///< one frame of the three series [bytes]
   double checkpoint_bytes = 0.0;  ///< one checkpoint (settled.ckpt, checkpoint.ckpt) [bytes]
   double result_bytes = 0.0;      ///< the final CSV and VTK files of every scenario [bytes]
-  double total_bytes = 0.0;       ///< frames, settled.ckpt and results at the end of the run [bytes]
+  double total_bytes = 0.0;  ///< frames, settled.ckpt and results at the end of the run [bytes]
   /// During the run: the settling's or each scenario's checkpoint and its .prev on top [bytes].
   double peak_bytes = 0.0;
 };
