@@ -124,7 +124,7 @@ void printEstimate(const scenarios::RunEstimate& e, const scenarios::CheckedFold
   std::printf(
       "plate-load: estimated wall time %s: %.4g particle-steps (%s%d x %.4g steps of the "
       "scenarios) at %.2g particle-steps/s, the rate measured on the paper preset with 2 threads "
-      "alone on the machine (README \"Wall time\"; a shared machine runs slower)\n",
+      "alone on the machine (docs/performance.md; a shared machine runs slower)\n",
       duration(e.wall_seconds).c_str(), e.particle_steps, settling.c_str(), e.scenarios,
       e.scenario_steps, e.rate);
   std::printf(

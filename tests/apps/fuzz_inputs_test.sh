@@ -111,7 +111,7 @@ sed -E 's/^ramp_time = [0-9.]+/ramp_time = 0.01/; s/^t_end = [0-9.]+/t_end = 0.0
 for p in quick paper; do cp "$src/assets/presets/$p.toml" "$tmp/$p.toml"; done
 cd "$src"  # plate.mesh = "assets/plate.obj" is relative to the source tree
 for p in tiny quick paper; do  # the bases themselves must pass
-  "$pl" --config "$tmp/$p.toml" --check >/dev/null 2>"$tmp/base.log" || { cat "$tmp/base.log"; echo "FAIL: base $p"; exit 1; }
+  "$pl" --config "$tmp/$p.toml" --check --out "$tmp/out" >/dev/null 2>"$tmp/base.log" || { cat "$tmp/base.log"; echo "FAIL: base $p"; exit 1; }
 done
 for i in $(seq 1 "$n_toml"); do
   case $(rnd 4) in 0) base=quick ;; 1) base=paper ;; *) base=tiny ;; esac

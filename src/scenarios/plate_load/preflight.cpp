@@ -188,9 +188,9 @@ CheckedFolder checkFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions&
 namespace {
 
 // The rate of the paper preset's whole run alone on the machine, two threads, both scenarios in
-// turn (README "Wall time", commit a95d085): 453,802 steps of 55,092 particles in 1 h 16 min 33 s
-// are 5.4e6 particle-steps/s, its phases 5.5e6 to 6.0e6. Smaller scenes and a shared machine run
-// slower (the tiny preset: 2.6e6 at one thread).
+// turn (docs/performance.md, "Wall time"; commit a95d085): 453,802 steps of 55,092 particles in
+// 1 h 16 min 33 s are 5.4e6 particle-steps/s, its phases 5.5e6 to 6.0e6. Smaller scenes and a
+// shared machine run slower (the tiny preset: 2.6e6 at one thread).
 constexpr double kParticleStepsPerSecond = 5.4e6;
 
 // Sizes measured on the outputs of the tiny (331 particles, 400 tiles) and quick (3,526
