@@ -380,19 +380,13 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
   const world::DemWorld& w = *m_world;
   io::makeDirectories(dir);
   const std::vector<double> fz = tileForces();
-  const std::vector<Vec3> tile_c = tileCentres();
-  std::vector<double> uz(m_tiles.size());
-  std::vector<Vec3> tile_h(m_tiles.size());
-  for (size_t k = 0; k < m_tiles.size(); ++k) {
-    uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
-    tile_h[k] = w.halfExtents(m_tiles[k]);
-  }
+  const TileGeometry tiles = tileGeometry();
   writeCsvRows(dir / io::TilesCsv::file, io::csvHeader(io::TilesCsv::columns),
                [&](io::OutputFile& f) {
                  for (size_t k = 0; k < m_tiles.size(); ++k)
                    f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
-                            static_cast<int>(k) / m_cfg.tiles_nx, tile_c[k].x(), tile_c[k].y(),
-                            fz[k], uz[k]);
+                            static_cast<int>(k) / m_cfg.tiles_nx, tiles.centre[k].x(),
+                            tiles.centre[k].y(), fz[k], tiles.uz[k]);
                });
   std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
   std::vector<double> rad(pos.size()), dmag(pos.size());
@@ -416,7 +410,8 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
       dir / "particles.vtk", pos, {{"radius", rad}, {"displacement_magnitude", dmag}},
       {{"displacement", disp}, {"velocity", vel}},
       std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario));
-  io::writeVtkBoxes(dir / "tiles.vtk", tile_c, tile_h, {{"Fz", fz}, {"uz", uz}},
+  io::writeVtkBoxes(dir / "tiles.vtk", tiles.centre, tiles.half_extents,
+                    {{"Fz", fz}, {"uz", tiles.uz}},
                     std::string("subgrade plate-load tiles, scenario ") + scenarioName(m_scenario));
   nlohmann::json plate = nullptr;
   if (hasPlate()) {
@@ -474,14 +469,9 @@ PlateLoadSimulation::FrameFiles PlateLoadSimulation::writeFrame(const std::files
   }
   io::writeVtpPoints(dir / files.particles, pos, {{"radius", rad}},
                      {{"displacement", disp}, {"velocity", vel}}, {{"id", ids}}, t);
-  const std::vector<Vec3> tile_c = tileCentres();
-  std::vector<Vec3> tile_h(m_tiles.size());
-  std::vector<double> uz(m_tiles.size());
-  for (size_t k = 0; k < m_tiles.size(); ++k) {
-    uz[k] = tile_c[k].z() - referencePosition(m_tiles[k]).z();
-    tile_h[k] = w.halfExtents(m_tiles[k]);
-  }
-  io::writeVtuBoxes(dir / files.tiles, tile_c, tile_h, {{"Fz", tileForces()}, {"uz", uz}}, t);
+  const TileGeometry tiles = tileGeometry();
+  io::writeVtuBoxes(dir / files.tiles, tiles.centre, tiles.half_extents,
+                    {{"Fz", tileForces()}, {"uz", tiles.uz}}, t);
   // Before t_plate an empty plate: ParaView would otherwise show the first plate frame at every
   // earlier time, hovering over the falling packing.
   files.plate = std::string("frames/plate_") + num + ".vtp";
@@ -500,6 +490,18 @@ std::vector<double> PlateLoadSimulation::tileForces() const {
   std::vector<double> fz;
   for (BodyId t : m_tiles) fz.push_back(-m_world->contactForce(t).z());
   return fz;
+}
+
+PlateLoadSimulation::TileGeometry PlateLoadSimulation::tileGeometry() const {
+  TileGeometry g;
+  g.centre = tileCentres();
+  g.half_extents.resize(m_tiles.size());
+  g.uz.resize(m_tiles.size());
+  for (size_t k = 0; k < m_tiles.size(); ++k) {
+    g.uz[k] = g.centre[k].z() - referencePosition(m_tiles[k]).z();
+    g.half_extents[k] = m_world->halfExtents(m_tiles[k]);
+  }
+  return g;
 }
 
 std::vector<Vec3> PlateLoadSimulation::tileCentres() const {

@@ -101,6 +101,13 @@ class PlateLoadSimulation {
   std::vector<double> tileForces() const;
   /// Tile centres at the last force evaluation [m].
   std::vector<Vec3> tileCentres() const;
+  /// What the tile outputs draw, per tile: centre [m], half extents [m] and vertical displacement
+  /// since t_ref [m, negative down].
+  struct TileGeometry {
+    std::vector<Vec3> centre, half_extents;
+    std::vector<double> uz;
+  };
+  TileGeometry tileGeometry() const;
   /// Total weight of the particles [N].
   double particleWeight() const;
   PlateScenario scenario() const { return m_scenario; }
