@@ -166,7 +166,10 @@ int main(int argc, char** argv) {
           ->capture_default_str();
   app.add_option("--config", config_file, "a TOML config file instead of a preset")
       ->excludes(preset_opt);
-  app.add_option("--scenario", scenario, "fixed | viscoelastic | both")->capture_default_str();
+  app.add_option("--scenario", scenario,
+                 "fixed | viscoelastic | both | none (none: settle or reuse the specimen, write "
+                 "config.toml, settled.ckpt and specimen.txt, run no scenario)")
+      ->capture_default_str();
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--set", overrides, "override a parameter: section.key=value (repeatable)");
   auto* threads_opt = app.add_option(
@@ -288,9 +291,11 @@ int main(int argc, char** argv) {
       opt.scenarios = {scenarios::PlateScenario::Fixed};
     else if (scenario == "viscoelastic")
       opt.scenarios = {scenarios::PlateScenario::Viscoelastic};
+    else if (scenario == "none")
+      opt.scenarios.clear();  // the specimen only
     else if (scenario != "both")
       throw InputError(
-          {"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both"});
+          {"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both, none"});
     if (check) {
       // The same checks as a run, in the same order (runPlateLoad), and nothing written.
       const scenarios::CheckedInput in = scenarios::checkInput(cfg, opt);
@@ -336,8 +341,11 @@ int main(int argc, char** argv) {
           s.tiles_force_cv_footprint, s.particle_steps_per_second, s.wall_seconds);
       if (s.din) printDinResult(s.name, s.din_result);
     }
+    if (opt.scenarios.empty())
+      std::printf("  no scenario run (--scenario none): the settled specimen is %s\n",
+                  (fs::path(out_dir) / "settled.ckpt").c_str());
     std::printf("  outputs in %s\n", out_dir.c_str());
-    if (complete && !no_render) {
+    if (complete && !no_render && !opt.scenarios.empty()) {
       // The simulation's worlds are gone, but glibc keeps part of their freed heap mapped: hand it
       // back before the renderer allocates its own (measured on a shortened paper-preset run: peak
       // resident size 469,416 kB without, 420,168 kB with; the renderer alone peaks at 358,816 kB).
