@@ -27,3 +27,15 @@ target_link_libraries(subgrade_scenarios
   PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io subgrade_din18134
   PRIVATE PkgConfig::TOMLPP nlohmann_json::nlohmann_json Threads::Threads)
 subgrade_warnings(subgrade_scenarios)
+
+# Parameter studies (plate-load sweep / collect): tables, job lists, results and ensembles.
+add_library(subgrade_sweep STATIC
+  sweep/sweep_table.cpp
+  sweep/sweep_jobs.cpp
+  sweep/sweep_results.cpp
+  sweep/ensemble.cpp
+)
+target_link_libraries(subgrade_sweep
+  PUBLIC subgrade_scenarios
+  PRIVATE nlohmann_json::nlohmann_json)
+subgrade_warnings(subgrade_sweep)
