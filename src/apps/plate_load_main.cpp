@@ -12,6 +12,7 @@
 
 #include "apps/exit_codes.hpp"
 #include "apps/guarded_main.hpp"
+#include "apps/sweep_command.hpp"
 #include "bench/bench_scene.hpp"
 #include "core/error.hpp"
 #include "render/figures.hpp"
@@ -138,6 +139,8 @@ void printEstimate(const scenarios::RunEstimate& e, const scenarios::CheckedFold
 }  // namespace
 
 int main(int argc, char** argv) {
+  // plate-load sweep | sweep-task | collect: parameter studies (apps/sweep_command.hpp).
+  if (const auto status = apps::sweepCommand(argc, argv)) return *status;
   CLI::App app{
       "plate-load: DEM plate load test (paper §2.3): a ~0.4 m granular layer in a 1 m x 1 m funnel "
       "of "

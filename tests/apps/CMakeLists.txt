@@ -15,3 +15,9 @@ add_test(NAME cli.fuzz_inputs
                  $<TARGET_FILE:make-packing> ${PROJECT_SOURCE_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.fuzz_inputs PROPERTIES TIMEOUT 900)
+# Parameter studies: a 6-row table through GNU parallel (2 jobs x 1 thread), killed with -9 and
+# completed by the same command; specimens deposited once; bad tables exit 2 with one line.
+add_test(NAME cli.sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.sweep PROPERTIES TIMEOUT 300)
