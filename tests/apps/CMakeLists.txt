@@ -21,3 +21,9 @@ add_test(NAME cli.sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.sweep PROPERTIES TIMEOUT 300)
+# The same table as a Slurm job array on a one-node Slurm the test starts on localhost (munged,
+# slurmctld, slurmd as root, stopped afterwards): its sweep.csv equals GNU parallel's but wall_s.
+add_test(NAME cli.slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.slurm_sweep PROPERTIES TIMEOUT 400)
