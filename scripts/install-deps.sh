@@ -15,6 +15,8 @@ pkgs=(
   nlohmann-json3-dev     # summary.json / scene.json
   libgtest-dev libbenchmark-dev  # tests and benchmarks
   clang-format           # the format check of the suite (scripts/check-format.sh)
+  parallel               # plate-load sweep runs its job list through GNU parallel
+  slurm-wlm munge        # the Slurm test of plate-load sweep --slurm (a one-node Slurm on localhost)
 )
 missing=()
 for p in "${pkgs[@]}"; do
