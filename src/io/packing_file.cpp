@@ -3,9 +3,11 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <string>
 #include <string_view>
 
 #include "core/error.hpp"
@@ -13,15 +15,20 @@
 namespace subgrade::io {
 
 void writePackingFile(const std::filesystem::path& path, const std::vector<Sphere>& spheres) {
+  writePackingFile(path, spheres,
+                   {"subgrade packing: one sphere per line, x y z r [m]",
+                    std::to_string(spheres.size()) + " spheres"});
+}
+
+void writePackingFile(const std::filesystem::path& path, const std::vector<Sphere>& spheres,
+                      const std::vector<std::string>& header) {
   const std::string where = "packing file '" + path.string() + "'";
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw IoError("cannot write " + where + ": " + std::strerror(errno));
-  bool ok = std::fprintf(f,
-                         "# subgrade packing: one sphere per line, x y z r [m]\n"
-                         "# %zu spheres\n",
-                         spheres.size()) > 0;
+  bool ok = true;
+  for (const std::string& line : header) ok = ok && std::fprintf(f, "# %s\n", line.c_str()) > 0;
   for (const Sphere& sp : spheres) {
     if (!ok) break;
     // %.17g: 17 significant digits always read back to the same double.
@@ -66,7 +73,7 @@ std::string quoteText(std::string_view text, std::size_t shown = 80) {
 
 }  // namespace
 
-std::vector<Sphere> readPackingFile(const std::filesystem::path& path) {
+PackingFile readPackingFileLines(const std::filesystem::path& path) {
   const std::string where = "packing file '" + path.string() + "'";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -75,7 +82,7 @@ std::vector<Sphere> readPackingFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot read " + where + ": " + std::strerror(errno));
 
-  std::vector<Sphere> spheres;
+  PackingFile out;
   std::vector<std::string> bad;
   std::size_t n_bad = 0;
   std::string line;
@@ -115,14 +122,40 @@ std::vector<Sphere> readPackingFile(const std::filesystem::path& path) {
       ++n_bad;
       continue;
     }
-    spheres.push_back(Sphere{Vec3(v[0], v[1], v[2]), v[3]});
+    out.spheres.push_back(Sphere{Vec3(v[0], v[1], v[2]), v[3]});
+    out.lines.push_back(line_no);
   }
   if (in.bad()) throw IoError("cannot read " + where + ": read error");
   if (n_bad > bad.size())
     bad.push_back(where + ": ... and " + std::to_string(n_bad - bad.size()) + " more bad lines");
-  if (n_bad == 0 && spheres.empty()) bad.push_back(where + " holds no spheres");
+  if (n_bad == 0 && out.spheres.empty()) bad.push_back(where + " holds no spheres");
   if (!bad.empty()) throw InputError(std::move(bad));
-  return spheres;
+  return out;
+}
+
+std::vector<Sphere> readPackingFile(const std::filesystem::path& path) {
+  return readPackingFileLines(path).spheres;
+}
+
+std::string packingHash(const std::vector<Sphere>& spheres) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
+  auto feed = [&h](double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int k = 0; k < 8; ++k) {
+      h ^= (bits >> (8 * k)) & 0xffu;  // little-endian byte order on every host
+      h *= 1099511628211ull;           // FNV-1a 64 prime
+    }
+  };
+  for (const Sphere& sp : spheres) {
+    feed(sp.center.x());
+    feed(sp.center.y());
+    feed(sp.center.z());
+    feed(sp.radius);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace subgrade::io
