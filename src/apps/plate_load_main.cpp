@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "apps/exit_codes.hpp"
@@ -181,8 +182,9 @@ int main(int argc, char** argv) {
       "replace the results of another configuration in the output directory (refused without it)");
   app.add_option("--specimen", specimen,
                  "start from this settled.ckpt (same geometry, particles, materials, plate, "
-                 "gravity, time step and "
-                 "times to t_ref; loading, foundation and outputs may differ)");
+                 "gravity, time step and times to t_ref; loading, foundation and outputs may "
+                 "differ), or from a packing file (x y z r [m] per line: a specimen.txt, Yade's "
+                 "export.textExt), which means --set particles.packing=FILE");
   app.add_option("--stop-at", stop_at,
                  "stop with a checkpoint at this simulated time [s] (resume later)");
   app.add_option("--renders", renders, "where the figures go")->capture_default_str();
@@ -282,7 +284,21 @@ int main(int argc, char** argv) {
     opt.out_dir = out_dir;
     opt.resume = resume;
     opt.force = force;
-    opt.specimen = specimen;
+    if (!specimen.empty()) {
+      // A checkpoint by its content (the magic), anything else is read as a packing file.
+      std::error_code ec;
+      if (!fs::is_regular_file(specimen, ec))
+        throw InputError({"--specimen " + specimen +
+                          " is not a file: allowed a settled.ckpt or a packing file (x y z r [m] "
+                          "per line)"});
+      if (scenarios::isCheckpointFile(specimen))
+        opt.specimen = specimen;
+      else if (!cfg.packing.empty() && cfg.packing != specimen)
+        throw InputError({"--specimen " + specimen + " is a packing file but particles.packing = " +
+                          cfg.packing + ": allowed one of them"});
+      else
+        cfg.packing = specimen;
+    }
     opt.stop_at = stop_at;
     opt.interrupt = &g_interrupt;
     opt.check_only = check;

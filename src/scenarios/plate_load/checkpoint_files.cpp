@@ -91,4 +91,17 @@ LayerInfo layerOf(const io::Checkpoint& c, LayerInfo fallback) {
   return fallback;
 }
 
+world::WorldState atRest(world::WorldState s) {
+  for (world::BodyState& b : s.bodies) {
+    b.orientation = Quat::Identity();
+    b.velocity_half = Vec3::Zero();
+    b.acceleration = Vec3::Zero();
+    b.angular_velocity_half = Vec3::Zero();
+    b.angular_acceleration = Vec3::Zero();
+  }
+  s.pairs.clear();
+  s.started = false;
+  return s;
+}
+
 }  // namespace subgrade::scenarios

@@ -38,4 +38,10 @@ io::Checkpoint captureSettling(const PlateLoadSimulation& sim, const std::string
 /// The layer stored in a checkpoint by captureSettling, or `fallback` if it holds none.
 LayerInfo layerOf(const io::Checkpoint& c, LayerInfo fallback);
 
+/// The state s at rest, as a world freshly built at its positions starts: zero velocities,
+/// accelerations, angular velocities and angular accelerations, identity orientations, no contact
+/// history, the first half-kick not yet done. Time, step count, persistent forces and blocked
+/// dofs are kept.
+world::WorldState atRest(world::WorldState s);
+
 }  // namespace subgrade::scenarios

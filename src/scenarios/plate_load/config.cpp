@@ -369,7 +369,12 @@ std::string configFingerprint(const PlateLoadConfig& c) {
       h *= 1099511628211ull;  // FNV-1a 64 prime
     }
   };
-  for (const auto& b : bindings()) feed(b.key + " = " + valueText(b, c) + "\n");
+  for (const auto& b : bindings()) {
+    // particles.packing came after the fingerprints of existing folders: at its default ("") it
+    // is left out, so that those folders and their settled.ckpt keep their keys.
+    if (b.key == "particles.packing" && c.packing.empty()) continue;
+    feed(b.key + " = " + valueText(b, c) + "\n");
+  }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;

@@ -6,7 +6,7 @@
 /// Keys ("section.name"; configKeys() lists them all with unit, description and default):
 ///   [geometry]   box_size tiles_nx tiles_ny tile_height wall_thickness
 ///   [particles]  r_min r_max layer_thickness porosity_estimate seed deposition_friction
-///                deposition_rolling_friction
+///                deposition_rolling_friction packing
 ///   [materials]  restitution rolling_model kr ktw eta
 ///   [materials.particles] [materials.tiles] [materials.plate]
 ///                density young poisson friction rolling_friction
@@ -20,7 +20,7 @@
 ///   [output]     sample_interval checkpoint_interval vtk_interval progress_interval threads
 /// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
 /// integers accept TOML integers only. Relative paths (plate.mesh) are kept as written: the
-/// caller resolves them.
+/// caller resolves them (particles.packing too).
 ///
 /// Bedding moduli (paper §2.3): the paper's text gives k_b1 = 20 N/m^3, k_b2 = 10 N/m^3,
 /// c_b2 = 10 N s/m^3, "multiplied by the top wall area (0.025 x 0.025 m^2)", but the per-tile
@@ -103,6 +103,9 @@ struct PlateLoadConfig {
   /// Rolling resistance while the layer is deposited: an epsd2 coefficient mu_r (0: none),
   /// whatever rolling_model says [-]
   double deposition_rolling_friction = 0.0;
+  /// A packing file (x y z r [m] per line) placed at rest at t_plate instead of the deposition;
+  /// "" = deposit. Relative to the working directory, kept as written [path]
+  std::string packing;
 
   // [materials.particles], [materials.tiles], [materials.plate], [materials.walls]
   MaterialConfig particles{};

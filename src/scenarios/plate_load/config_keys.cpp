@@ -238,6 +238,11 @@ std::vector<Binding> makeBindings() {
       "materials.rolling_model "
       "(not in the paper; 0: none)",
       &C::deposition_rolling_friction);
+  add("particles.packing", "[path]",
+      "a packing file (x y z r [m] per line: an exported specimen.txt, Yade's export.textExt) "
+      "placed at rest at t_plate instead of depositing; \"\" = deposit (relative to the working "
+      "directory)",
+      &C::packing);
 
   add("materials.restitution", "[-]",
       "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);

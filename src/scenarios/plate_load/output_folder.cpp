@@ -2,6 +2,7 @@
 #include "scenarios/plate_load/output_folder.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/packing_file.hpp"
+#include "rheology/hertz_mindlin.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,7 +46,39 @@ std::string trajectoryFingerprint(const PlateLoadConfig& c) {
 }
 
 std::string specimenFingerprint(const PlateLoadConfig& cfg) {
-  return configFingerprint(withSectionsReset(cfg, kNotSpecimen));
+  if (cfg.packing.empty()) return configFingerprint(withSectionsReset(cfg, kNotSpecimen));
+  return importedSpecimenFingerprint(cfg, io::packingHash(io::readPackingFile(cfg.packing)));
+}
+
+std::string importedSpecimenFingerprint(const PlateLoadConfig& cfg,
+                                        const std::string& packing_hash) {
+  // The spheres replace what deposited them: those keys (and the path) at their defaults.
+  PlateLoadConfig c = withSectionsReset(cfg, kNotSpecimen);
+  const PlateLoadConfig d{};
+  c.r_min = d.r_min;
+  c.r_max = d.r_max;
+  c.layer_thickness = d.layer_thickness;
+  c.porosity_estimate = d.porosity_estimate;
+  c.seed = d.seed;
+  c.deposition_friction = d.deposition_friction;
+  c.deposition_rolling_friction = d.deposition_rolling_friction;
+  c.packing.clear();
+  // time.dt_fraction scales the Rayleigh step of r_min: the step itself stays in the key.
+  const double dt =
+      cfg.dt > 0.0 ? cfg.dt
+                   : cfg.dt_fraction * rheology::rayleighTimeStep(cfg.r_min, cfg.particles.density,
+                                                                  cfg.particles.young,
+                                                                  cfg.particles.poisson);
+  char text[128];
+  std::snprintf(text, sizeof text, " packing %s dt %.17g", packing_hash.c_str(), dt);
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
+  for (const char ch : configFingerprint(c) + text) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ull;  // FNV-1a 64 prime
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here,

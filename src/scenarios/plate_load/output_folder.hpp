@@ -24,6 +24,12 @@ inline constexpr std::string_view kNotSpecimen[] = {"loading", "foundation", "ou
 /// The configuration that determines the trajectory: the key of the checkpoints and of the folder.
 std::string trajectoryFingerprint(const PlateLoadConfig& c);
 
+/// The specimen key of an imported specimen (particles.packing): specimenFingerprint's with the
+/// deposition keys (seed, r_min, r_max, layer_thickness, porosity_estimate, deposition_*) and the
+/// path replaced by the packing's io::packingHash and the time step they give [-].
+std::string importedSpecimenFingerprint(const PlateLoadConfig& cfg,
+                                        const std::string& packing_hash);
+
 /// The keys (outside `ignored`) whose values differ: "key = there / here", at most 6 named.
 std::string differingKeys(const PlateLoadConfig& there, const PlateLoadConfig& here,
                           ConfigSections ignored);

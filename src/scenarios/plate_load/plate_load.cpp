@@ -18,6 +18,8 @@
 #include "rheology/hertz_mindlin.hpp"
 #include "scenarios/materials.hpp"
 #include "scenarios/packing.hpp"
+#include "scenarios/plate_load/checkpoint_files.hpp"
+#include "scenarios/plate_load/preflight.hpp"
 
 namespace subgrade::scenarios {
 
@@ -56,19 +58,25 @@ PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const Trian
                                              cfg.particles.poisson);
   const double dt = cfg.dt > 0.0 ? cfg.dt : cfg.dt_fraction * m_dt_rayleigh;
 
-  // The loose packing above the tiles (top faces at z = 0), sized to the target layer.
+  // The loose packing above the tiles (top faces at z = 0), sized to the target layer; or the
+  // imported specimen, checked against this scene.
   const double L = cfg.box_size;
-  LoosePackingParams pp;
-  pp.r_min = cfg.r_min;
-  pp.r_max = cfg.r_max;
-  pp.box_min = Vec3(0, 0, 0);
-  pp.count = static_cast<int>(std::lround(estimatedParticleCount(cfg)));
-  pp.seed = cfg.seed;
-  pp.box_max = Vec3(L, L, 1.0);
-  pp.box_max.z() = requiredHeight(pp);
-  pr.addAll(validate(pp), "packing: ");
-  pr.throwIfAny();
-  const std::vector<Sphere> spheres = generateLoosePacking(pp);
+  std::vector<Sphere> spheres;
+  if (cfg.packing.empty()) {
+    LoosePackingParams pp;
+    pp.r_min = cfg.r_min;
+    pp.r_max = cfg.r_max;
+    pp.box_min = Vec3(0, 0, 0);
+    pp.count = static_cast<int>(std::lround(estimatedParticleCount(cfg)));
+    pp.seed = cfg.seed;
+    pp.box_max = Vec3(L, L, 1.0);
+    pp.box_max.z() = requiredHeight(pp);
+    pr.addAll(validate(pp), "packing: ");
+    pr.throwIfAny();
+    spheres = generateLoosePacking(pp);
+  } else {
+    spheres = loadPacking(cfg);
+  }
   double z_top = 0.0;
   for (const Sphere& s : spheres) z_top = std::max(z_top, s.center.z() + s.radius);
 
@@ -146,6 +154,22 @@ void PlateLoadSimulation::placePlate() {
       break;
   }
   m_plate = w.addMesh(md);
+}
+
+void PlateLoadSimulation::placeAtRest(long steps) {
+  world::WorldState s = atRest(m_world->captureState());
+  s.steps = steps;
+  // The world adds dt once per step: the same sum gives the time a deposition reaches there.
+  s.time = 0.0;
+  for (long k = 0; k < steps; ++k) s.time += s.dt;
+  m_world->restoreState(s);
+}
+
+std::vector<Sphere> PlateLoadSimulation::particleSpheres() const {
+  std::vector<Sphere> out(static_cast<size_t>(m_n_particles));
+  for (int k = 0; k < m_n_particles; ++k)
+    out[k] = Sphere{m_world->position(m_first_particle + k), m_world->radius(m_first_particle + k)};
+  return out;
 }
 
 void PlateLoadSimulation::beginScenario(PlateScenario s) {

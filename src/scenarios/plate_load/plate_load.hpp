@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "core/sphere.hpp"
 #include "io/checkpoint.hpp"
 #include "scenarios/din18134.hpp"
 #include "scenarios/plate_load/config.hpp"
@@ -48,8 +49,9 @@ struct LayerInfo {
 /// The scene and its state; one instance per run (settling, or one scenario).
 class PlateLoadSimulation {
  public:
-  /// Builds walls, tiles and the loose packing (no plate yet). Throws InputError on a bad config
-  /// or a plate mesh that does not match plate.diameter.
+  /// Builds walls, tiles and the loose packing, or the spheres of particles.packing (no plate
+  /// yet). Throws InputError on a bad config, a plate mesh that does not match plate.diameter or
+  /// a packing that does not fit the scene (packingProblems); IoError on an unreadable packing.
   PlateLoadSimulation(const PlateLoadConfig& cfg, const TriangleMesh& plate_mesh);
   // The world's load callback refers to this object: it must stay where it was built.
   PlateLoadSimulation(const PlateLoadSimulation&) = delete;
@@ -59,6 +61,12 @@ class PlateLoadSimulation {
   /// particle under its footprint.
   void placePlate();
   bool hasPlate() const { return m_plate != kNoBody; }
+
+  /// An imported specimen (particles.packing): every body at rest (atRest) at the time and step
+  /// count of `steps` steps of dt from 0, as if the run had stepped there.
+  void placeAtRest(long steps);
+  /// The particles at time() [m], in body order: what specimen.txt holds.
+  std::vector<Sphere> particleSpheres() const;
 
   /// Switches to a scenario at t_ref: stores every position as the reference; for viscoelastic
   /// the tiles are released vertically onto Burgers supports; the plate load ramps from here.

@@ -3,10 +3,14 @@
 #include "scenarios/plate_load/preflight.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 
 #include "core/error.hpp"
@@ -99,6 +103,154 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
   return pr.items();
 }
 
+namespace {
+
+/// The lines of one kind of packing problem: the first few, then how many more.
+class ProblemLines {
+ public:
+  static constexpr std::size_t kShown = 5;
+  void add(std::string line) {
+    if (m_lines.size() < kShown) m_lines.push_back(std::move(line));
+    ++m_count;
+  }
+  void into(Problems& pr, const std::string& where, const char* what) const {
+    for (const std::string& l : m_lines) pr.add(l);
+    if (m_count > m_lines.size())
+      pr.add(where + ": ... and " + std::to_string(m_count - m_lines.size()) + " more " + what);
+  }
+
+ private:
+  std::vector<std::string> m_lines;
+  std::size_t m_count = 0;
+};
+
+/// "x y z r = ... m" of a sphere, each in its shortest exact form.
+std::string sphereText(const Sphere& s) {
+  return "x y z r = " + formatValue(s.center.x()) + " " + formatValue(s.center.y()) + " " +
+         formatValue(s.center.z()) + " " + formatValue(s.radius) + " m";
+}
+
+/// The grid cell of a coordinate, clamped so that any finite value has one (21 bits).
+std::int64_t cellOf(double v, double cell) {
+  return static_cast<std::int64_t>(std::clamp(std::floor(v / cell), -1048576.0, 1048575.0));
+}
+
+std::uint64_t cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
+  auto bits = [](std::int64_t i) { return static_cast<std::uint64_t>(i + 1048576) & 0x1fffffu; };
+  return bits(ix) | bits(iy) << 21 | bits(iz) << 42;
+}
+
+}  // namespace
+
+std::vector<std::string> packingProblems(const io::PackingFile& p, const PlateLoadConfig& cfg,
+                                         const std::string& file) {
+  const std::string where = "packing file '" + file + "'";
+  const std::vector<Sphere>& sp = p.spheres;
+  auto at = [&](std::size_t i) {
+    return where + " line " + std::to_string(p.lines[i]) + ": " + sphereText(sp[i]);
+  };
+  double r_lo = kInf, r_hi = 0.0;
+  for (const Sphere& s : sp) {
+    r_lo = std::min(r_lo, s.radius);
+    r_hi = std::max(r_hi, s.radius);
+  }
+  ProblemLines radius, box, tiles, overlap;
+  const double L = cfg.box_size;
+  // A resting sphere presses into the walls and the tiles (an exported specimen: up to 1e-4 of
+  // its radius on the tiny preset), so a face is crossed only by more than the overlap the health
+  // check accepts at the first step (20 % of the radius), plus 1e-9 m for the rounding.
+  const double limit = world::WorldSettings{}.max_overlap_fraction;
+  constexpr double kTolerance = 1e-9;
+  const std::string allowed = "allowed an overlap of at most " + g4(limit * 100.0) +
+                              " % of the radius, the health check's limit";
+  double r_cell = 0.0;  // the largest radius in range: the overlap grid's cell is 2 r_cell
+  for (std::size_t i = 0; i < sp.size(); ++i) {
+    const Sphere& s = sp[i];
+    if (s.radius < cfg.r_min || s.radius > cfg.r_max)
+      radius.add(at(i) + ": radius outside [particles.r_min, particles.r_max] = [" +
+                 formatValue(cfg.r_min) + ", " + formatValue(cfg.r_max) +
+                 "] m; the packing's radii span [" + formatValue(r_lo) + ", " + formatValue(r_hi) +
+                 "] m (the time step and the neighbour search use r_min and r_max: set them to "
+                 "cover it)");
+    else
+      r_cell = std::max(r_cell, s.radius);
+    const double slack = limit * s.radius + kTolerance;
+    for (int k = 0; k < 2; ++k) {
+      const char* axis = k == 0 ? "x" : "y";
+      const double lo = s.center[k] - s.radius, hi = s.center[k] + s.radius;
+      if (lo < -slack || hi > L + slack)
+        box.add(at(i) + ": beyond the walls in " + axis + " (" + axis +
+                (lo < -slack ? " - r = " : " + r = ") + formatValue(lo < -slack ? lo : hi) +
+                " m; the walls' inner faces are at 0 and geometry.box_size = " + formatValue(L) +
+                " m; " + allowed + ")");
+    }
+    if (s.center.z() - s.radius < -slack)
+      tiles.add(at(i) + ": below the tiles' top (z - r = " + formatValue(s.center.z() - s.radius) +
+                " m; the tiles' top faces are at z = 0; " + allowed + ")");
+  }
+  // Overlaps on a cell grid of side 2 r_cell: a pair closer than the sum of its radii lies in
+  // neighbouring cells, so each sphere looks at 27 cells (O(N)).
+  if (r_cell > 0.0) {
+    const double cell = 2.0 * r_cell;
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+    auto in_range = [&](const Sphere& s) { return s.radius >= cfg.r_min && s.radius <= cfg.r_max; };
+    for (std::size_t i = 0; i < sp.size(); ++i)
+      if (in_range(sp[i]))
+        grid[cellKey(cellOf(sp[i].center.x(), cell), cellOf(sp[i].center.y(), cell),
+                     cellOf(sp[i].center.z(), cell))]
+            .push_back(i);
+    for (std::size_t i = 0; i < sp.size(); ++i) {
+      if (!in_range(sp[i])) continue;
+      const std::int64_t cx = cellOf(sp[i].center.x(), cell), cy = cellOf(sp[i].center.y(), cell),
+                         cz = cellOf(sp[i].center.z(), cell);
+      for (std::int64_t dz = -1; dz <= 1; ++dz)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dx = -1; dx <= 1; ++dx) {
+            const auto it = grid.find(cellKey(cx + dx, cy + dy, cz + dz));
+            if (it == grid.end()) continue;
+            for (const std::size_t j : it->second) {
+              if (j <= i) continue;
+              const double smaller = std::min(sp[i].radius, sp[j].radius);
+              const double delta =
+                  sp[i].radius + sp[j].radius - (sp[i].center - sp[j].center).norm();
+              if (delta > limit * smaller)
+                overlap.add(where + " lines " + std::to_string(p.lines[i]) + " and " +
+                            std::to_string(p.lines[j]) + ": spheres " +
+                            sphereText(sp[i]).substr(10) + " and " + sphereText(sp[j]).substr(10) +
+                            " overlap by " + formatValue(delta) + " m, " +
+                            g4(delta / smaller * 100.0) +
+                            " % of the smaller radius: allowed at most " + g4(limit * 100.0) +
+                            " % (the health check's limit)");
+            }
+          }
+    }
+  }
+  Problems pr;
+  radius.into(pr, where, "spheres with a radius out of range");
+  box.into(pr, where, "spheres beyond the walls");
+  tiles.into(pr, where, "spheres below the tiles' top");
+  overlap.into(pr, where, "overlapping pairs");
+  return pr.items();
+}
+
+std::vector<Sphere> loadPacking(const PlateLoadConfig& cfg) {
+  io::PackingFile p = io::readPackingFileLines(cfg.packing);
+  Problems pr;
+  pr.addAll(packingProblems(p, cfg, cfg.packing));
+  pr.throwIfAny();
+  return std::move(p.spheres);
+}
+
+bool isCheckpointFile(const fs::path& file) {
+  static constexpr char kMagic[] = "SUBGRADE-CKPT";  // io/checkpoint.cpp's first bytes
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (f == nullptr) throw IoError("cannot read " + file.string() + ": " + std::strerror(errno));
+  char head[sizeof kMagic - 1] = {};
+  const std::size_t n = std::fread(head, 1, sizeof head, f);
+  std::fclose(f);
+  return n == sizeof head && std::memcmp(head, kMagic, sizeof head) == 0;
+}
+
 CheckedInput checkInput(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions& opt) {
   CheckedInput in;
   in.cfg = cfg_in;
@@ -132,6 +284,7 @@ CheckedInput checkInput(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions
                       formatValue(probe.dt()) + " s = " + formatValue(steps) +
                       " steps is invalid: allowed at most " + formatValue(kMaxSteps) +
                       " (weeks of wall time; raise time.dt or time.dt_fraction)"});
+  if (!cfg.packing.empty()) in.packing_hash = io::packingHash(probe.particleSpheres());
   in.particles = probe.particleCount();
   in.dt = probe.dt();
   in.dt_rayleigh = probe.rayleighTimeStep();

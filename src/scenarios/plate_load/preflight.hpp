@@ -3,9 +3,11 @@
 /// step, plate mesh, scene, step count), then the specimen to reuse and the result folder.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/mesh.hpp"
 #include "io/checkpoint.hpp"
+#include "io/packing_file.hpp"
 #include "scenarios/plate_load/config.hpp"
 #include "scenarios/plate_load/output_folder.hpp"
 #include "scenarios/plate_load/run.hpp"
@@ -16,6 +18,23 @@ namespace subgrade::scenarios {
 /// particles last days, and step indices stay far inside a long.
 inline constexpr double kMaxSteps = 1e9;
 
+/// An imported specimen's spheres checked against the scene of cfg (file: the name in the
+/// messages): inside the walls 0..box_size in x and y and not below the tiles' top z = 0, each
+/// within the overlap the health check accepts (20 % of its radius, plus 1e-9 m: a resting sphere
+/// presses into them), no pair overlapping by more than that limit of the smaller radius (a cell
+/// grid, O(N)), every radius in [particles.r_min, particles.r_max]. One line per
+/// problem naming the file, the line and the sphere, at most 5 per kind and "and N more".
+std::vector<std::string> packingProblems(const io::PackingFile& p, const PlateLoadConfig& cfg,
+                                         const std::string& file);
+
+/// The spheres of cfg.packing [m], read (readPackingFileLines) and checked (packingProblems).
+/// Throws IoError when it cannot be read, InputError listing its problems.
+std::vector<Sphere> loadPacking(const PlateLoadConfig& cfg);
+
+/// Whether a file starts with the checkpoint magic (a settled.ckpt), not a packing file. Throws
+/// IoError when it cannot be read.
+bool isCheckpointFile(const std::filesystem::path& file);
+
 /// A run's input, checked.
 struct CheckedInput {
   PlateLoadConfig cfg;       ///< as given, with the plate mesh by its canonical path when it exists
@@ -23,6 +42,7 @@ struct CheckedInput {
   int particles = 0;         ///< particles of the scene built from cfg [-]
   double dt = 0.0;           ///< the time step of that scene [s]
   double dt_rayleigh = 0.0;  ///< its Rayleigh time step [s]
+  std::string packing_hash;  ///< io::packingHash of particles.packing; empty when depositing
 };
 
 /// Validates cfg and opt.stop_at (every problem at once), the time step (timeStepProblems), loads

@@ -12,7 +12,10 @@
 #include <thread>
 #include <vector>
 
+#include "core/error.hpp"
+#include "core/version.hpp"
 #include "io/output_file.hpp"
+#include "io/packing_file.hpp"
 #include "scenarios/plate_load/checkpoint_files.hpp"
 #include "scenarios/plate_load/frame_series.hpp"
 #include "scenarios/plate_load/output_folder.hpp"
@@ -40,6 +43,52 @@ void prepareFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt,
   f.commit();
 }
 
+/// The specimen as a packing file, beside settled.ckpt.
+constexpr const char* kSpecimenFile = "specimen.txt";
+
+/// Writes DIR/specimen.txt at t_plate: the particles (x y z r [m], 17 digits) under a header
+/// saying what they are.
+void writeSpecimenFile(const PlateLoadConfig& cfg, const PlateLoadSimulation& sim,
+                       const LayerInfo& layer, const std::string& specimen_fp,
+                       const std::filesystem::path& file) {
+  auto num = [](const char* fmt, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return std::string(buf);
+  };
+  std::vector<std::string> header = {
+      "subgrade specimen: the settled layer at t_plate, before the plate is placed",
+      std::string("program plate-load, subgrade ") + version(),
+      "specimen fingerprint " + specimen_fp};
+  header.push_back(cfg.packing.empty() ? "seed " + std::to_string(cfg.seed)
+                                       : "imported from " + cfg.packing + " (nothing deposited)");
+  header.push_back("t_plate " + num("%.17g", cfg.t_plate) + " s");
+  header.push_back("particles " + std::to_string(sim.particleCount()));
+  header.push_back("layer thickness " + num("%.6g", layer.thickness) + " m");
+  header.push_back("porosity " + num("%.6g", layer.porosity) + " -");
+  header.push_back("x y z r [m]");
+  io::writePackingFile(file, sim.particleSpheres(), header);
+}
+
+/// Copies the specimen.txt beside a reused settled.ckpt (atomically), or says there is none.
+void copySpecimenFile(const fs::path& from, const fs::path& to, std::FILE* progress) {
+  std::error_code ec;
+  if (!fs::is_regular_file(from, ec)) {
+    if (progress)
+      std::fprintf(progress, "plate-load: no %s beside the reused specimen; %s not written\n",
+                   from.c_str(), to.c_str());
+    return;
+  }
+  fs::path tmp = to;
+  tmp += ".tmp";
+  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(tmp, to, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw IoError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+  }
+}
+
 /// Reuses the settled specimen of f.specimen_from: copies it into out_dir/settled.ckpt (unless it
 /// is that file) and fills the layer and time steps of info.
 void reuseSpecimen(const PlateLoadConfig& cfg, const TriangleMesh& mesh,
@@ -52,8 +101,11 @@ void reuseSpecimen(const PlateLoadConfig& cfg, const TriangleMesh& mesh,
                  "gravity, time step and times to t_ref)\n",
                  info.specimen_from.c_str());
   std::error_code ec;
-  if (!fs::equivalent(info.specimen_from, settled_file, ec))
+  if (!fs::equivalent(info.specimen_from, settled_file, ec)) {
     io::writeCheckpoint(settled_file, f.settled);
+    copySpecimenFile(info.specimen_from.parent_path() / kSpecimenFile, opt.out_dir / kSpecimenFile,
+                     opt.progress);
+  }
   PlateLoadSimulation sim(cfg, mesh);
   sim.restore(f.settled);
   info.layer = layerOf(f.settled, sim.measureLayer());
@@ -90,6 +142,15 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
       std::fprintf(opt.progress, "plate-load: [settling] resuming from t = %.4f s\n", sim.time());
   } else {
     series.reset();
+    if (!cfg.packing.empty()) {
+      // An imported specimen starts at rest at t_plate: nothing is deposited.
+      sim.placeAtRest(stepIndex(cfg.t_plate, sim.dt()));
+      if (opt.progress)
+        std::fprintf(opt.progress,
+                     "plate-load: specimen %s (%d spheres) placed at rest at t_plate = %.6g s; "
+                     "nothing deposited\n",
+                     cfg.packing.c_str(), sim.particleCount(), sim.time());
+    }
   }
   const long ref_step = stepIndex(cfg.t_ref, sim.dt());
   const long every_ckpt =
@@ -111,6 +172,7 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
                    "the materials' friction and rolling law (%s), placing the plate\n",
                    info.layer.thickness, info.layer.porosity, info.layer.coordination,
                    rheology::rollingModelName(cfg.rolling_model));
+    writeSpecimenFile(cfg, sim, info.layer, specimen_fp, opt.out_dir / kSpecimenFile);
     sim.placePlate();
   }
   done = done && st.runTo(ref_step, "plate settling", on_step);
@@ -202,6 +264,7 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunO
   CheckedFolder f = checkFolder(cfg, opt);
   PlateLoadRunInfo info;
   info.specimen_from = f.specimen_from;
+  info.packing_hash = in.packing_hash;
 
   prepareFolder(cfg, opt, f.folder);
   if (!info.specimen_from.empty())

@@ -45,6 +45,8 @@ struct PlateLoadRunInfo {
       scenarios;  ///< in the order of PlateLoadRunOptions::scenarios, those that ran
   /// The settled.ckpt whose specimen was reused (this folder's or --specimen); empty: settled here.
   std::filesystem::path specimen_from;
+  /// io::packingHash of particles.packing (an imported specimen); empty when deposited.
+  std::string packing_hash;
   bool interrupted =
       false;  ///< PlateLoadRunOptions::interrupt was raised: stopped with a checkpoint
   double interrupted_at = 0.0;       ///< simulated time of that checkpoint [s]
@@ -86,7 +88,9 @@ PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg, const PlateLoadRunOpti
 std::vector<std::string> timeStepProblems(const PlateLoadConfig& cfg, bool foundation);
 
 /// The settled specimen's key: configFingerprint() with every [loading], [foundation] and
-/// [output] key at its default, so that a run changing only those reuses a settled.ckpt.
+/// [output] key at its default, so that a run changing only those reuses a settled.ckpt. With
+/// particles.packing set, importedSpecimenFingerprint of the file's spheres (read here; IoError
+/// or InputError if it cannot be).
 std::string specimenFingerprint(const PlateLoadConfig& cfg);
 
 /// Coefficient of variation (std / mean) of the tile forces whose centres lie under the plate.

@@ -242,6 +242,11 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
         {"settle_wall_seconds", info.settle_wall_seconds},
         // How this run got its specimen (a resumed or repeated run reuses its own).
         {"specimen_reused_from", info.specimen_from.string()}}}};
+  if (!cfg.packing.empty()) {
+    // An imported specimen: the file as given and the hash of its spheres (its specimen key).
+    summary["specimen"]["packing"] = cfg.packing;
+    summary["specimen"]["packing_hash"] = info.packing_hash;
+  }
   summary["subgrade_version"] = version();
   summary["loading_protocol"] = loadingProtocolName(cfg.protocol);
   if (m_scenario == PlateScenario::Viscoelastic)
