@@ -15,3 +15,8 @@ add_test(NAME cli.fuzz_inputs
                  $<TARGET_FILE:make-packing> ${PROJECT_SOURCE_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.fuzz_inputs PROPERTIES TIMEOUT 900)
+# Specimens as files: export (specimen.txt), import (--specimen FILE, particles.packing) at another
+# time step, --scenario none, and the refusals of bad packings.
+add_test(NAME cli.specimen
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/specimen_test.sh $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
