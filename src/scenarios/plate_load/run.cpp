@@ -62,10 +62,10 @@ void writeSpecimenFile(const PlateLoadConfig& cfg, const PlateLoadSimulation& si
       "specimen fingerprint " + specimen_fp};
   header.push_back(cfg.packing.empty() ? "seed " + std::to_string(cfg.seed)
                                        : "imported from " + cfg.packing + " (nothing deposited)");
-  header.push_back("t_plate " + num("%.17g", cfg.t_plate) + " s");
+  header.push_back("t_plate " + formatValue(cfg.t_plate) + " s");
   header.push_back("particles " + std::to_string(sim.particleCount()));
   header.push_back("layer thickness " + num("%.6g", layer.thickness) + " m");
-  header.push_back("porosity " + num("%.6g", layer.porosity) + " -");
+  header.push_back("porosity " + num("%.6g", layer.porosity));
   header.push_back("x y z r [m]");
   io::writePackingFile(file, sim.particleSpheres(), header);
 }
