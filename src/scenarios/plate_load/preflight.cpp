@@ -373,7 +373,9 @@ RunEstimate estimateRun(const CheckedInput& in, const CheckedFolder& f,
   const double end = stop ? std::min(opt.stop_at, loadingEndTime(c)) : loadingEndTime(c);
   const bool settles = f.specimen_from.empty();
   const double settle_end = stop ? std::min(opt.stop_at, c.t_ref) : c.t_ref;
-  e.settle_steps = settles ? std::ceil(settle_end / in.dt) : 0.0;
+  // An imported specimen starts at t_plate: nothing is deposited.
+  const double settle_start = c.packing.empty() ? 0.0 : std::min(c.t_plate, settle_end);
+  e.settle_steps = settles ? std::ceil((settle_end - settle_start) / in.dt) : 0.0;
   e.scenario_steps = std::max(0.0, std::ceil((end - c.t_ref) / in.dt));
   e.scenarios = static_cast<int>(opt.scenarios.size());
   e.particle_steps = n * (e.settle_steps + e.scenarios * e.scenario_steps);
@@ -384,7 +386,7 @@ RunEstimate estimateRun(const CheckedInput& in, const CheckedFolder& f,
   // so a quotient a rounding below an integer (0.6 / 0.025) still counts that frame.
   if (c.vtk_interval > 0.0) {
     auto grid = [&c](double span) { return std::floor(span / c.vtk_interval + 1e-6); };
-    const double settle_frames = settles ? grid(settle_end) + 1.0 : 0.0;
+    const double settle_frames = settles ? grid(settle_end - settle_start) + 1.0 : 0.0;
     const double scenario_frames = end > c.t_ref ? grid(end - c.t_ref) + 2.0 : 0.0;
     e.frames = settle_frames + e.scenarios * scenario_frames;
   }
