@@ -27,3 +27,8 @@ add_test(NAME cli.slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.slurm_sweep PROPERTIES TIMEOUT 400)
+# Specimens as files: export (specimen.txt), import (--specimen FILE, particles.packing) at another
+# time step, --scenario none, and the refusals of bad packings.
+add_test(NAME cli.specimen
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/specimen_test.sh $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
