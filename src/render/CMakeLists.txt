@@ -11,6 +11,9 @@ add_library(subgrade_render STATIC
   figure_section.cpp
   figure_load_settlement.cpp
   figure_overview.cpp
+  figure_ensemble_data.cpp
+  figure_ensemble.cpp
+  figure_sweep.cpp
   figures.cpp
 )
 target_link_libraries(subgrade_render
