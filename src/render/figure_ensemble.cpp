@@ -1,6 +1,7 @@
 // The load-settlement ensembles of a sweep: mean, +-1 sd band, min and max over the seeds.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/error.hpp"
@@ -32,9 +33,18 @@ PanelLayout layoutCell(const PixelRect& cell) {
 
 std::string spreadText(const SpreadStats& st, double scale, const char* unit) {
   if (st.n == 0) return "n/a";
-  std::string s = fmt("%.3g", st.mean * scale);
+  const double m = st.mean * scale, sd = st.sd * scale;
+  // Mean and sd with the same decimals: two significant digits of the sd.
+  const int decimals =
+      sd > 0.0 ? std::clamp(1 - static_cast<int>(std::floor(std::log10(sd))), 0, 6) : 2;
+  const auto fixed = [&](double v) {
+    char f[16];
+    std::snprintf(f, sizeof f, "%%.%df", decimals);
+    return fmt(f, v);
+  };
+  std::string s = st.n > 1 ? fixed(m) : fmt("%.3g", m);
   if (st.n > 1) {
-    s += " \u00b1 " + fmt("%.2g", st.sd * scale);
+    s += " \u00b1 " + fixed(sd);
     s += std::string(" ") + unit;
     if (st.mean != 0.0) s += " (CV " + fmt("%.1f", 100.0 * st.sd / std::abs(st.mean)) + " %)";
   } else {
@@ -43,24 +53,32 @@ std::string spreadText(const SpreadStats& st, double scale, const char* unit) {
   return s;
 }
 
-void drawPanel(Canvas& cv, const PixelRect& cell, const EnsemblePanel& panel, const PlotStyle& st,
-               std::vector<Axes>& axes_out) {
-  const PanelLayout lay = layoutCell(cell);
+// The data range shared by all panels, so that ensembles compare at a glance: load [kN] on x,
+// settlement [mm] growing downward (as in Fig. 8 and the standard's report) on y.
+Axes sharedAxes(const std::vector<EnsemblePanel>& panels) {
   double f_hi = 0.0, s_lo = 0.0, s_hi = 0.0;  // [kN], [mm]
-  for (const auto& b : panel.bands) {
-    for (std::size_t j = 0; j < b.F.size(); ++j) {
-      const auto& q = b.s[j];
-      if (q.n == 0) continue;
-      f_hi = std::max(f_hi, b.F[j] / 1e3);
-      s_lo = std::min({s_lo, (q.mean - q.sd) * 1e3, q.min * 1e3});
-      s_hi = std::max({s_hi, (q.mean + q.sd) * 1e3, q.max * 1e3});
+  for (const auto& panel : panels) {
+    for (const auto& b : panel.bands) {
+      for (std::size_t j = 0; j < b.F.size(); ++j) {
+        const auto& q = b.s[j];
+        if (q.n == 0) continue;
+        f_hi = std::max(f_hi, b.F[j] / 1e3);
+        s_lo = std::min({s_lo, (q.mean - q.sd) * 1e3, q.min * 1e3});
+        s_hi = std::max({s_hi, (q.mean + q.sd) * 1e3, q.max * 1e3});
+      }
     }
   }
   if (!(f_hi > 0.0)) f_hi = 1.0;
   if (!(s_hi > s_lo)) s_hi = s_lo + 1.0;
   const double pad = 0.06 * (s_hi - s_lo);
-  // Settlement grows downward, as in Fig. 8 and the standard's report.
-  const Axes ax{lay.frame, 0.0, 1.06 * f_hi, s_hi + pad, s_lo - pad};
+  return {{}, 0.0, 1.06 * f_hi, s_hi + pad, s_lo - pad};
+}
+
+void drawPanel(Canvas& cv, const PixelRect& cell, const EnsemblePanel& panel, const Axes& range,
+               const PlotStyle& st, std::vector<Axes>& axes_out) {
+  const PanelLayout lay = layoutCell(cell);
+  Axes ax = range;
+  ax.frame = lay.frame;
   axes_out.push_back(ax);
   const auto xt = niceTicks(ax.x0, ax.x1, 8);
   const auto yt = niceTicks(ax.y1, ax.y0, 7);
@@ -139,15 +157,16 @@ PanelFigure renderEnsembleLoadSettlement(const std::vector<EnsemblePanel>& panel
   SUBGRADE_ASSERT(!panels.empty() && panels.size() <= 4, "the ensemble figure has 1 to 4 panels");
   PlotStyle st;
   const bool one = panels.size() == 1;
-  const int W = one ? 1700 : 2400, H = one ? 1250 : 2000;
+  const int W = one ? 1700 : 2400, H = one ? 1250 : (panels.size() > 2 ? 2000 : 1055);
   Canvas cv(W, H, kSupersample);
   const double header = 110;
   PanelFigure out;
+  const Axes range = sharedAxes(panels);
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    const double cw = one ? W : W / 2.0, ch = one ? H - header : (H - header) / 2.0;
+    const double cw = one ? W : W / 2.0, ch = one ? H - header : 945.0;
     const double cx = static_cast<double>(k % 2) * cw,
                  cy = header + static_cast<double>(k / 2) * ch;
-    drawPanel(cv, {cx, cy, cx + cw, cy + ch}, panels[k], st, out.axes);
+    drawPanel(cv, {cx, cy, cx + cw, cy + ch}, panels[k], range, st, out.axes);
   }
   cv.text(
       "Plate load test: load-settlement curves during the ramp, ensembles over the particle "

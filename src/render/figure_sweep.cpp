@@ -345,7 +345,8 @@ SweepFigureInputs readSweepFigureInputs(const fs::path& dir) {
   std::size_t not_ok = 0;
   for (const auto& r : table.runs) not_ok += r.status == "ok" ? 0 : 1;
   if (not_ok > 0)
-    in.subtitle += "; " + std::to_string(not_ok) + " runs failed or missing, left out";
+    in.subtitle += "; " + std::to_string(not_ok) + (not_ok == 1 ? " run" : " runs") +
+                   " failed or missing, left out";
   return in;
 }
 

@@ -113,8 +113,8 @@ Rgb ensembleBandColor(const std::string& scenario);
 
 /// The load-settlement ensembles, one panel per entry (1 to 4): per scenario the mean curve, a
 /// +-1 sd band, thin min and max curves, plate load [kN] on x, settlement [mm] downward, a legend
-/// with N and the settlement at F_max as mean +- sd (CV). 1700 x 1250 px for one panel, 2400 x
-/// 2000 px for two to four.
+/// with N and the settlement at F_max as mean +- sd (CV); all panels on the same axes. 1700 x 1250
+/// px for one panel, 2400 x 1055 px for two, 2400 x 2000 px for three or four.
 PanelFigure renderEnsembleLoadSettlement(const std::vector<EnsemblePanel>& panels,
                                          const std::string& subtitle);
 

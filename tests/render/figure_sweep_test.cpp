@@ -256,6 +256,9 @@ TEST(EnsembleFigure, BandLiesBetweenMinAndMaxAndTheMeanLineAtTheMean) {
   EXPECT_EQ(four.image.width(), 2400);
   EXPECT_EQ(four.image.height(), 2000);
   EXPECT_EQ(four.axes.size(), 4u);
+  // The panels share one data range.
+  EXPECT_EQ(four.axes[3].y0, ax.y0);
+  EXPECT_EQ(four.axes[3].x1, ax.x1);
 }
 
 TEST(SweepOutputsFigure, SeedOnlySweepDrawsTheMeanLinesAgainstTheSeed) {
