@@ -73,11 +73,11 @@ double settlementAtLoad(const RampCurve& c, double F);
 
 /// Mean, sample standard deviation (n - 1; 0 for one value), min and max of the finite values.
 struct SpreadStats {
-  int n = 0;          ///< finite values
+  int n = 0;          ///< finite values [-]
   double mean = 0.0;  ///< same unit as the values
   double sd = 0.0;    ///< sample standard deviation
-  double min = 0.0;
-  double max = 0.0;
+  double min = 0.0;   ///< smallest value
+  double max = 0.0;   ///< largest value
 };
 /// The statistics of the finite entries of v (n = 0 when there is none).
 SpreadStats spreadStats(const std::vector<double>& v);
