@@ -20,6 +20,7 @@
 #include "apps/sweep_process.hpp"
 #include "core/error.hpp"
 #include "io/output_file.hpp"
+#include "render/figure_sweep.hpp"
 #include "scenarios/sweep/sweep_jobs.hpp"
 #include "scenarios/sweep/sweep_results.hpp"
 #include "scenarios/sweep/sweep_table.hpp"
@@ -208,11 +209,15 @@ Collected collect(const fs::path& dir, const sw::SweepTable& t) {
   }
   writeText(dir / "sweep.csv", sw::sweepCsv(t, c.results));
   writeText(dir / "ensemble.csv", sw::ensembleCsv(t, c.results));
-  // TODO(issue 26): draw DIR/sweep.png with subgrade::render::drawSweepFigures(dir) from
-  // render/figure_sweep.hpp once the figure helper's function is on main.
   std::printf("collect: wrote %s (%zu rows: %d ok, %d failed, %d missing) and %s\n",
               (dir / "sweep.csv").c_str(), t.rows.size(), c.ok, c.failed, c.missing,
               (dir / "ensemble.csv").c_str());
+  // The figures need at least one finished row; without one the tables are still written.
+  if (c.ok > 0) {
+    render::drawSweepFigures(dir);
+    std::printf("collect: drew %s and %s\n", (dir / "sweep.png").c_str(),
+                (dir / "ensemble_load_settlement.png").c_str());
+  }
   return c;
 }
 
