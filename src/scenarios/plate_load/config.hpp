@@ -162,6 +162,11 @@ struct PlateLoadConfig {
   double F_max = 17715.0;   ///< ramp: final plate load (250 kPa on 0.3 m) [N]
   double ramp_time = 1.78;  ///< ramp: time from the start of loading to F_max [s]
   double t_end = 5.0;       ///< ramp: end of the hold [s]
+  /// ramp: a seating stage as DIN 18134's preload: the load rises at the ramp's rate to this
+  /// stress on the plate's nominal area, is held for seating_time, then rises on to F_max at the
+  /// same rate; the settlement is also read from the end of that hold [Pa]; 0 = none.
+  double seating_stress = 0.0;
+  double seating_time = 0.3;  ///< ramp: hold at seating_stress [s]
   double din_preload =
       1.0e4;  ///< din18134: preload, settlement zeroed there [Pa] (DIN: 0.01 MN/m^2)
   double din_sigma_max =

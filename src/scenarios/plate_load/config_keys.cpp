@@ -328,6 +328,11 @@ std::vector<Binding> makeBindings() {
       &C::ramp_time);
   add("loading.t_end", "[s]", "ramp: end of the hold at F_max (din18134: set by the schedule)",
       &C::t_end);
+  add("loading.seating_stress", "[Pa]",
+      "ramp: seating stress held for seating_time before the ramp goes on to F_max, settlement "
+      "also read from there (DIN 18134's preload: 1e4); 0 = none (the paper's)",
+      &C::seating_stress);
+  add("loading.seating_time", "[s]", "ramp: hold at the seating stress", &C::seating_time);
   add("loading.din_preload", "[Pa]",
       "din18134: preload stress on the plate, settlement zeroed there (DIN: 0.01 MN/m^2)",
       &C::din_preload);

@@ -14,6 +14,7 @@
 #include "scenarios/din18134.hpp"
 #include "scenarios/plate_load/config.hpp"
 #include "scenarios/plate_load/config_keys.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
 
@@ -301,6 +302,16 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   ck.nonNegative("loading.F_max", c.F_max);
   const bool ramp_ok = ck.positive("loading.ramp_time", c.ramp_time);
   if (din) validateDin(ck, c);
+  if (ck.nonNegative("loading.seating_stress", c.seating_stress) && c.seating_stress > 0.0) {
+    const double sigma_max = c.F_max / plateArea(c);
+    if (din)
+      ck.fail("loading.seating_stress", c.seating_stress,
+              "= 0 with loading.protocol = din18134 (its preload is loading.din_preload)");
+    else if (std::isfinite(sigma_max) && !(c.seating_stress < sigma_max))
+      ck.fail("loading.seating_stress", c.seating_stress,
+              "< the final stress F_max / plate area = " + formatValue(sigma_max) + " Pa");
+    ck.positive("loading.seating_time", c.seating_time);
+  }
   ck.positive("time.gravity", c.gravity);
   const bool tp_ok = ck.positive("time.t_plate", c.t_plate);
   const bool tr_ok = ck.finite("time.t_ref", c.t_ref);
@@ -313,10 +324,11 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   if (tr_ok && te_ok) {
     if (!(c.t_end > c.t_ref)) {
       ck.fail("loading.t_end", c.t_end, "> time.t_ref = " + formatValue(c.t_ref) + order);
-    } else if (ramp_ok && !(c.t_end >= c.t_ref + c.ramp_time)) {
+    } else if (ramp_ok && !(c.t_end >= finalHoldStart(c))) {
       ck.fail("loading.t_end", c.t_end,
-              ">= time.t_ref + loading.ramp_time = " + formatValue(c.t_ref + c.ramp_time) +
-                  " (the load must reach F_max before the end)");
+              ">= time.t_ref + loading.ramp_time" +
+                  std::string(c.seating_stress > 0.0 ? " + loading.seating_time" : "") + " = " +
+                  formatValue(finalHoldStart(c)) + " (the load must reach F_max before the end)");
     }
   }
   ck.nonNegative("time.dt", c.dt, " (0 = auto)");

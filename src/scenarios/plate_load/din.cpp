@@ -52,13 +52,19 @@ double loadingEndTime(const PlateLoadConfig& c) {
   return c.t_ref + din18134::duration(din18134::schedule(dinProtocol(c)));
 }
 
+double seatingReadTime(const PlateLoadConfig& c) {
+  if (isDin(c) || !(c.seating_stress > 0.0)) return c.t_ref;
+  const double rise = c.seating_stress * plateArea(c) / c.F_max * c.ramp_time;
+  return c.t_ref + rise + c.seating_time;
+}
+
 double finalPlateLoad(const PlateLoadConfig& c) {
   if (!isDin(c)) return c.F_max;
   return din18134::schedule(dinProtocol(c)).back().sigma * plateArea(c);
 }
 
 double finalHoldStart(const PlateLoadConfig& c) {
-  if (!isDin(c)) return c.t_ref + c.ramp_time;
+  if (!isDin(c)) return c.t_ref + c.ramp_time + (c.seating_stress > 0.0 ? c.seating_time : 0.0);
   return c.t_ref + din18134::schedule(dinProtocol(c)).back().t_hold;
 }
 

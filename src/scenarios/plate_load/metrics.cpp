@@ -33,7 +33,12 @@ ScenarioMetrics scenarioMetrics(std::span<const TimeSeriesRow> rows, const TimeS
   // the last hold for din18134 (whose final load is its last step's, not F_max).
   const double t_final_load = finalHoldStart(cfg);
   const double t_creep = std::max(t_final_load, loadingEndTime(cfg) - 0.5);
+  m.seating_read_at = seatingReadTime(cfg);
+  const bool seated = m.seating_read_at > cfg.t_ref;
+  m.seating_settlement = seated ? std::numeric_limits<double>::quiet_NaN() : 0.0;
   for (const auto& r : rows) {
+    if (std::isnan(m.seating_settlement) && r.t >= m.seating_read_at - 0.5 * dt)
+      m.seating_settlement = r.plate_settlement;
     if (std::isnan(s_at_fmax) && r.t >= t_final_load - 0.5 * dt) s_at_fmax = r.plate_settlement;
     if (std::isnan(s_before_end) && r.t >= t_creep - 0.5 * dt) s_before_end = r.plate_settlement;
   }

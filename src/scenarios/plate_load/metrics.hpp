@@ -19,6 +19,10 @@ struct ScenarioMetrics {
   double final_load_reached_at = 0.0;     ///< finalHoldStart: when the final load is reached [s]
   double settlement_at_F_max =
       0.0;  ///< plate settlement at the first sample from then on; NaN: none [m]
+  double seating_read_at = 0.0;  ///< seatingReadTime: the end of the seating hold (t_ref: none) [s]
+  /// plate settlement at the first sample from seating_read_at on (0 without seating); NaN: none
+  /// [m]
+  double seating_settlement = 0.0;
   double creep_from =
       0.0;  ///< start of the creep window: the last 0.5 s of the hold, within it [s]
   double creep_window = 0.0;  ///< final row's t minus creep_from [s]

@@ -162,6 +162,9 @@ double loadingEndTime(const PlateLoadConfig& c);
 double finalPlateLoad(const PlateLoadConfig& c);
 /// Start of the last constant-load stretch [s]: ramp: t_ref + ramp_time; din18134: the last hold.
 double finalHoldStart(const PlateLoadConfig& c);
+/// ramp with loading.seating_stress: the end of the seating hold, where the settlement is read
+/// from; t_ref otherwise [s].
+double seatingReadTime(const PlateLoadConfig& c);
 
 /// The DIN 18134 result of one scenario (load_settlement.csv, ev.json).
 struct DinResult {

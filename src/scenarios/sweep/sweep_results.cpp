@@ -148,6 +148,8 @@ RowResult readRowResult(const fs::path& folder, const PlateLoadConfig& cfg) {
       out[2] = number(*j, {"plate", "creep_m"});
       out[3] = number(*j, {"balance", "hold_mean_relative_error"});
       out[4] = number(*j, {"tiles_force_cv_under_plate"});
+      out[8] = number(*j, {"plate", "settlement_at_F_max_from_seating_m"});
+      out[9] = number(*j, {"layer", "porosity"});
     }
     if (const auto ev = readJson(folder / kScenarioNames[s] / "ev.json")) {
       out[5] = number(*ev, {"Ev1"});

@@ -17,8 +17,11 @@ namespace subgrade::scenarios::sweep {
 inline constexpr const char* kScenarioNames[] = {"fixed", "viscoelastic"};
 /// The outputs of one scenario, as the suffix of its sweep.csv columns ("fixed.ev1_Pa").
 inline constexpr const char* kOutputNames[] = {
-    "settlement_F_max_m", "settlement_end_m", "creep_hold_m", "balance_rel",
-    "tile_force_cv",      "ev1_Pa",           "ev2_Pa",       "ev2_ev1"};
+    "settlement_F_max_m", "settlement_end_m", "creep_hold_m", "balance_rel", "tile_force_cv",
+    "ev1_Pa", "ev2_Pa", "ev2_ev1",
+    // since the end of the seating hold (loading.seating_stress; equal to settlement_F_max_m
+    // without one), and the specimen's porosity as deposited
+    "settlement_F_max_seated_m", "porosity"};
 inline constexpr size_t kOutputsPerScenario = std::size(kOutputNames);
 /// Every output column of sweep.csv: scenario-major [-].
 inline constexpr size_t kOutputCount = std::size(kScenarioNames) * kOutputsPerScenario;
