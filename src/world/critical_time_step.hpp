@@ -31,6 +31,24 @@ inline double criticalStiffness(const rheology::HertzMindlinPair& pair, double e
   return criticalStiffness(kn, kt);
 }
 
+/// The larger of the bending and twisting stiffness a Hertz-Mindlin contact of tangential
+/// stiffness kt [N/m] puts on a sphere's rotation, as the contact law derives them: YadeMindlin
+/// kr, ktw as given or kt Rbar^2, Epsd2 kt R*^2, None 0 [N m/rad].
+inline double rollingStiffness(const rheology::HertzMindlinPair& pair, double kt,
+                               double effective_radius, double mean_radius) {
+  switch (pair.rolling) {
+    case rheology::RollingModel::YadeMindlin: {
+      const double k_derived = kt * mean_radius * mean_radius;
+      return std::max(pair.kr > 0.0 ? pair.kr : k_derived, pair.ktw > 0.0 ? pair.ktw : k_derived);
+    }
+    case rheology::RollingModel::Epsd2:
+      return kt * effective_radius * effective_radius;
+    case rheology::RollingModel::None:
+      break;
+  }
+  return 0.0;
+}
+
 /// kc of a contact with this model [N/m]; effective_radius [m] and overlap [m] are read by
 /// Hertz-Mindlin only (see hertzEffectiveRadius); 0 for Kind::None.
 inline double criticalStiffness(const ContactModel& model, double effective_radius,

@@ -1,5 +1,6 @@
 #include "world/health.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -11,8 +12,9 @@
 namespace subgrade::world {
 
 double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& worst) const {
-  // Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2 (translation, with the
-  // rotation coupling of a tangential spring on a sphere: 1/m + r^2/I = 3.5/m).
+  // Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2: the translation rows (with the
+  // rotation coupling of a tangential spring on a sphere: 1/m + r^2/I = 3.5/m) and a sphere's
+  // rotation rows (below).
   const BodyStore& b = in.bodies;
   const CandidateList::Pairs& pairs = in.list.pairs();
   const std::vector<std::uint8_t>& touch = in.list.touch();
@@ -21,6 +23,8 @@ double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& wor
   std::vector<double>& lambda = m_lambda;
   k_body.assign(static_cast<size_t>(n), 0.0);  // reuses capacity: no allocation once sized
   lambda.assign(static_cast<size_t>(n), 0.0);
+  std::vector<double>& lambda_rot = m_lambda_rot;
+  lambda_rot.assign(static_cast<size_t>(n), 0.0);
   const bool evaluated = in.pair_loop.valid();
   for (size_t k = 0; k < pairs.size(); ++k) {
     if (!touch[k]) continue;
@@ -40,13 +44,34 @@ double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& wor
       lambda[i] += kc / b.mass[i];
       if (b.inv_mass[j] > 0.0) lambda[i] += kc / std::sqrt(b.mass[i] * b.mass[j]);
     }
+    if (model.kind != ContactModel::Kind::HertzMindlin || !(overlap > 0.0)) continue;
+    // The rows of a sphere's rotation: the tangential spring at the lever arm r and the rolling
+    // (or twisting) spring, coupled to both bodies' translation and to the other sphere's
+    // rotation. With Yade's derived kr = kt Rbar^2 such a row is about twice a translation row.
+    const double kn = rheology::hertzNormalStiffness(model.hertz, R_star, overlap);
+    const double kt = kn * 4.0 * model.hertz.G_star / model.hertz.E_star;
+    const double r_a = b.kind[a] == ShapeKind::Sphere ? b.radius[a] : kInf;
+    const double kr =
+        rollingStiffness(model.hertz, kt, R_star, rheology::meanRadius(r_a, b.radius[bb]));
+    for (int side = 0; side < 2; ++side) {
+      const BodyId i = side ? bb : a, j = side ? a : bb;
+      if (b.inv_mass[i] == 0.0 || b.kind[i] != ShapeKind::Sphere) continue;
+      const double I_i = b.inertia_body[i](0, 0), r_i = b.radius[i];
+      double l = (kt * r_i * r_i + kr) / I_i + kt * r_i / std::sqrt(b.mass[i] * I_i);
+      if (b.inv_mass[j] > 0.0) {
+        l += kt * r_i / std::sqrt(I_i * b.mass[j]);
+        if (b.kind[j] == ShapeKind::Sphere)
+          l += (kt * r_i * b.radius[j] + kr) / std::sqrt(I_i * b.inertia_body[j](0, 0));
+      }
+      lambda_rot[i] += l;
+    }
   }
   for (const auto& cb : in.callbacks) cb->addStiffness(k_body);
   double lmax = 0.0;
   worst = kNoBody;
   for (int i = 0; i < n; ++i) {
     if (b.inv_mass[i] == 0.0) continue;
-    const double l = lambda[i] + k_body[i] / b.mass[i];
+    const double l = std::max(lambda[i] + k_body[i] / b.mass[i], lambda_rot[i]);
     if (l > lmax) {
       lmax = l;
       worst = i;

@@ -45,6 +45,7 @@ class HealthCheck {
 
  private:
   mutable std::vector<double> m_k_body, m_lambda;  // per body: callback stiffness, eigenvalue bound
+  mutable std::vector<double> m_lambda_rot;        // per sphere: the bound of its rotation rows
 };
 
 }  // namespace subgrade::world

@@ -151,3 +151,29 @@ TEST(HertzFaceRadius, SphereOnABoxRestsAtTheHertzOverlapOfItsFaceRadius) {
   bad.face_radius_factor = 0.0;
   EXPECT_FALSE(rheology::validate(bad).empty());
 }
+
+TEST(RollingResistance, CriticalTimeStepCountsTheRotationRowsOfTheSphere) {
+  // A sphere at rest on a fixed face at its static Hertz overlap under 2 N (gravity set so), with
+  // Yade's derived kr = ktw = kt R^2 (Rbar = R on a face). The stiffest row is the sphere's
+  // rotation: (kt R^2 + kr) / I + kt R / sqrt(m I) = (5 + 1/sqrt(0.4)) kt / m, against
+  // 3.5 kt / m for the translation; the health check reports 2 / sqrt of it when dt is above.
+  const double force = 2.0, overlap = hertzOverlap(force, kR);
+  WorldSettings s;
+  s.gravity = Vec3(0, 0, -force / kMass);
+  s.dt = 3e-4;  // above the critical step of this contact (about 1.6e-4 s)
+  s.critical_dt_interval = 1;
+  DemWorld w(s);
+  setYade(w, 0.0, 0.0);
+  addFloor(w, Vec3::Zero(), Vec3(0.05, 0.05, 0.01));
+  w.addSphere(grainAt(Vec3(0, 0, kR - overlap)));
+  // The first step evaluates the contact; the check after the next one knows its overlap.
+  StepReport r = w.step();
+  if (r.status == StepReport::Status::Ok) r = w.step();
+  ASSERT_EQ(r.status, StepReport::Status::TimeStepTooLarge) << r.message;
+  const rheology::HertzMindlinPair p = rheology::makeHertzMindlinPair(grain(), grain(), 0.5);
+  const double kn = rheology::hertzNormalStiffness(p, kR, overlap);
+  const double kt = kn * 4.0 * p.G_star / p.E_star;
+  const double lambda_rot = kt * (2.0 * kR * kR / kInertia + kR / std::sqrt(kMass * kInertia));
+  EXPECT_GT(lambda_rot, std::max(kn, 3.5 * kt) / kMass);
+  EXPECT_NEAR(r.value, 2.0 / std::sqrt(lambda_rot), 1e-3 * r.value);
+}
