@@ -1,5 +1,6 @@
 // The plate load test's DIN 18134 protocol: its parameters from the config, the end of the
 // loading, and the outputs of one scenario (load_settlement.csv, ev.json).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -52,10 +53,24 @@ double loadingEndTime(const PlateLoadConfig& c) {
   return c.t_ref + din18134::duration(din18134::schedule(dinProtocol(c)));
 }
 
+double rampPlateLoad(const PlateLoadConfig& c, double t) {
+  if (t < c.t_ref) return 0.0;
+  if (c.seating_stress > 0.0) {
+    // Up at the ramp's rate to the seating load, held, then on at the same rate to F_max.
+    const double rate = c.F_max / c.ramp_time, tau = t - c.t_ref;
+    const double F_seat = c.seating_stress * plateArea(c);
+    const double t_rise = F_seat / rate;
+    if (tau < t_rise) return rate * tau;
+    if (tau < t_rise + c.seating_time) return F_seat;
+    return std::min(c.F_max, rate * (tau - c.seating_time));
+  }
+  return c.F_max * std::min(1.0, (t - c.t_ref) / c.ramp_time);
+}
+
 double seatingReadTime(const PlateLoadConfig& c) {
   if (isDin(c) || !(c.seating_stress > 0.0)) return c.t_ref;
-  const double rise = c.seating_stress * plateArea(c) / c.F_max * c.ramp_time;
-  return c.t_ref + rise + c.seating_time;
+  const double rate = c.F_max / c.ramp_time;
+  return c.t_ref + c.seating_stress * plateArea(c) / rate + c.seating_time;
 }
 
 double finalPlateLoad(const PlateLoadConfig& c) {

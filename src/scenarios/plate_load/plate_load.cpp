@@ -207,16 +207,7 @@ double PlateLoadSimulation::plateLoad(double t) const {
   if (!m_started_scenario || t < m_cfg.t_ref) return 0.0;
   if (!m_schedule.empty())
     return din18134::stressAt(m_schedule, t - m_cfg.t_ref) * plateArea(m_cfg);
-  if (m_cfg.seating_stress > 0.0) {
-    // Up at the ramp's rate to the seating load, held, then on at the same rate to F_max.
-    const double rate = m_cfg.F_max / m_cfg.ramp_time, tau = t - m_cfg.t_ref;
-    const double F_seat = m_cfg.seating_stress * plateArea(m_cfg);
-    const double t_rise = F_seat / rate;
-    if (tau < t_rise) return rate * tau;
-    if (tau < t_rise + m_cfg.seating_time) return F_seat;
-    return std::min(m_cfg.F_max, rate * (tau - m_cfg.seating_time));
-  }
-  return m_cfg.F_max * std::min(1.0, (t - m_cfg.t_ref) / m_cfg.ramp_time);
+  return rampPlateLoad(m_cfg, t);
 }
 
 std::vector<din18134::Reading> PlateLoadSimulation::dinReadings() const {

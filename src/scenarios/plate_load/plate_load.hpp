@@ -162,6 +162,10 @@ double loadingEndTime(const PlateLoadConfig& c);
 double finalPlateLoad(const PlateLoadConfig& c);
 /// Start of the last constant-load stretch [s]: ramp: t_ref + ramp_time; din18134: the last hold.
 double finalHoldStart(const PlateLoadConfig& c);
+/// The ramp protocol's plate load at time t [N]: 0 before t_ref, then linear to F_max in
+/// ramp_time and held; with loading.seating_stress, up at that rate to the seating load, held for
+/// seating_time, then on at the same rate to F_max.
+double rampPlateLoad(const PlateLoadConfig& c, double t);
 /// ramp with loading.seating_stress: the end of the seating hold, where the settlement is read
 /// from; t_ref otherwise [s].
 double seatingReadTime(const PlateLoadConfig& c);

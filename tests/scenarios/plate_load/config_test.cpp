@@ -306,6 +306,19 @@ TEST(PlateLoadConfig, ValidateCatchesBadTimes) {
   c.t_end = 3.0;  // F_max is reached at 2 + 1.78 s
   EXPECT_TRUE(anyContains(sc::validate(c), "t_ref + loading.ramp_time"));
   c = PlateLoadConfig{};
+  c.seating_stress = 3e5;  // above the final 250 kPa
+  EXPECT_TRUE(
+      anyContains(sc::validate(c),
+                  "loading.seating_stress [Pa] = 3e+05 is invalid: allowed < the final stress"));
+  c = PlateLoadConfig{};
+  c.seating_stress = 1e4;
+  c.t_end = 3.9;  // F_max is reached at 2 + 1.78 + 0.3 s
+  EXPECT_TRUE(anyContains(sc::validate(c), "loading.ramp_time + loading.seating_time = 4.08"));
+  c.t_end = 5.0;
+  EXPECT_TRUE(sc::validate(c).empty()) << joined(sc::validate(c));
+  c.protocol = sc::LoadingProtocol::Din18134;
+  EXPECT_TRUE(anyContains(sc::validate(c), "its preload is loading.din_preload"));
+  c = PlateLoadConfig{};
   c.dt = -1e-6;
   c.dt_fraction = 1.5;
   c.threads = 0;

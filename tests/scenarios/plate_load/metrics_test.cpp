@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenarios/plate_load/config.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 using namespace subgrade::scenarios;
 
@@ -104,4 +105,40 @@ TEST(ScenarioMetrics, NoSampleInTheHoldGivesNaN) {
   EXPECT_TRUE(std::isnan(m.settlement_at_F_max));
   EXPECT_TRUE(std::isnan(m.creep_end_of_hold));
   EXPECT_DOUBLE_EQ(m.creep_window, 2.5 - 3.5);
+}
+
+TEST(ScenarioMetrics, SeatingIsReadAtTheEndOfItsHold) {
+  // A seating load of 200 N: reached at the ramp's 1000 N/s after 0.2 s, held 0.25 s, so read at
+  // 2.45 s; F_max is then reached 0.25 s later than without it, at 3.25 s.
+  PlateLoadConfig c = rampConfig(4.0);
+  c.seating_stress = 200.0 / plateArea(c);
+  c.seating_time = 0.25;
+  const std::vector<TimeSeriesRow> rows = rampRows(4.0);
+  const ScenarioMetrics m = scenarioMetrics(rows, rows.back(), c, kDt, kParticleWeight, kThickness);
+  EXPECT_NEAR(m.seating_read_at, 2.45, 1e-12);
+  // The first sample from 2.45 s on is at 2.5 s, where the synthetic plate has sunk 0.5 mm.
+  EXPECT_DOUBLE_EQ(m.seating_settlement, 0.5e-3);
+  EXPECT_NEAR(m.final_load_reached_at, 3.25, 1e-12);
+  EXPECT_DOUBLE_EQ(m.settlement_at_F_max, 1e-3 + 2e-4 * 0.25);
+  // Without a seating stage the reading is at t_ref and zero.
+  const ScenarioMetrics m0 =
+      scenarioMetrics(rows, rows.back(), rampConfig(4.0), kDt, kParticleWeight, kThickness);
+  EXPECT_EQ(m0.seating_read_at, 2.0);
+  EXPECT_EQ(m0.seating_settlement, 0.0);
+}
+
+TEST(RampPlateLoad, FollowsTheSeatingScheduleAndIsThePapersRampWithoutIt) {
+  PlateLoadConfig c = rampConfig(4.0);  // 1000 N/s from t_ref = 2 s to F_max = 1000 N at 3 s
+  EXPECT_EQ(rampPlateLoad(c, 1.9), 0.0);
+  EXPECT_EQ(rampPlateLoad(c, 2.5), 1000.0 * std::min(1.0, 0.5 / 1.0));
+  EXPECT_EQ(rampPlateLoad(c, 3.5), 1000.0);
+  c.seating_stress = 200.0 / plateArea(c);
+  c.seating_time = 0.25;
+  EXPECT_EQ(rampPlateLoad(c, 1.9), 0.0);
+  EXPECT_NEAR(rampPlateLoad(c, 2.1), 100.0, 1e-9);   // rising at 1000 N/s
+  EXPECT_NEAR(rampPlateLoad(c, 2.3), 200.0, 1e-9);   // held from 2.2 s
+  EXPECT_NEAR(rampPlateLoad(c, 2.44), 200.0, 1e-9);  // to 2.45 s
+  EXPECT_NEAR(rampPlateLoad(c, 2.95), 700.0, 1e-9);  // on at 1000 N/s: 200 N + 0.5 s x 1000 N/s
+  EXPECT_EQ(rampPlateLoad(c, 3.25), 1000.0);         // F_max 0.25 s later than without seating
+  EXPECT_EQ(rampPlateLoad(c, 3.9), 1000.0);
 }
