@@ -184,7 +184,8 @@ struct PlateLoadConfig {
   double t_plate = 1.5;   ///< the plate is placed on the layer [s]
   double t_ref = 2.0;     ///< reference positions stored, foundation switched, loading starts [s]
   double dt = 0.0;        ///< time step [s]; 0 = dt_fraction * Rayleigh step of r_min
-  double dt_fraction = 0.25;     ///< fraction of the Rayleigh time step [-]
+  double dt_fraction =
+      0.15;  ///< fraction of the Rayleigh time step [-] (why 0.15: docs/validation.md)
   double verlet_distance = 0.0;  ///< neighbour skin [m]; 0 = 0.25 * r_min
 
   // [output]

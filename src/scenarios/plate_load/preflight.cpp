@@ -45,8 +45,8 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
                                            " gives dt = " + g4(dt) + " s, which"
                                      : "time.dt [s] = " + g4(dt);
   const std::string advice =
-      "; recommended: time.dt = 0, i.e. time.dt_fraction = 0.25 of the Rayleigh step = " +
-      g4(0.25 * dt_r) + " s";
+      "; recommended: time.dt = 0, i.e. time.dt_fraction = 0.15 of the Rayleigh step = " +
+      g4(0.15 * dt_r) + " s";
   if (dt > dt_r) {
     pr.add(what + " is above the Rayleigh time step " + g4(dt_r) +
            " s of the smallest particle (r = " + g4(c.r_min) + " m, " + g4(dt / dt_r) +

@@ -170,12 +170,12 @@ TEST(PlateLoadSpecimen, ChangingTheFoundationOrFmaxReusesTheSettledStateAndARadi
 
 TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritten) {
   PlateLoadConfig c = tinyConfig();
-  EXPECT_TRUE(timeStepProblems(c, true).empty());  // the default: 0.25 of the Rayleigh step
+  EXPECT_TRUE(timeStepProblems(c, true).empty());  // the default: 0.15 of the Rayleigh step
   c.dt = 1e-2;  // the example: 56.7 Rayleigh steps (r_min = 0.02 m, as in quick)
   auto p = timeStepProblems(c, true);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_TRUE(has(p[0], "time.dt [s] = 0.01") && has(p[0], "Rayleigh time step 0.0001763 s") &&
-              has(p[0], "56.72 times") && has(p[0], "time.dt_fraction = 0.25"))
+              has(p[0], "56.72 times") && has(p[0], "time.dt_fraction = 0.15"))
       << p[0];
   // Below the Rayleigh step but above one particle-plate contact at the 20 % overlap limit
   // (0.428 of the Rayleigh step for these materials).
