@@ -1,33 +1,122 @@
 # Yade 2023.02a script: the quick plate-load scene with the recipe of the cross-check, a measuring
 # instrument for the cross-check with subgrade (never a dependency of the project).
 #
-#   yade -n -x bench/yade/plate_load_yade.py ETA OUT.csv [T_END [smoke]]
-#   e.g. `yade -n -x bench/yade/plate_load_yade.py 0.05 out/yade_eta0.05.csv 4.0` (about 500,000
-#   steps: tens of minutes on one core); `... 0.05 /tmp/smoke.csv 0 smoke` checks the script.
+#   yade -n -x bench/yade/plate_load_yade.py ETA OUT.csv [T_END [smoke]] [--packing FILE] [--dt S]
+#
+# Deposition mode (no --packing): Yade deposits its own layer from a cloud, e.g.
+#   `yade -n -x bench/yade/plate_load_yade.py 0.05 out/yade_eta0.05.csv 4.0` (about 500,000 steps:
+#   tens of minutes on one core); `... 0.05 /tmp/smoke.csv 0 smoke` checks the script.
+# Import mode (--packing FILE): the layer is FILE, `x y z r` [m] per line ('#' lines skipped), e.g.
+#   subgrade's DIR/specimen.txt (its layer at t_plate); `... 0.05 OUT.csv 4.0 --packing FILE`;
+#   `... 0.05 /tmp/smoke.csv 0 smoke --packing FILE` checks it in a few thousand steps.
+#
+# Timeline [s] (deposition mode / import mode; times are the scene's, O.time + T_START):
+#   0        deposition from the cloud, frictionless   /  -
+#   1.48     -                                         /  the packing placed at rest (T_START),
+#                                                         0.02 s of frictionless relaxation
+#   1.5      t_plate: friction 0.577 on every interaction (and new ones), the plate placed 1 mm
+#            above the highest sphere under it (as subgrade's import places the specimen at 1.5)
+#   2.0      t_ref: plate position stored, load ramp to 17,715 N in 1.78 s (17.4 kN at 3.748 s)
+#   T_END    end of the hold (default 4.0)
 #
 # Scene (the quick preset): 1 m x 1 m funnel of frictionless walls, 40 x 40 fixed boxes
-# 0.025 x 0.025 x 0.05 m with tops at z = 0, about 3,530 spheres with radii uniform in
-# [0.02, 0.03] m, Table 1 materials; deposition under g = 10 m/s^2 with friction 0 until 1.5 s,
-# then friction 0.577 on every interaction (and new ones); Ip2_FrictMat_FrictMat_MindlinPhys
+# 0.025 x 0.025 x 0.05 m with tops at z = 0, spheres with radii uniform in [0.02, 0.03] m (about
+# 3,530 from the cloud), Table 1 materials; g = 10 m/s^2; Ip2_FrictMat_FrictMat_MindlinPhys
 # (en = es = 0.5, krot = ktwist = 298 N m/rad, eta = ETA), Law2_ScGeom_MindlinPhys_Mindlin
-# (includeMoment), NewtonIntegrator(damping=0), dt = 8.14e-6 s; the 20-sided plate (diameter
-# 0.3 m, 25 mm) as clumped facets of 10 kg, vertical translation only, placed at 1.5 s on the
-# highest sphere under it; positions stored at 2.0 s; load ramp to 17,715 N in 1.78 s, then held.
-# Writes t, F, plate_settlement (m, positive down, since 2.0 s) every 0.01 s to OUT.csv.
+# (includeMoment), NewtonIntegrator(damping=0), dt = 8.14e-6 s (0.25 of Yade's P-wave step;
+# --dt S sets another); the 20-sided plate (diameter 0.3 m, 25 mm) as clumped facets of 10 kg,
+# vertical translation only.
+# Writes t, F, plate_settlement (m, positive down, since t_ref) at t_ref + k 0.01 s to OUT.csv
+# (OUT.csv.part while running, renamed when done); progress on stdout. A bad packing file: one
+# line per problem on stderr, exit status 2, nothing written.
 import math
+import os
 import sys
+import time
 
 from yade import pack, geom, utils
 from yade.wrapper import *  # noqa: F401,F403  (O, engines, materials)
 
-ETA = float(sys.argv[1]) if len(sys.argv) > 1 else 0.05
-OUT = sys.argv[2] if len(sys.argv) > 2 else "yade_plate.csv"
-T_END = float(sys.argv[3]) if len(sys.argv) > 3 else 4.0
-L, NT, TH = 1.0, 40, 0.05
-T_PLATE, T_REF, F_MAX, RAMP = 1.5, 2.0, 17715.0, 1.78
-if len(sys.argv) > 4 and sys.argv[4] == "smoke":  # the whole script in a few thousand steps
-    T_PLATE, T_REF, RAMP, T_END = 0.02, 0.03, 0.02, 0.06
+L, NT, TH, H = 1.0, 40, 0.05, 1.6
 MU = 0.577
+
+
+def parseArgs(argv):
+    opts = {"packing": None, "dt": 8.14e-6}
+    pos = []
+    k = 0
+    while k < len(argv):
+        a = argv[k]
+        if a in ("--packing", "--dt"):
+            if k + 1 >= len(argv):
+                sys.exit("plate_load_yade: %s needs a value" % a)
+            opts[a[2:]] = argv[k + 1]
+            k += 2
+        else:
+            pos.append(a)
+            k += 1
+    try:
+        opts["dt"] = float(opts["dt"])
+    except ValueError:
+        opts["dt"] = float("nan")
+    if not (opts["dt"] > 0.0 and opts["dt"] < 1e-4):
+        print("plate_load_yade: --dt %s is invalid: allowed 0 < dt < 1e-4 s" % opts["dt"], file=sys.stderr)
+        sys.exit(2)
+    opts["eta"] = float(pos[0]) if len(pos) > 0 else 0.05
+    opts["out"] = pos[1] if len(pos) > 1 else "yade_plate.csv"
+    opts["t_end"] = float(pos[2]) if len(pos) > 2 else 4.0
+    opts["smoke"] = len(pos) > 3 and pos[3] == "smoke"
+    return opts
+
+
+def readPacking(path):
+    """x y z r [m] per line; every problem on stderr, one line each, then exit 2."""
+    problems, spheres = [], []
+    try:
+        lines = open(path).read().splitlines()
+    except OSError as e:
+        print("plate_load_yade: cannot read packing file '%s': %s" % (path, e.strerror), file=sys.stderr)
+        sys.exit(2)
+    for n, line in enumerate(lines, 1):
+        s = line.strip()
+        if not s or s.startswith("#"):
+            continue
+        f = s.split()
+        try:
+            v = [float(x) for x in f]
+        except ValueError:
+            v = []
+        if len(f) != 4 or len(v) != 4 or not all(math.isfinite(x) for x in v):
+            problems.append("line %d: expected 4 finite numbers x y z r [m], found '%s'" % (n, s))
+        elif not (0.0 < v[3] < 0.5 * L):
+            problems.append("line %d: r = %g m is invalid: allowed 0 < r < %g m" % (n, v[3], 0.5 * L))
+        elif not (0.8 * v[3] <= min(v[0], v[1], L - v[0], L - v[1], v[2]) and v[2] + v[3] < H):
+            # Spheres at rest press into the walls and tiles: up to the health limit, 20 % of r.
+            problems.append("line %d: sphere at (%g, %g, %g) r = %g m is outside the box: allowed "
+                            "0.8 r <= x, y <= %g - 0.8 r, 0.8 r <= z < %g - r" % (n, v[0], v[1], v[2], v[3], L, H))
+        else:
+            spheres.append(v)
+    if not spheres and not problems:
+        problems.append("no spheres")
+    for p in problems[:20]:
+        print("plate_load_yade: packing file '%s' %s" % (path, p), file=sys.stderr)
+    if len(problems) > 20:
+        print("plate_load_yade: packing file '%s': %d more problems" % (path, len(problems) - 20), file=sys.stderr)
+    if problems:
+        sys.exit(2)
+    return spheres
+
+
+A = parseArgs(sys.argv[1:])
+ETA, OUT, T_END = A["eta"], A["out"], A["t_end"]
+T_PLATE, T_REF, F_MAX, RAMP, T_RELAX = 1.5, 2.0, 17715.0, 1.78, 0.02
+if A["smoke"]:  # the whole script in a few thousand steps
+    T_PLATE, T_REF, RAMP, T_END, T_RELAX = 0.02, 0.03, 0.02, 0.06, 0.005
+if not T_END > T_REF:
+    print("plate_load_yade: T_END = %g s is invalid: allowed > t_ref = %g s" % (T_END, T_REF), file=sys.stderr)
+    sys.exit(2)
+packing = readPacking(A["packing"]) if A["packing"] else None
+T_START = T_PLATE - T_RELAX if packing else 0.0
 
 grain = O.materials.append(FrictMat(young=1.0e9, poisson=0.25, frictionAngle=0.0, density=2650.0))
 wallm = O.materials.append(FrictMat(young=210.0e9, poisson=0.25, frictionAngle=0.0, density=7800.0))
@@ -38,17 +127,21 @@ for j in range(NT):
     for i in range(NT):
         O.bodies.append(utils.box(((i + 0.5) * s, (j + 0.5) * s, -0.5 * TH), (0.5 * s, 0.5 * s, 0.5 * TH),
                                   fixed=True, material=grain))
-H = 1.6
 for c, e in [((-0.025, 0.5, 0.5 * H), (0.025, 0.55, 0.5 * H + TH)), ((L + 0.025, 0.5, 0.5 * H), (0.025, 0.55, 0.5 * H + TH)),
              ((0.5, -0.025, 0.5 * H), (0.5, 0.025, 0.5 * H + TH)), ((0.5, L + 0.025, 0.5 * H), (0.5, 0.025, 0.5 * H + TH))]:
     O.bodies.append(utils.box(c, e, fixed=True, material=wallm))
 
-sp = pack.SpherePack()
-# r uniform in [0.02, 0.03]: rMean 0.025, rRelFuzz 0.2; 0.4 m x (1 - 0.40) / E[V] = about 3,530.
-n = sp.makeCloud((0.03, 0.03, 0.03), (L - 0.03, L - 0.03, H), rMean=0.025, rRelFuzz=0.2, num=3530, seed=1)
-sp.toSimulation(material=grain)
+if packing:
+    for x, y, z, r in packing:  # at rest: velocities and contact histories zero
+        O.bodies.append(utils.sphere((x, y, z), r, material=grain))
+else:
+    sp = pack.SpherePack()
+    # r uniform in [0.02, 0.03]: rMean 0.025, rRelFuzz 0.2; 0.4 m x (1 - 0.40) / E[V] = about 3,530.
+    sp.makeCloud((0.03, 0.03, 0.03), (L - 0.03, L - 0.03, H), rMean=0.025, rRelFuzz=0.2, num=3530, seed=1)
+    sp.toSimulation(material=grain)
 spheres = [b.id for b in O.bodies if isinstance(b.shape, Sphere)]
-print("yade: %d spheres" % len(spheres))
+print("yade: %d spheres (%s), dt = %g s, eta = %g, scene time %g to %g s"
+      % (len(spheres), "from " + A["packing"] if packing else "deposited from a cloud", A["dt"], ETA, T_START, T_END))
 
 O.engines = [
     ForceResetter(),
@@ -62,8 +155,8 @@ O.engines = [
     PyRunner(command="stage()", iterPeriod=1),
     NewtonIntegrator(damping=0.0, gravity=(0, 0, -10.0)),
 ]
-O.dt = 8.14e-6
-state = {"plate": None, "z_ref": None, "rows": [], "next": 0.0}
+O.dt = A["dt"]
+state = {"plate": None, "z_ref": None, "k": 0, "out": None, "wall0": time.time(), "report": T_START}
 
 
 def place_plate():
@@ -92,10 +185,16 @@ def place_plate():
     b.state.blockedDOFs = "xyXYZ"  # vertical translation only
     b.dynamic = True
     state["plate"] = cid
+    print("yade: t = %.4f s, plate placed on the highest sphere under it (top %.5f m)" % (O.time + T_START, top))
 
 
 def stage():
-    t = O.time
+    t = O.time + T_START
+    if t >= state["report"]:
+        w = time.time() - state["wall0"]
+        print("yade: t = %.3f s, %d steps, %.0f s wall, %.1f steps/s" % (t, O.iter, w, O.iter / max(w, 1e-9)))
+        sys.stdout.flush()
+        state["report"] += 0.1
     if state["plate"] is None and t >= T_PLATE:
         place_plate()
     if state["plate"] is None:
@@ -103,18 +202,21 @@ def stage():
     b = O.bodies[state["plate"]]
     if state["z_ref"] is None and t >= T_REF:
         state["z_ref"] = b.state.pos[2]
+        state["out"] = open(OUT + ".part", "w")
+        state["out"].write("t,F,plate_settlement\n")
     if state["z_ref"] is None:
         return
     F = F_MAX * min(1.0, (t - T_REF) / RAMP)
     O.forces.addF(state["plate"], (0, 0, -F))
-    if t >= state["next"]:
-        state["rows"].append((t, F, state["z_ref"] - b.state.pos[2]))
-        state["next"] = t + 0.01
+    # Rows on the grid t_ref + k 0.01 s (the first step at or after each), as subgrade samples.
+    if t >= T_REF + 0.01 * state["k"] - 1e-12:
+        state["out"].write("%.6f,%.3f,%.9g\n" % (t, F, state["z_ref"] - b.state.pos[2]))
+        state["out"].flush()
+        state["k"] += 1
     if t >= T_END:
-        with open(OUT, "w") as f:
-            f.write("t,F,plate_settlement\n")
-            for r in state["rows"]:
-                f.write("%.6f,%.3f,%.9g\n" % r)
+        state["out"].close()
+        os.replace(OUT + ".part", OUT)
+        print("yade: wrote %s (%d rows), %.0f s wall" % (OUT, state["k"], time.time() - state["wall0"]))
         O.pause()
 
 
