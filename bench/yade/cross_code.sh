@@ -12,9 +12,11 @@
 # instrument only, never a dependency of subgrade).
 #
 # Usage: bench/yade/cross_code.sh [BUILD] [OUT] [SEEDS...]   (defaults: build out/cross-code 1 2 3)
-# Environment: YADE_DT (Yade's time step, s; default 8.14e-6), T_END (end of both runs' hold read,
-# s; default 4.0), ETAS (default "0.05 0.5"), JOBS (default 2), YADE (default yade).
-# Example: YADE_DT=2.2e-5 bench/yade/cross_code.sh build out/cross-code 1 2 3
+# Environment: YADE_DT (Yade's time step [s]; default 4.407e-5, subgrade's step on quick: 0.25 of
+# the Rayleigh step, 5.4 times the script's own 8.14e-6, so that a Yade run takes ~15 min of CPU
+# instead of ~80; docs/validation.md shows what it changes), T_END (the time the hold is read at in
+# both codes [s]; default 4.0), ETAS (default "0.05 0.5"), JOBS (default 2), YADE (default yade).
+# Example: bench/yade/cross_code.sh build out/cross-code 1 2 3
 set -euo pipefail
 build=${1:-build} out=${2:-out/cross-code}
 shift $(($# > 2 ? 2 : $#)) || true
@@ -22,7 +24,7 @@ seeds=("$@")
 [ ${#seeds[@]} -gt 0 ] || seeds=(1 2 3)
 here=$(cd "$(dirname "$0")" && pwd)
 pl="$(cd "$(dirname "$build/plate-load")" 2>/dev/null && pwd)/plate-load"
-yade_dt=${YADE_DT:-8.14e-6} t_end=${T_END:-4.0} etas=${ETAS:-"0.05 0.5"} jobs=${JOBS:-2}
+yade_dt=${YADE_DT:-4.407e-5} t_end=${T_END:-4.0} etas=${ETAS:-"0.05 0.5"} jobs=${JOBS:-2}
 yade_bin=${YADE:-yade}
 [ -x "$pl" ] || { echo "cross_code: $build/plate-load not found (build first)" >&2; exit 2; }
 command -v "$yade_bin" > /dev/null || { echo "cross_code: '$yade_bin' not found (apt-get install yade)" >&2; exit 2; }
@@ -30,14 +32,16 @@ for s in "${seeds[@]}"; do
   [[ $s =~ ^[0-9]+$ ]] || { echo "cross_code: seed '$s' is invalid: allowed a non-negative integer" >&2; exit 2; }
 done
 mkdir -p "$out"
-recipe=(--set particles.deposition_friction=0 --set particles.deposition_rolling_friction=0
+# The recipe as --set words (a string: arrays do not cross `export` into the workers).
+recipe_str="--set particles.deposition_friction=0 --set particles.deposition_rolling_friction=0
   --set materials.rolling_model=yade --set plate.dofs=vertical --set materials.kr=298
-  --set materials.ktw=298)
+  --set materials.ktw=298"
 # subgrade's summary.json ends its run at loading.t_end; the hold is read at T_END in both codes.
 t_end_sg=$(python3 -c "print(max(5.0, $t_end))")
 
 deposit() {  # $1 seed
-  local d="$out/seed$1/deposit"
+  local d="$out/seed$1/deposit" recipe
+  read -ra recipe -d '' <<< "$recipe_str" || true
   [ -f "$d/specimen.txt" ] && return 0
   mkdir -p "$out/seed$1"
   nice -n 10 "$pl" --preset quick --scenario none --no-render --threads 1 --out "$d" \
@@ -45,7 +49,8 @@ deposit() {  # $1 seed
     echo "cross_code: seed $1 deposition failed (see $out/seed$1/deposit.log)" >&2
 }
 subgrade() {  # $1 seed, $2 eta
-  local d="$out/seed$1/subgrade_eta$2"
+  local d="$out/seed$1/subgrade_eta$2" recipe
+  read -ra recipe -d '' <<< "$recipe_str" || true
   [ -f "$d/fixed/summary.json" ] && return 0
   nice -n 10 "$pl" --preset quick --scenario fixed --no-render --threads 1 --out "$d" \
     --specimen "$out/seed$1/deposit/specimen.txt" "${recipe[@]}" --set materials.eta="$2" \
@@ -60,20 +65,18 @@ yaderun() {  # $1 seed, $2 eta
     echo "cross_code: yade seed $1 eta $2 failed (see ${f%.csv}.log)" >&2
 }
 job() {  # "kind seed [eta]"
-  set -- $1
-  case $1 in deposit) deposit "$2" ;; subgrade) subgrade "$2" "$3" ;; yade) yaderun "$2" "$3" ;; esac
+  local kind seed eta
+  read -r kind seed eta <<< "$1"
+  case $kind in deposit) deposit "$seed" ;; subgrade) subgrade "$seed" "$eta" ;; yade) yaderun "$seed" "$eta" ;; esac
 }
 export -f deposit subgrade yaderun job
-export pl out here yade_dt t_end t_end_sg yade_bin
-export recipe_str="${recipe[*]}"
-# Arrays do not cross `export`: the workers rebuild the recipe from its string.
-recipe_def='recipe=($recipe_str)'
+export pl out here yade_dt t_end t_end_sg yade_bin recipe_str
 
-printf 'deposit %s\n' "${seeds[@]}" | xargs -P "$jobs" -I{} bash -c "$recipe_def; job \"\$1\"" _ {}
+printf 'deposit %s\n' "${seeds[@]}" | xargs -P "$jobs" -I{} bash -c 'job "$1"' _ {}
 # The long Yade runs first, so that the short subgrade runs fill in beside them.
 {
   for s in "${seeds[@]}"; do for e in $etas; do echo "yade $s $e"; done; done
   for s in "${seeds[@]}"; do for e in $etas; do echo "subgrade $s $e"; done; done
-} | xargs -P "$jobs" -I{} bash -c "$recipe_def; job \"\$1\"" _ {}
+} | xargs -P "$jobs" -I{} bash -c 'job "$1"' _ {}
 
 python3 "$here/cross_code_table.py" "$out" "$t_end" "$etas" "${seeds[@]}"
