@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "apps/exit_codes.hpp"
@@ -166,7 +167,10 @@ int main(int argc, char** argv) {
           ->capture_default_str();
   app.add_option("--config", config_file, "a TOML config file instead of a preset")
       ->excludes(preset_opt);
-  app.add_option("--scenario", scenario, "fixed | viscoelastic | both")->capture_default_str();
+  app.add_option("--scenario", scenario,
+                 "fixed | viscoelastic | both | none (none: settle or reuse the specimen, write "
+                 "config.toml, settled.ckpt and specimen.txt, run no scenario)")
+      ->capture_default_str();
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--set", overrides, "override a parameter: section.key=value (repeatable)");
   auto* threads_opt = app.add_option(
@@ -178,8 +182,9 @@ int main(int argc, char** argv) {
       "replace the results of another configuration in the output directory (refused without it)");
   app.add_option("--specimen", specimen,
                  "start from this settled.ckpt (same geometry, particles, materials, plate, "
-                 "gravity, time step and "
-                 "times to t_ref; loading, foundation and outputs may differ)");
+                 "gravity, time step and times to t_ref; loading, foundation and outputs may "
+                 "differ), or from a packing file (x y z r [m] per line: a specimen.txt, Yade's "
+                 "export.textExt), which means --set particles.packing=FILE");
   app.add_option("--stop-at", stop_at,
                  "stop with a checkpoint at this simulated time [s] (resume later)");
   app.add_option("--renders", renders, "where the figures go")->capture_default_str();
@@ -279,7 +284,21 @@ int main(int argc, char** argv) {
     opt.out_dir = out_dir;
     opt.resume = resume;
     opt.force = force;
-    opt.specimen = specimen;
+    if (!specimen.empty()) {
+      // A checkpoint by its content (the magic), anything else is read as a packing file.
+      std::error_code ec;
+      if (!fs::is_regular_file(specimen, ec))
+        throw InputError({"--specimen " + specimen +
+                          " is not a file: allowed a settled.ckpt or a packing file (x y z r [m] "
+                          "per line)"});
+      if (scenarios::isCheckpointFile(specimen))
+        opt.specimen = specimen;
+      else if (!cfg.packing.empty() && cfg.packing != specimen)
+        throw InputError({"--specimen " + specimen + " is a packing file but particles.packing = " +
+                          cfg.packing + ": allowed one of them"});
+      else
+        cfg.packing = specimen;
+    }
     opt.stop_at = stop_at;
     opt.interrupt = &g_interrupt;
     opt.check_only = check;
@@ -288,9 +307,11 @@ int main(int argc, char** argv) {
       opt.scenarios = {scenarios::PlateScenario::Fixed};
     else if (scenario == "viscoelastic")
       opt.scenarios = {scenarios::PlateScenario::Viscoelastic};
+    else if (scenario == "none")
+      opt.scenarios.clear();  // the specimen only
     else if (scenario != "both")
       throw InputError(
-          {"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both"});
+          {"--scenario " + scenario + " is unknown: allowed fixed, viscoelastic, both, none"});
     if (check) {
       // The same checks as a run, in the same order (runPlateLoad), and nothing written.
       const scenarios::CheckedInput in = scenarios::checkInput(cfg, opt);
@@ -336,8 +357,11 @@ int main(int argc, char** argv) {
           s.tiles_force_cv_footprint, s.particle_steps_per_second, s.wall_seconds);
       if (s.din) printDinResult(s.name, s.din_result);
     }
+    if (opt.scenarios.empty())
+      std::printf("  no scenario run (--scenario none): the settled specimen is %s\n",
+                  (fs::path(out_dir) / "settled.ckpt").c_str());
     std::printf("  outputs in %s\n", out_dir.c_str());
-    if (complete && !no_render) {
+    if (complete && !no_render && !opt.scenarios.empty()) {
       // The simulation's worlds are gone, but glibc keeps part of their freed heap mapped: hand it
       // back before the renderer allocates its own (measured on a shortened paper-preset run: peak
       // resident size 469,416 kB without, 420,168 kB with; the renderer alone peaks at 358,816 kB).
