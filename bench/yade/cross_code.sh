@@ -5,7 +5,8 @@
 # only):
 #   1. subgrade deposits (--scenario none) and exports SEED/deposit/specimen.txt (at t_plate);
 #   2. for eta = 0.05 and 0.5, subgrade runs the fixed scenario from that specimen.txt
-#      (SEED/subgrade_etaE/) and Yade runs bench/yade/plate_load_yade.py on it (SEED/yade_etaE.csv);
+#      (SEED/subgrade_etaE/) and Yade runs bench/yade/plate_load_yade.py on it
+#      (SEED/yade_etaE_dtYADE_DT.csv);
 #   3. a Markdown table: the plate settlement at 17.4 kN and at t = T_END in both codes.
 # Resumable: a run whose result exists is skipped (Yade writes its CSV only when done). At most
 # JOBS (2) processes at a time, each on one thread under nice -n 10; Yade needs `yade` (a measuring
@@ -13,9 +14,10 @@
 #
 # Usage: bench/yade/cross_code.sh [BUILD] [OUT] [SEEDS...]   (defaults: build out/cross-code 1 2 3)
 # Environment: YADE_DT (Yade's time step [s]; default 4.407e-5, subgrade's step on quick: 0.25 of
-# the Rayleigh step, 5.4 times the script's own 8.14e-6, so that a Yade run takes ~15 min of CPU
-# instead of ~80; docs/validation.md shows what it changes), T_END (the time the hold is read at in
-# both codes [s]; default 4.0), ETAS (default "0.05 0.5"), JOBS (default 2), YADE (default yade).
+# the Rayleigh step, so that a Yade run takes ~11 min of CPU instead of ~57 at the script's own
+# 8.14e-6; halving it moved nothing up to 3.9 kN, see docs/validation.md), T_END (the time the hold
+# is read at in both codes [s]; default 4.0), ETAS (default "0.05 0.5"), JOBS (default 2), YADE
+# (default yade).
 # Example: bench/yade/cross_code.sh build out/cross-code 1 2 3
 set -euo pipefail
 build=${1:-build} out=${2:-out/cross-code}
@@ -32,6 +34,9 @@ for s in "${seeds[@]}"; do
   [[ $s =~ ^[0-9]+$ ]] || { echo "cross_code: seed '$s' is invalid: allowed a non-negative integer" >&2; exit 2; }
 done
 mkdir -p "$out"
+# Two commands on one OUT would restart each other's unfinished runs.
+exec 9> "$out/.lock"
+flock -n 9 || { echo "cross_code: another cross_code.sh is running into $out" >&2; exit 2; }
 # The recipe as --set words (a string: arrays do not cross `export` into the workers).
 recipe_str="--set particles.deposition_friction=0 --set particles.deposition_rolling_friction=0
   --set materials.rolling_model=yade --set plate.dofs=vertical --set materials.kr=298
@@ -58,7 +63,7 @@ subgrade() {  # $1 seed, $2 eta
     echo "cross_code: subgrade seed $1 eta $2 failed (see $d.log)" >&2
 }
 yaderun() {  # $1 seed, $2 eta
-  local f="$out/seed$1/yade_eta$2.csv"
+  local f="$out/seed$1/yade_eta$2_dt$yade_dt.csv"
   [ -f "$f" ] && return 0
   nice -n 10 "$yade_bin" -n -x "$here/plate_load_yade.py" "$2" "$f" "$t_end" \
     --packing "$out/seed$1/deposit/specimen.txt" --dt "$yade_dt" > "${f%.csv}.log" 2>&1 ||
@@ -79,4 +84,4 @@ printf 'deposit %s\n' "${seeds[@]}" | xargs -P "$jobs" -I{} bash -c 'job "$1"' _
   for s in "${seeds[@]}"; do for e in $etas; do echo "subgrade $s $e"; done; done
 } | xargs -P "$jobs" -I{} bash -c 'job "$1"' _ {}
 
-python3 "$here/cross_code_table.py" "$out" "$t_end" "$etas" "${seeds[@]}"
+python3 "$here/cross_code_table.py" "$out" "$t_end" "$etas" "$yade_dt" "${seeds[@]}"

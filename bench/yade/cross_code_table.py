@@ -1,7 +1,7 @@
 """The table of bench/yade/cross_code.sh: plate settlement at 17.4 kN and at t = T_END, Yade against
-subgrade, per seed and eta, from OUT/seedS/{yade_etaE.csv, subgrade_etaE/fixed/timeseries.csv}.
+subgrade, per seed and eta, from OUT/seedS/{yade_etaE_dtDT.csv, subgrade_etaE/fixed/timeseries.csv}.
 
-Usage: python3 bench/yade/cross_code_table.py OUT T_END "ETAS" SEED...
+Usage: python3 bench/yade/cross_code_table.py OUT T_END "ETAS" DT SEED...   (DT: Yade's step as named)
 
 Both files have the columns t [s], F [N], plate_settlement [m, positive down since t_ref], one row
 every 0.01 s; the settlement at 17.4 kN is interpolated linearly in F on the ramp, that at T_END
@@ -37,14 +37,14 @@ def pct(a, b):
 
 
 def main(argv):
-    out, t_end, etas, seeds = argv[1], float(argv[2]), argv[3].split(), argv[4:]
+    out, t_end, etas, dt, seeds = argv[1], float(argv[2]), argv[3].split(), argv[4], argv[5:]
     print("| seed | eta | Yade, 17.4 kN [mm] | subgrade, 17.4 kN [mm] | difference | "
           "Yade, t = %g s [mm] | subgrade, t = %g s [mm] | difference |" % (t_end, t_end))
     print("|---|---|---|---|---|---|---|---|")
     worst = 0.0
     for s in seeds:
         for e in etas:
-            yf = os.path.join(out, "seed" + s, "yade_eta%s.csv" % e)
+            yf = os.path.join(out, "seed" + s, "yade_eta%s_dt%s.csv" % (e, dt))
             sf = os.path.join(out, "seed" + s, "subgrade_eta%s" % e, "fixed", "timeseries.csv")
             y = rows(yf) if os.path.exists(yf) else []
             g = rows(sf) if os.path.exists(sf) else []

@@ -2,6 +2,7 @@
 # instrument for the cross-check with subgrade (never a dependency of the project).
 #
 #   yade -n -x bench/yade/plate_load_yade.py ETA OUT.csv [T_END [smoke]] [--packing FILE] [--dt S]
+#        [--relax S]
 #
 # Deposition mode (no --packing): Yade deposits its own layer from a cloud, e.g.
 #   `yade -n -x bench/yade/plate_load_yade.py 0.05 out/yade_eta0.05.csv 4.0` (about 500,000 steps:
@@ -14,6 +15,7 @@
 #   0        deposition from the cloud, frictionless   /  -
 #   1.48     -                                         /  the packing placed at rest (T_START),
 #                                                         0.02 s of frictionless relaxation
+#                                                         (--relax S: S s; 0 = placed at 1.5)
 #   1.5      t_plate: friction 0.577 on every interaction (and new ones), the plate placed 1 mm
 #            above the highest sphere under it (as subgrade's import places the specimen at 1.5)
 #   2.0      t_ref: plate position stored, load ramp to 17,715 N in 1.78 s (17.4 kN at 3.748 s)
@@ -42,12 +44,12 @@ MU = 0.577
 
 
 def parseArgs(argv):
-    opts = {"packing": None, "dt": 8.14e-6}
+    opts = {"packing": None, "dt": 8.14e-6, "relax": 0.02}
     pos = []
     k = 0
     while k < len(argv):
         a = argv[k]
-        if a in ("--packing", "--dt"):
+        if a in ("--packing", "--dt", "--relax"):
             if k + 1 >= len(argv):
                 sys.exit("plate_load_yade: %s needs a value" % a)
             opts[a[2:]] = argv[k + 1]
@@ -55,10 +57,14 @@ def parseArgs(argv):
         else:
             pos.append(a)
             k += 1
-    try:
-        opts["dt"] = float(opts["dt"])
-    except ValueError:
-        opts["dt"] = float("nan")
+    for key in ("dt", "relax"):
+        try:
+            opts[key] = float(opts[key])
+        except ValueError:
+            opts[key] = float("nan")
+    if not (0.0 <= opts["relax"] <= 1.0):
+        print("plate_load_yade: --relax %s is invalid: allowed 0 to 1 s" % opts["relax"], file=sys.stderr)
+        sys.exit(2)
     if not (opts["dt"] > 0.0 and opts["dt"] < 1e-4):
         print("plate_load_yade: --dt %s is invalid: allowed 0 < dt < 1e-4 s" % opts["dt"], file=sys.stderr)
         sys.exit(2)
@@ -109,7 +115,7 @@ def readPacking(path):
 
 A = parseArgs(sys.argv[1:])
 ETA, OUT, T_END = A["eta"], A["out"], A["t_end"]
-T_PLATE, T_REF, F_MAX, RAMP, T_RELAX = 1.5, 2.0, 17715.0, 1.78, 0.02
+T_PLATE, T_REF, F_MAX, RAMP, T_RELAX = 1.5, 2.0, 17715.0, 1.78, A["relax"]
 if A["smoke"]:  # the whole script in a few thousand steps
     T_PLATE, T_REF, RAMP, T_END, T_RELAX = 0.02, 0.03, 0.02, 0.06, 0.005
 if not T_END > T_REF:
