@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
       "results of another "
       "configuration (--out NEW or --force); reuses DIR/settled.ckpt or --specimen FILE when only "
       "the loading, "
-      "foundation or outputs differ."};
+      "foundation or outputs differ. Parameter studies: plate-load sweep TABLE (GNU parallel or "
+      "--slurm) and plate-load collect DIR; each has its own --help."};
   app.require_subcommand(0, 1);
   std::string preset = "quick", config_file, scenario = "both", out_dir = "out/plate-load",
               renders = "renders";

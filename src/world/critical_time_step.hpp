@@ -49,6 +49,21 @@ inline double rollingStiffness(const rheology::HertzMindlinPair& pair, double kt
   return 0.0;
 }
 
+/// The Gershgorin row bound of a sphere's rotation from one Hertz-Mindlin contact [1/s^2]: the
+/// tangential spring kt [N/m] at the lever arm r [m] plus the bending stiffness kr [N m/rad],
+/// coupled to the sphere's own translation (mass m [kg], inertia I [kg m^2]) and, for a movable
+/// partner (finite m_partner), to its translation and, for a sphere (finite r_partner), to its
+/// rotation (inertia I_partner).
+inline double sphereRotationRow(double kt, double kr, double r, double m, double I,
+                                double m_partner, double r_partner, double I_partner) {
+  double l = (kt * r * r + kr) / I + kt * r / std::sqrt(m * I);
+  if (std::isfinite(m_partner)) {
+    l += kt * r / std::sqrt(I * m_partner);
+    if (std::isfinite(r_partner)) l += (kt * r * r_partner + kr) / std::sqrt(I * I_partner);
+  }
+  return l;
+}
+
 /// kc of a contact with this model [N/m]; effective_radius [m] and overlap [m] are read by
 /// Hertz-Mindlin only (see hertzEffectiveRadius); 0 for Kind::None.
 inline double criticalStiffness(const ContactModel& model, double effective_radius,

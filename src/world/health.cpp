@@ -56,14 +56,10 @@ double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& wor
     for (int side = 0; side < 2; ++side) {
       const BodyId i = side ? bb : a, j = side ? a : bb;
       if (b.inv_mass[i] == 0.0 || b.kind[i] != ShapeKind::Sphere) continue;
-      const double I_i = b.inertia_body[i](0, 0), r_i = b.radius[i];
-      double l = (kt * r_i * r_i + kr) / I_i + kt * r_i / std::sqrt(b.mass[i] * I_i);
-      if (b.inv_mass[j] > 0.0) {
-        l += kt * r_i / std::sqrt(I_i * b.mass[j]);
-        if (b.kind[j] == ShapeKind::Sphere)
-          l += (kt * r_i * b.radius[j] + kr) / std::sqrt(I_i * b.inertia_body[j](0, 0));
-      }
-      lambda_rot[i] += l;
+      const bool movable = b.inv_mass[j] > 0.0, sphere = b.kind[j] == ShapeKind::Sphere;
+      lambda_rot[i] += sphereRotationRow(kt, kr, b.radius[i], b.mass[i], b.inertia_body[i](0, 0),
+                                         movable ? b.mass[j] : kInf, sphere ? b.radius[j] : kInf,
+                                         sphere ? b.inertia_body[j](0, 0) : kInf);
     }
   }
   for (const auto& cb : in.callbacks) cb->addStiffness(k_body);

@@ -72,13 +72,22 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
   double dt_c = kInf;
   const char* worst = "";
   for (const Partner& q : partners) {
-    const auto pair = rheology::makeHertzMindlinPair(hertzMaterial(c.particles),
-                                                     hertzMaterial(q.material), c.restitution);
+    const auto pair = rheology::makeHertzMindlinPair(
+        hertzMaterial(c.particles), hertzMaterial(q.material), c.restitution, rollingParams(c));
     // The pair's face_radius_factor is 1 here: with materials.face_radius = "yade" the world's
     // faces are softer (a smaller R*), so this estimate stays on the safe side.
     const double kc = world::criticalStiffness(
         pair, world::hertzEffectiveRadius(pair, q.radius, c.r_min), overlap);
-    const double dt_q = world::singleContactCriticalTimeStep(kc, m_p, q.mass);
+    // The sphere's rotation row (tangential and rolling springs), as the health check counts it.
+    const double R_star = world::hertzEffectiveRadius(pair, q.radius, c.r_min);
+    const double kt =
+        rheology::hertzNormalStiffness(pair, R_star, overlap) * 4.0 * pair.G_star / pair.E_star;
+    const double kr =
+        world::rollingStiffness(pair, kt, R_star, rheology::meanRadius(q.radius, c.r_min));
+    const double I_p = 0.4 * m_p * c.r_min * c.r_min;
+    const double dt_rot = world::criticalTimeStep(
+        world::sphereRotationRow(kt, kr, c.r_min, m_p, I_p, q.mass, q.radius, I_p));
+    const double dt_q = std::min(world::singleContactCriticalTimeStep(kc, m_p, q.mass), dt_rot);
     if (dt_q < dt_c) {
       dt_c = dt_q;
       worst = q.name;

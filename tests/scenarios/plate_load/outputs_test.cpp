@@ -178,14 +178,15 @@ TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritt
               has(p[0], "56.72 times") && has(p[0], "time.dt_fraction = 0.15"))
       << p[0];
   // Below the Rayleigh step but above one particle-plate contact at the 20 % overlap limit
-  // (0.428 of the Rayleigh step for these materials).
+  // (0.323 of the Rayleigh step for these materials: the particle's rotation row, tangential and
+  // rolling springs, is the stiffest).
   c.dt = 0.0;
   c.dt_fraction = 0.6;
   p = timeStepProblems(c, false);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_TRUE(has(p[0], "time.dt_fraction [-] = 0.6") && has(p[0], "particle-plate contact"))
       << p[0];
-  c.dt_fraction = 0.4;
+  c.dt_fraction = 0.3;
   EXPECT_TRUE(timeStepProblems(c, false).empty());
   // A rigid Maxwell spring leaves the Kelvin-Voigt dashpot as c2/dt = 2.8e8 N/m on a 0.083 kg
   // tile: critical 3.4e-5 s < dt. Only a run with the viscoelastic scenario is concerned.
@@ -233,7 +234,8 @@ TEST(PlateLoadTimeStep, StepsAboveTheCriticalOnesAreRefusedBeforeAnythingIsWritt
     ws.dt = 1.01 * estimate;
     ws.verlet_distance = 0.005;
     world::DemWorld w(ws);
-    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution);
+    setGranularContactModels(w, c.particles, c.tiles, c.plate_material, c.walls, c.restitution,
+                             rollingParams(c));
     world::SphereDef d;
     d.radius = c.r_min;
     d.density = c.particles.density;

@@ -23,8 +23,9 @@ void write(const fs::path& file, const std::string& text) {
 std::string summaryJson(double s_fmax, double s_end, double creep, double bal, double cv) {
   std::ostringstream s;
   s << "{\"plate\": {\"settlement_at_F_max_m\": " << s_fmax << ", \"settlement_end_m\": " << s_end
-    << ", \"creep_m\": " << creep << "}, \"balance\": {\"hold_mean_relative_error\": " << bal
-    << "}, \"tiles_force_cv_under_plate\": " << cv << "}";
+    << ", \"creep_m\": " << creep << ", \"settlement_at_F_max_from_seating_m\": " << 0.5 * s_fmax
+    << "}, \"balance\": {\"hold_mean_relative_error\": " << bal
+    << "}, \"tiles_force_cv_under_plate\": " << cv << ", \"layer\": {\"porosity\": 0.395}}";
   return s.str();
 }
 
@@ -83,12 +84,14 @@ TEST_F(SweepResults, SweepCsvFollowsTheContract) {
             "row,name,folder,status,exit_code,preset,particles.seed,loading.F_max,"
             "fixed.settlement_F_max_m,fixed.settlement_end_m,fixed.creep_hold_m,fixed.balance_rel,"
             "fixed.tile_force_cv,fixed.ev1_Pa,fixed.ev2_Pa,fixed.ev2_ev1,"
+            "fixed.settlement_F_max_seated_m,fixed.porosity,"
             "viscoelastic.settlement_F_max_m,viscoelastic.settlement_end_m,"
             "viscoelastic.creep_hold_m,viscoelastic.balance_rel,viscoelastic.tile_force_cv,"
-            "viscoelastic.ev1_Pa,viscoelastic.ev2_Pa,viscoelastic.ev2_ev1,wall_s");
+            "viscoelastic.ev1_Pa,viscoelastic.ev2_Pa,viscoelastic.ev2_ev1,"
+            "viscoelastic.settlement_F_max_seated_m,viscoelastic.porosity,wall_s");
   EXPECT_EQ(row,
-            "1,a,runs/a,ok,0,tiny,1,10000,0.005,0.006,1e-04,2e-05,1.5,,,,0.009,0.01,2e-04,"
-            "-1e-05,0.4,,,,12.5");
+            "1,a,runs/a,ok,0,tiny,1,10000,0.005,0.006,1e-04,2e-05,1.5,,,,0.0025,0.395,0.009,0.01,"
+            "2e-04,-1e-05,0.4,,,,0.0045,0.395,12.5");
 }
 
 TEST_F(SweepResults, EnsembleCsvHoldsTheStatisticsOfEachGroup) {
