@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "core/error.hpp"
 #include "render/figure_parts.hpp"
@@ -118,7 +119,28 @@ void drawPanel(Canvas& cv, const PixelRect& cell, const EnsemblePanel& panel, co
                 loadSettlementColor(b.scenario));
   cv.unclip();
   drawAxes(cv, ax, xt, yt, true, "plate load F [kN]", "plate settlement s [mm]", st);
-  cv.text(panel.title, lay.frame.left, cell.top + 45, st.label_font, kInk);
+  // A long title (several keys, ten seeds) goes on two lines at its "; " and, if still too wide,
+  // in a smaller font: it must not run into the next panel.
+  std::string l1 = panel.title, l2;
+  const int room = static_cast<int>(cell.right - lay.frame.left) - 20;
+  int size = st.label_font;
+  if (cv.measure(l1, size).width > room) {
+    const auto k = l1.find("; ");
+    if (k != std::string::npos) {
+      l2 = l1.substr(k + 2);
+      l1.resize(k);
+    }
+  }
+  const auto widest = [&](int px) {
+    return std::max(cv.measure(l1, px).width, l2.empty() ? 0 : cv.measure(l2, px).width);
+  };
+  while (size > 14 && widest(size) > room) size -= 2;
+  if (l2.empty()) {
+    cv.text(l1, lay.frame.left, cell.top + 45, size, kInk);
+  } else {
+    cv.text(l1, lay.frame.left, cell.top + 45 - 0.6 * size, size, kInk);
+    cv.text(l2, lay.frame.left, cell.top + 45 + 0.6 * size, size, kInk);
+  }
 
   double y = lay.legend_top;
   const double lx = lay.frame.left;
