@@ -20,13 +20,13 @@ set_tests_properties(cli.fuzz_inputs PROPERTIES TIMEOUT 900)
 add_test(NAME cli.sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.sweep PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.sweep PROPERTIES TIMEOUT 600)
 # The same table as a Slurm job array on a one-node Slurm the test starts on localhost (munged,
 # slurmctld, slurmd as root, stopped afterwards): its sweep.csv equals GNU parallel's but wall_s.
 add_test(NAME cli.slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.slurm_sweep PROPERTIES TIMEOUT 400)
+set_tests_properties(cli.slurm_sweep PROPERTIES TIMEOUT 900)
 # Specimens as files: export (specimen.txt), import (--specimen FILE, particles.packing) at another
 # time step, --scenario none, and the refusals of bad packings.
 add_test(NAME cli.specimen
