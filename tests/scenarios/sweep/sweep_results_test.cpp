@@ -40,7 +40,10 @@ void finishedRow(const fs::path& folder, const SweepRow& row, double f, bool din
 
 class SweepResults : public ::testing::Test {
  protected:
-  fs::path dir = fs::path(::testing::TempDir()) / "sweep_results_test";
+  // One folder per test: ctest runs the tests of this fixture as parallel processes.
+  fs::path dir = fs::path(::testing::TempDir()) /
+                 (std::string("sweep_results_test_") +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
   void SetUp() override { fs::remove_all(dir); }
   void TearDown() override { fs::remove_all(dir); }
 };
