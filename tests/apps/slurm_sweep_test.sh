@@ -82,16 +82,8 @@ done
   exit 1
 }
 
-# --- the table of sweep_test.sh, through Slurm and through GNU parallel
-cat > "$tmp/six.table" <<'TABLE'
-description preset particles.seed loading.F_max time.t_plate time.t_ref loading.ramp_time loading.t_end output.vtk_interval
-s1_f10k  tiny 1 10000 0.3 0.5 0.1 0.7 0
-s1_f14k  tiny 1 14000 0.3 0.5 0.1 0.7 0
-s1_f18k  tiny 1 17715 0.3 0.5 0.1 0.7 0
-s2_f10k  tiny 2 10000 0.3 0.5 0.1 0.7 0
-s2_f14k  tiny 2 14000 0.3 0.5 0.1 0.7 0
-s2_f18k  tiny 2 17715 0.3 0.5 0.1 0.7 0
-TABLE
+# --- the fixture table six_tiny.table (also sweep_test.sh's), through Slurm and through GNU parallel
+cp "$(dirname "$0")/six_tiny.table" "$tmp/six.table"
 "$pl" sweep "$tmp/six.table" --out "$tmp/slurm" --threads-per-job 1 --slurm > "$tmp/write.log" 2>&1 ||
   { fail "sweep --slurm: $(cat "$tmp/write.log")"; exit 1; }
 grep -q '^#SBATCH --array=1-6$' "$tmp/slurm/sweep.sbatch" || fail "no array of 6 in sweep.sbatch"

@@ -37,17 +37,8 @@ bad bad_value 'preset particles.r_min\ntiny nan\n' 'particles.r_min [m] = nan is
 bad duplicate 'description preset\na tiny\na tiny\n' "description 'a' repeats line 2's"
 bad no_rows '# nothing\npreset particles.seed\n' 'has no rows'
 
-# --- the table
-cat > "$tmp/six.table" <<'TABLE'
-# 2 specimens (seeds) x 3 loads on a shortened timeline of the tiny preset
-description preset particles.seed loading.F_max time.t_plate time.t_ref loading.ramp_time loading.t_end output.vtk_interval
-s1_f10k  tiny 1 10000 0.3 0.5 0.1 0.7 0
-s1_f14k  tiny 1 14000 0.3 0.5 0.1 0.7 0
-s1_f18k  tiny 1 17715 0.3 0.5 0.1 0.7 0
-s2_f10k  tiny 2 10000 0.3 0.5 0.1 0.7 0
-s2_f14k  tiny 2 14000 0.3 0.5 0.1 0.7 0
-s2_f18k  tiny 2 17715 0.3 0.5 0.1 0.7 0
-TABLE
+# --- the fixture table: 2 seeds x 3 loads on a shortened tiny timeline
+cp "$(dirname "$0")/six_tiny.table" "$tmp/six.table"
 dir=$tmp/sweep
 cmd=("$pl" sweep "$tmp/six.table" --out "$dir" --jobs 2 --threads-per-job 1)
 
