@@ -40,6 +40,8 @@ function(subgrade_warnings tgt)
     -Wno-restrict)  # GCC 12 false positives inside std::string (GCC bug 105329)
 endfunction()
 
+include(GNUInstallDirs)  # before src/core: its data-folder paths
+
 add_subdirectory(src/core)
 add_subdirectory(src/rheology)
 add_subdirectory(src/reference)
@@ -49,6 +51,7 @@ add_subdirectory(src/scenarios)
 add_subdirectory(src/bench)
 add_subdirectory(src/render)
 add_subdirectory(src/apps)
+include(cmake/subgrade_install.cmake)
 
 if(SUBGRADE_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,5 @@ set_target_properties(soft-contact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 
 add_executable(plate-load plate_load_main.cpp sweep_command.cpp sweep_process.cpp)
 target_link_libraries(plate-load PRIVATE subgrade_sweep subgrade_bench subgrade_scenarios subgrade_io subgrade_render CLI11::CLI11)
-target_compile_definitions(plate-load PRIVATE SUBGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 subgrade_warnings(plate-load)
 set_target_properties(plate-load PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,6 +15,7 @@
 #include "apps/guarded_main.hpp"
 #include "apps/sweep_command.hpp"
 #include "bench/bench_scene.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "render/figures.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
@@ -25,16 +26,27 @@ using namespace subgrade;
 
 namespace {
 
-/// A relative asset path is looked up in the working directory, then in the source tree this
-/// binary was built from; saying so on stderr when the source tree's copy is the one used.
+/// A data file (a preset, the plate mesh) by findDataFile; saying so on stderr when the source
+/// tree's copy is the one used (a build-tree binary run elsewhere). An empty path is left to the
+/// configuration's checks.
 fs::path resolveAsset(const fs::path& p, const char* what) {
-  if (p.is_absolute() || fs::exists(p)) return p;
-  const fs::path in_tree = fs::path(SUBGRADE_SOURCE_DIR) / p;
-  if (!fs::exists(in_tree)) return p;
-  std::fprintf(stderr,
-               "plate-load: %s: %s is not in the working directory; using the source tree's %s\n",
-               what, p.c_str(), in_tree.c_str());
-  return in_tree;
+  if (p.empty()) return p;
+  const DataFile f = locateDataFile(p, what);
+  if (f.origin == DataFileOrigin::SourceTree)
+    std::fprintf(stderr,
+                 "plate-load: %s: %s is not in the working directory; using the source tree's %s\n",
+                 what, p.c_str(), f.path.c_str());
+  return f.path;
+}
+
+/// The preset's file; an unknown name is an error listing the presets and where it was looked for.
+fs::path presetPath(const std::string& preset) {
+  try {
+    return resolveAsset("assets/presets/" + preset + ".toml", "--preset");
+  } catch (const InputError& e) {
+    throw InputError({"--preset " + preset + " is unknown: allowed paper, quick, tiny (" +
+                      e.problems().front() + ")"});
+  }
 }
 
 /// Raised by SIGINT/SIGTERM: the run stops after the current step with a checkpoint.
@@ -266,12 +278,7 @@ int main(int argc, char** argv) {
     }
     // The simulation.
     scenarios::PlateLoadConfig cfg;
-    const fs::path file = config_file.empty()
-                              ? resolveAsset("assets/presets/" + preset + ".toml", "--preset")
-                              : fs::path(config_file);
-    if (config_file.empty() && !fs::exists(file))
-      throw InputError({"--preset " + preset + " is unknown: allowed paper, quick, tiny (no " +
-                        file.string() + ")"});
+    const fs::path file = config_file.empty() ? presetPath(preset) : fs::path(config_file);
     cfg = scenarios::loadPlateLoadConfig(file);
     scenarios::applyOverrides(cfg, overrides);
     if (threads_opt->count() > 0) {

@@ -18,6 +18,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/guarded_main.hpp"
 #include "apps/sweep_process.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "io/output_file.hpp"
 #include "render/figure_sweep.hpp"
@@ -36,12 +37,14 @@ constexpr const char* kProgram = "plate-load";
 /// The copy of the table in a sweep folder: what sweep-task and collect read.
 constexpr const char* kTableCopy = "sweep.table";
 
-/// A relative asset (a preset, the plate mesh) is looked up as plate-load's main does: in the
-/// working directory, then in the source tree this binary was built from.
+/// A data file (a preset, the plate mesh) found as plate-load's main finds it (findDataFile), or
+/// the path as given when it is nowhere: the row's own checks then name it.
 fs::path resolveAsset(const fs::path& p) {
-  if (p.is_absolute() || fs::exists(p)) return p;
-  const fs::path in_tree = fs::path(SUBGRADE_SOURCE_DIR) / p;
-  return fs::exists(in_tree) ? in_tree : p;
+  try {
+    return findDataFile(p, "data file");
+  } catch (const InputError&) {
+    return p;
+  }
 }
 
 fs::path presetFile(const std::string& name) {

@@ -1,3 +1,3 @@
 subgrade_test(core_test
-  SOURCES mesh_test.cpp parallel_test.cpp
+  SOURCES mesh_test.cpp parallel_test.cpp data_files_test.cpp
   LIBS subgrade_core subgrade_parallel)
