@@ -14,8 +14,7 @@ endforeach()
 install(TARGETS plate-load soft-contact make-packing render-figures
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${subgrade_library_targets} EXPORT subgradeTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/subgrade)
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})  # include/subgrade: subgrade::core carries it
 
 # Headers keep their src/ layout under include/subgrade/: they include each other as
 # "world/dem_world.hpp", so a consumer writes the same includes as the project. The apps' headers

@@ -54,11 +54,12 @@ std::vector<fs::path> dataSearchDirs() {
 
 DataFile locateDataFile(const fs::path& relative, std::string_view what) {
   if (pathExists(relative)) return {relative, DataFileOrigin::AsGiven};
+  if (relative.is_absolute())
+    throw InputError({std::string(what) + ": " + relative.string() +
+                      " does not exist (an absolute path is not looked up elsewhere)"});
   std::error_code ec;
-  std::string searched = relative.is_absolute()
-                             ? relative.string()
-                             : "the working directory (" + fs::current_path(ec).string() + ")";
-  if (!relative.is_absolute() && !relative.empty()) {
+  std::string searched = "the working directory (" + fs::current_path(ec).string() + ")";
+  if (!relative.empty()) {
     const char* env = std::getenv("SUBGRADE_DATA_DIR");
     const bool has_env = env != nullptr && *env != '\0';
     const fs::path exe_dir = dataDirOfExecutable();

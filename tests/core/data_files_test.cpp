@@ -105,5 +105,7 @@ TEST_F(DataFilesTest, AMissingFileNamesWhatThePathAndEveryPlaceSearched) {
       << msg;
   // An absolute path is not looked up elsewhere.
   const std::string abs = failure("/nonexistent/plate.obj", "plate.mesh");
-  EXPECT_NE(abs.find("plate.mesh: /nonexistent/plate.obj"), std::string::npos) << abs;
+  EXPECT_NE(abs.find("plate.mesh: /nonexistent/plate.obj does not exist"), std::string::npos)
+      << abs;
+  EXPECT_EQ(abs.find(SUBGRADE_SOURCE_DIR), std::string::npos) << abs;
 }

@@ -4,11 +4,14 @@
 # about a source path; a broken installed preset is the one it refuses), and an external CMake
 # project finds the package with find_package(subgrade), builds against it and checks a closed
 # form. No network.
-# Usage: install_test.sh BUILD_DIR SOURCE_DIR CXX_COMPILER
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR CXX_COMPILER [CMAKE [CONSUMER_FLAGS]]
+# (CONSUMER_FLAGS: compile and link flags the installed static libraries need, e.g. the sanitizers)
 set -uo pipefail
 build=${1:?usage: install_test.sh BUILD_DIR SOURCE_DIR CXX_COMPILER}
 src=$(cd "${2:?}" && pwd)
 cxx=${3:?}
+cmake=${4:-cmake}
+flags=${5:-}
 tmp=$(mktemp -d /tmp/subgrade_install_test.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 unset SUBGRADE_DATA_DIR
@@ -16,7 +19,7 @@ fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 prefix=$tmp/prefix
-if ! cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1; then
+if ! "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1; then
   cat "$tmp/install.log"; echo "FAIL: cmake --install"; exit 1
 fi
 for f in bin/plate-load bin/soft-contact bin/make-packing bin/render-figures \
@@ -56,9 +59,10 @@ if [ "$got" -ne 2 ] || ! grep -q "installed_copy_marker" "$tmp/broken.err"; then
   fail "a broken installed preset -> status $got (want 2 naming installed_copy_marker): $(cat "$tmp/broken.err")"
 fi
 # An external project: find_package(subgrade), the Burgers support in its own world.
-if ! cmake -S "$src/tests/install/consumer" -B "$tmp/consumer" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$moved" >"$tmp/consumer.log" 2>&1 ||
-   ! cmake --build "$tmp/consumer" -j2 >>"$tmp/consumer.log" 2>&1; then
+if ! "$cmake" -S "$src/tests/install/consumer" -B "$tmp/consumer" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+      -DCMAKE_PREFIX_PATH="$moved" >"$tmp/consumer.log" 2>&1 ||
+   ! "$cmake" --build "$tmp/consumer" -j2 >>"$tmp/consumer.log" 2>&1; then
   cat "$tmp/consumer.log"; fail "the consumer project does not configure or build"
 else
   out=$(cd "$run" && SUBGRADE_DATA_DIR="$moved/share/subgrade" "$tmp/consumer/consumer" 2>&1)
