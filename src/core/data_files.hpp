@@ -18,8 +18,8 @@ enum class DataFileOrigin {
 
 /// A data file found, and where.
 struct DataFile {
-  std::filesystem::path path;  ///< the file to open [path]
-  DataFileOrigin origin = DataFileOrigin::AsGiven;
+  std::filesystem::path path;                       ///< the file to open [path]
+  DataFileOrigin origin = DataFileOrigin::AsGiven;  ///< which place held it
 };
 
 /// The folders findDataFile searches after the working directory, in order: $SUBGRADE_DATA_DIR
