@@ -36,6 +36,11 @@ expect 2 "materials.kr \[N m/rad\] = -5 is invalid" -- "$pl" --preset tiny --set
 expect 2 "particles.deposition_friction \[-\] = -0.3 is invalid" -- "$pl" --preset tiny --set particles.deposition_friction=-0.3 --out "$tmp/out"
 expect 2 "materials.rolling_model \[-\] = \"yad\" is invalid: allowed yade, epsd2 or none" -- "$pl" --preset tiny --set materials.rolling_model=yad --out "$tmp/out"
 expect 2 "--scenario" -- "$pl" --preset tiny --scenario rubber --out "$tmp/out"
+# Inputs that were accepted and wrong: one line each, exit 2, nothing written.
+expect 2 "foundation.kb1 \[N/m\^3\] = 20 is invalid: .*MN/m\^3" -- "$pl" --preset tiny --set foundation.kb1=20 --out "$tmp/out"
+expect 2 "foundation.k2 \[N/m\] = 6250 and foundation.kb2 \[N/m\^3\] = 1e\+07 are both given" -- "$pl" --preset tiny --set foundation.k2=6250 --set foundation.kb2=1e7 --out "$tmp/out"
+expect 2 "loading.F_max \[N\] = 2500000 is invalid: .*loading.sigma_max" -- "$pl" --preset tiny --set loading.F_max=2.5e6 --out "$tmp/out"
+expect 2 "loading.F_max .* and loading.sigma_max \[Pa\] = 250000 are both given" -- "$pl" --preset tiny --set loading.F_max=17715 --set loading.sigma_max=250000 --out "$tmp/out"
 # The DIN 18134 protocol's parameters: exactly one line each.
 expect_lines() {  # expect_lines N PATTERN -- command...: status 2, N lines on stderr, one matching PATTERN, nothing written
   local lines=$1 pattern=$2; shift 3

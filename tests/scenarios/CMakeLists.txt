@@ -1,5 +1,6 @@
 subgrade_test(scenarios_test
-  SOURCES packing_test.cpp soft_contact_test.cpp plate_load/config_test.cpp plate_load/config_choices_test.cpp plate_load/plate_load_test.cpp
+  SOURCES packing_test.cpp soft_contact_test.cpp plate_load/config_test.cpp plate_load/config_choices_test.cpp plate_load/config_traps_test.cpp
+          plate_load/plate_load_test.cpp
           plate_load/outputs_test.cpp plate_load/specimen_test.cpp plate_load/metrics_test.cpp
   LIBS subgrade_scenarios)
 subgrade_test(din18134_test

@@ -6,14 +6,17 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "core/error.hpp"
 #include "scenarios/plate_load/config_keys.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
 
@@ -264,6 +267,61 @@ std::string overrideProblem(PlateLoadConfig& c, const std::string& assignment) {
   return {};
 }
 
+// ---------------------------------------------------------------------------------------------
+// Sources: the keys a file or the overrides of one call give.
+
+// The keys a file gives, its sub-tables included (the file has no problems left).
+std::vector<std::string> givenIn(const toml::table& t, const std::string& prefix) {
+  std::vector<std::string> keys;
+  for (const auto& [k, node] : t) {
+    const std::string path =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (findBinding(path) != nullptr) {
+      keys.push_back(path);
+    } else if (const auto* sub = node.as_table()) {
+      for (std::string& s : givenIn(*sub, path)) keys.push_back(std::move(s));
+    }
+  }
+  return keys;
+}
+
+bool contains(const std::vector<std::string>& keys, const std::string& key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+void forget(std::vector<std::string>& keys, const std::string& key) {
+  keys.erase(std::remove(keys.begin(), keys.end(), key), keys.end());
+}
+
+// Records the keys one source gave (in `layer`, assigned to c) and settles the keys that exclude
+// each other (config.hpp's head): within the source both stay recorded for validate() to report;
+// one of a pair replaces the earlier sources' other. Then resolves sigma_max into F_max.
+void finishSource(PlateLoadConfig& c, const std::vector<std::string>& layer) {
+  // A NaN alternative (kb1 = nan, as a preset writes it) is not given.
+  auto given = [&c, &layer](const std::string& key) {
+    if (!contains(layer, key)) return false;
+    const Binding* b = findBinding(key);
+    return kindOf(*b) != FieldKind::Double || !std::isnan(doubleValue(*b, c));
+  };
+  for (const ExclusivePair& p : kExclusivePairs) {
+    const bool direct = given(p.direct), alternative = given(p.alternative);
+    if (direct && !alternative) {
+      *doubleRef(*findBinding(p.alternative), c) = std::numeric_limits<double>::quiet_NaN();
+      forget(c.given_keys, p.alternative);
+    } else if (alternative && !direct) {
+      forget(c.given_keys, p.direct);  // its value stays, unused
+    }
+  }
+  for (const std::string& key : layer) {
+    if (!given(key)) {
+      forget(c.given_keys, key);
+    } else if (!contains(c.given_keys, key)) {
+      c.given_keys.push_back(key);
+    }
+  }
+  if (!std::isnan(c.sigma_max)) c.F_max = c.sigma_max * plateArea(c);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -272,7 +330,7 @@ std::vector<ConfigKeyInfo> configKeys() {
   const PlateLoadConfig defaults{};
   std::vector<ConfigKeyInfo> keys;
   for (const auto& b : bindings()) {
-    keys.push_back({b.key, b.unit, b.description, valueText(b, defaults)});
+    keys.push_back({b.key, b.unit, b.description, valueText(b, defaults), b.printed});
   }
   return keys;
 }
@@ -302,22 +360,24 @@ PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoad
   Problems problems;
   for (auto& f : found) problems.add(std::move(f.message));
   problems.throwIfAny();
+  finishSource(base, givenIn(root, ""));
   return base;
 }
 
 void applyOverride(PlateLoadConfig& c, const std::string& assignment) {
-  PlateLoadConfig next = c;
-  if (std::string p = overrideProblem(next, assignment); !p.empty()) throw InputError({p});
-  c = std::move(next);
+  applyOverrides(c, {assignment});
 }
 
 void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments) {
   PlateLoadConfig next = c;
   Problems problems;
+  std::vector<std::string> layer;
   for (const auto& a : assignments) {
     if (std::string p = overrideProblem(next, a); !p.empty()) problems.add(p);
+    layer.push_back(trim(a.substr(0, a.find('='))));
   }
   problems.throwIfAny();
+  finishSource(next, layer);
   c = std::move(next);
 }
 
@@ -334,13 +394,18 @@ PlateLoadConfig withSectionsReset(const PlateLoadConfig& c,
   for (const Binding& b : bindings()) {
     if (inSections(b.key, sections)) copyField(b, t, defaults);
   }
+  // As a source giving the defaults would: a sigma_max kept sets F_max from the plate's diameter.
+  if (!std::isnan(t.sigma_max)) t.F_max = t.sigma_max * plateArea(t);
   return t;
 }
 
 std::string toToml(const PlateLoadConfig& c) {
   std::vector<std::pair<std::string, std::string>> lines;  // "key = value", comment
   std::size_t width = 0;
+  std::vector<const Binding*> printed;
   for (const auto& b : bindings()) {
+    if (!b.printed) continue;
+    printed.push_back(&b);
     lines.emplace_back(leafOf(b.key) + " = " + valueText(b, c), b.unit + " " + b.description);
     width = std::max(width, lines.back().first.size());
   }
@@ -348,9 +413,8 @@ std::string toToml(const PlateLoadConfig& c) {
       "# subgrade plate-load test configuration (paper 2.3, Table 1): every key, SI units.\n"
       "# Comments give the unit and meaning; values print in shortest exact form.\n";
   std::string section;
-  const auto& table = bindings();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const std::string sec = sectionOf(table[i].key);
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    const std::string sec = sectionOf(printed[i]->key);
     if (sec != section) {
       out += "\n[" + sec + "]\n";
       section = sec;
@@ -370,6 +434,7 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     }
   };
   for (const auto& b : bindings()) {
+    if (!b.printed) continue;
     // particles.packing came after the fingerprints of existing folders: at its default ("") it
     // is left out, so that those folders and their settled.ckpt keep their keys.
     if (b.key == "particles.packing" && c.packing.empty()) continue;

@@ -13,7 +13,7 @@
 ///   [materials.walls]  young poisson friction rolling_friction (no density: the walls are fixed)
 ///   [plate]      mesh mass diameter               (fields plate_mesh, plate_mass, plate_diameter)
 ///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2
-///   [loading]    protocol F_max ramp_time t_end (protocol "ramp")
+///   [loading]    protocol F_max sigma_max ramp_time t_end (protocol "ramp")
 ///                din_preload din_sigma_max din_steps din_change_time din_hold
 ///                din_failure_settlement (protocol "din18134", scenarios/din18134.hpp)
 ///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
@@ -27,6 +27,17 @@
 /// values it then uses, k1 = 12500 N/m, k2 = 6250 N/m, c2 = 12500 N s/m, imply kb1 = 20 MN/m^3, kb2
 /// = 10 MN/m^3 and cb2 = 20 MN s/m^3 (12500 / 0.025^2 = 2.0e7). The defaults are the per-tile
 /// values; setting kb1 = 2.0e7, kb2 = 1.0e7, cb2 = 2.0e7 reproduces them exactly.
+///
+/// Keys that exclude each other: a per-tile value and its bedding modulus (k1 and kb1, k2 and
+/// kb2, c1 and cb1, c2 and cb2), and loading.F_max and loading.sigma_max, the ramp's load as a
+/// stress. Within one source (a file, or the overrides of one applyOverrides call) at most one of
+/// each pair may be given, a NaN bedding modulus or sigma_max counting as not given; validate()
+/// reports both. A later source that gives one of a pair replaces the earlier source's other:
+/// a per-tile value or F_max resets the bedding modulus or sigma_max to NaN, a bedding modulus or
+/// sigma_max takes over from the per-tile value or F_max (which then stays unused).
+/// loading.sigma_max is an input only: each source resolves it into F_max = sigma_max pi
+/// (plate.diameter / 2)^2, and toToml() and configFingerprint() leave it out, so that a
+/// configuration's text and fingerprint are those of the F_max it gives.
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -159,7 +170,11 @@ struct PlateLoadConfig {
   /// cycles of DIN 18134 on the nominal stress F / (pi (diameter/2)^2); the schedule sets the end
   /// of the run, F_max, ramp_time and t_end are not used) [-].
   LoadingProtocol protocol = LoadingProtocol::Ramp;
-  double F_max = 17715.0;   ///< ramp: final plate load (250 kPa on 0.3 m) [N]
+  double F_max = 17715.0;  ///< ramp: final plate load (250 kPa on 0.3 m) [N]
+  /// ramp: final nominal stress on the plate [Pa]; NaN = unset. An input only: where it is set
+  /// loadPlateLoadConfig() and applyOverride(s) set F_max = sigma_max pi (plate_diameter / 2)^2;
+  /// toToml() does not write it.
+  double sigma_max = std::numeric_limits<double>::quiet_NaN();
   double ramp_time = 1.78;  ///< ramp: time from the start of loading to F_max [s]
   double t_end = 5.0;       ///< ramp: end of the hold [s]
   /// ramp: a seating stage as DIN 18134's preload: the load rises at the ramp's rate to this
@@ -200,6 +215,12 @@ struct PlateLoadConfig {
   /// Scenarios run at once: 2 = side by side, threads split between them (about twice the peak
   /// memory); 1 = one after the other [-].
   int scenario_jobs = 2;
+
+  /// Not configuration: the keys ("section.name") given by the config files and overrides this
+  /// configuration was read from, for validate()'s check of keys that exclude each other (see the
+  /// file's head); filled by loadPlateLoadConfig() and applyOverride(s). toToml(),
+  /// configFingerprint() and withSectionsReset() ignore it [-].
+  std::vector<std::string> given_keys;
 };
 
 /// Every problem (non-finite, out of range, inconsistent), naming the key with its section and
@@ -210,7 +231,10 @@ struct PlateLoadConfig {
 /// rolling_friction >= 0, restitution in [0.01, 1] (Hertz-Mindlin damping needs e >= 0.01),
 /// bedding moduli NaN (unset) or finite (kb1, kb2 > 0; cb1, cb2 > 0 or negative = off), the
 /// per-tile Burgers parameters of tileBurgersParams() by rheology::validate (prefix
-/// "foundation."), 0 < t_plate < t_ref; ramp: t_ref < t_end,
+/// "foundation."), kb1 and kb2 >= 1e4 N/m^3 when set (the paper prints MN/m^3 values as N/m^3),
+/// no per-tile value given with its bedding modulus, at most one of F_max and sigma_max given,
+/// F_max at most 1.4e7 Pa on the plate (a stress typed as a force; sigma_max likewise, and
+/// unset under din18134), 0 < t_plate < t_ref; ramp: t_ref < t_end,
 /// t_end >= t_ref + ramp_time (F_max is reached); din18134 (scenarios/din18134.hpp): din_steps
 /// >= 3, din_hold, din_change_time, din_preload, din_failure_settlement > 0, din_sigma_max >
 /// din_preload and each of its steps (din_sigma_max / din_steps, / 4) above the preload;
@@ -234,9 +258,12 @@ struct ConfigKeyInfo {
   std::string unit;           ///< "[m]", "[N s/m^3]", "[-]" dimensionless, "[path]"
   std::string description;    ///< one line
   std::string default_value;  ///< the paper's value, as written in TOML
+  /// Written by toToml(); false for an input resolved into another key (loading.sigma_max) [-]
+  bool printed = true;
 };
 
-/// Every key in file order (sections as listed above), with the defaults of PlateLoadConfig{}.
+/// Every key in file order (sections as listed above), with the defaults of PlateLoadConfig{};
+/// the inputs that toToml() leaves out (loading.sigma_max) too.
 std::vector<ConfigKeyInfo> configKeys();
 
 /// Reads a TOML file over `base` (keys absent from the file keep base's values). Throws IoError
@@ -244,7 +271,9 @@ std::vector<ConfigKeyInfo> configKeys();
 /// ("FILE:line:column: ..." with toml++'s description) or, listing every problem of the file at
 /// once, for unknown keys or sections (with the nearest known key as a suggestion), values of
 /// the wrong type or out of an integer's range, and a choice's name it does not allow ("KEY [-] =
-/// "NAME" in FILE:line:column is invalid: allowed ..."). Does not call validate().
+/// "NAME" in FILE:line:column is invalid: allowed ..."). Does not call validate(). The file is one
+/// source for the keys that exclude each other (see the file's head): it records the keys it
+/// gives in given_keys and resolves loading.sigma_max into F_max.
 PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoadConfig base = {});
 
 /// Applies one command-line override "key=value" (e.g. "loading.F_max=10000",
@@ -257,7 +286,8 @@ PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoad
 void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 
 /// Applies every override in order; throws one InputError listing the problems of all of them
-/// (then `c` is unchanged).
+/// (then `c` is unchanged). The overrides are one source for the keys that exclude each other
+/// (applyOverride: the one override), like a file (loadPlateLoadConfig).
 void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments);
 
 /// Whether `key` ("section.name") lies in one of the sections ("materials" covers

@@ -206,8 +206,9 @@ struct MaterialBinding {
 std::vector<Binding> makeBindings() {
   using C = PlateLoadConfig;
   std::vector<Binding> b;
-  auto add = [&b](const char* key, const char* unit, const char* description, FieldPtr f) {
-    b.push_back(Binding{key, unit, description, f});
+  auto add = [&b](const char* key, const char* unit, const char* description, FieldPtr f,
+                  bool printed = true) {
+    b.push_back(Binding{key, unit, description, f, printed});
   };
 
   add("geometry.box_size", "[m]",
@@ -280,17 +281,17 @@ std::vector<Binding> makeBindings() {
     auto paper = [&m](int i) { return std::string(" (Table 1: ") + m.paper[i] + ")"; };
     if (m.has_density) {
       b.push_back({s + ".density", "[kg/m^3]", who + ": density rho" + paper(0),
-                   MaterialField{m.member, &MaterialConfig::density}});
+                   MaterialField{m.member, &MaterialConfig::density}, true});
     }
     b.push_back({s + ".young", "[Pa]", who + ": Young's modulus E" + paper(1),
-                 MaterialField{m.member, &MaterialConfig::young}});
+                 MaterialField{m.member, &MaterialConfig::young}, true});
     b.push_back({s + ".poisson", "[-]", who + ": Poisson's ratio nu" + paper(2),
-                 MaterialField{m.member, &MaterialConfig::poisson}});
+                 MaterialField{m.member, &MaterialConfig::poisson}, true});
     b.push_back({s + ".friction", "[-]", who + ": Coulomb coefficient mu = tan(phi)" + paper(3),
-                 MaterialField{m.member, &MaterialConfig::friction}});
+                 MaterialField{m.member, &MaterialConfig::friction}, true});
     b.push_back({s + ".rolling_friction", "[-]",
                  who + ": epsd2 rolling/twisting resistance coefficient mu_r (not in the paper)",
-                 MaterialField{m.member, &MaterialConfig::rolling_friction}});
+                 MaterialField{m.member, &MaterialConfig::rolling_friction}, true});
   }
 
   add("plate.mesh", "[path]", "closed triangle mesh of the plate, centred, axis z", &C::plate_mesh);
@@ -324,6 +325,11 @@ std::vector<Binding> makeBindings() {
       "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2)", &C::protocol);
   add("loading.F_max", "[N]", "ramp: final vertical plate load (paper: 17715 = 250 kPa on 0.3 m)",
       &C::F_max);
+  // An input only: resolved into F_max by each source, not printed (config.hpp's head).
+  add("loading.sigma_max", "[Pa]",
+      "ramp: final nominal stress instead of F_max, F_max = sigma_max x pi (plate.diameter/2)^2; "
+      "nan = unset (not written to config.toml: its F_max is)",
+      &C::sigma_max, false);
   add("loading.ramp_time", "[s]", "ramp: from the start of loading (t_ref) to F_max (paper: 1.78)",
       &C::ramp_time);
   add("loading.t_end", "[s]", "ramp: end of the hold at F_max (din18134: set by the schedule)",

@@ -2,7 +2,7 @@
 /// The table of configuration keys, shared by the files of the config (config.cpp: loading,
 /// overrides, TOML text; config_validate.cpp: units in messages): one row per key, the single
 /// source of truth for loading, overrides, listing, validation messages (units), resetting
-/// sections and the fingerprint. Internal to scenarios/plate_load.
+/// sections and the fingerprint (of the printed keys). Internal to scenarios/plate_load.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -29,7 +29,24 @@ struct Binding {
   std::string unit;         ///< "[m]"
   std::string description;  ///< one line
   FieldPtr field;           ///< the member it sets
+  /// Written by toToml() and fed to configFingerprint(); false for an input that each source
+  /// resolves into another key (loading.sigma_max into F_max)
+  bool printed = true;
 };
+
+/// Two keys that exclude each other within one source (config.hpp's head): `direct` always has
+/// a value (a default), `alternative` is NaN when unset and replaces it when set.
+struct ExclusivePair {
+  const char* direct;       ///< "foundation.k1", "loading.F_max"
+  const char* alternative;  ///< "foundation.kb1", "loading.sigma_max"
+};
+
+/// Every pair of keys that exclude each other.
+inline constexpr ExclusivePair kExclusivePairs[] = {{"foundation.k1", "foundation.kb1"},
+                                                    {"foundation.c1", "foundation.cb1"},
+                                                    {"foundation.k2", "foundation.kb2"},
+                                                    {"foundation.c2", "foundation.cb2"},
+                                                    {"loading.F_max", "loading.sigma_max"}};
 
 /// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum.
 enum class FieldKind { Double, Int, UInt64, String, Choice };

@@ -67,17 +67,57 @@ class Checker {
   Problems& m_problems;
 };
 
+// The softest soils' bedding moduli are a few MN/m^3 (loose sand, soft clay: about 5 to 20
+// MN/m^3); 1e4 N/m^3 = 0.01 MN/m^3 lies hundreds of times below them, while the paper's printed
+// "kb1 = 20, kb2 = 10 N/m^3" (MN/m^3 values under the wrong unit) lie below it.
+constexpr double kMinBeddingModulus = 1e4;
+
 bool bedding(Checker& ck, const std::string& key, double v, bool dashpot) {
   if (std::isnan(v)) return true;  // unset
   if (dashpot) {
+    // No floor: a weak dashpot is a physical choice, whatever the paper prints for cb2.
     if (std::isfinite(v) && v != 0.0) return true;
     ck.fail(key, v, "finite > 0, negative (off) or nan (unset)");
   } else {
-    if (std::isfinite(v) && v > 0.0) return true;
-    ck.fail(key, v, "finite > 0 or nan (unset)");
+    if (std::isfinite(v) && v >= kMinBeddingModulus) return true;
+    if (std::isfinite(v) && v > 0.0) {
+      const std::string k = key.substr(key.rfind('.') + 1);
+      ck.fail(key, v,
+              ">= 1e4 or nan (unset): bedding moduli are in N/m^3, and the softest soils' are a "
+              "few MN/m^3 = 1e6 N/m^3; the paper's printed kb1 = 20, kb2 = 10 N/m^3 are MN/m^3 "
+              "(its per-tile k1 = 12500 N/m on a 0.025 m tile is 2e7 N/m^3): write " +
+                  k + " = " + formatValue(v * 1e6) + " for " + formatValue(v) + " MN/m^3");
+    } else {
+      ck.fail(key, v, "finite > 0 or nan (unset)");
+    }
   }
   return false;
 }
+
+bool given(const PlateLoadConfig& c, const std::string& key) {
+  return std::find(c.given_keys.begin(), c.given_keys.end(), key) != c.given_keys.end();
+}
+
+// Keys that exclude each other, given by the same source (config.hpp's head): one line a pair.
+void exclusiveKeys(Problems& problems, const PlateLoadConfig& c) {
+  for (const detail::ExclusivePair& p : detail::kExclusivePairs) {
+    if (!given(c, p.direct) || !given(c, p.alternative)) continue;
+    const detail::Binding& d = *detail::findBinding(p.direct);
+    const detail::Binding& a = *detail::findBinding(p.alternative);
+    const std::string dk = detail::leafOf(d.key), ak = detail::leafOf(a.key);
+    const bool load = d.key == "loading.F_max";
+    problems.add(d.key + " " + d.unit + " = " + formatValue(detail::doubleValue(d, c)) + " and " +
+                 a.key + " " + a.unit + " = " + formatValue(detail::doubleValue(a, c)) +
+                 " are both given: allowed one of them (" +
+                 (load ? "F_max = sigma_max x pi (plate.diameter / 2)^2"
+                       : dk + " = " + ak + " x tile top area, " + ak + " replacing " + dk) +
+                 "): remove " + dk + " or " + ak + " from the file or the --set options");
+  }
+}
+
+// A plate stress beyond any plate load test: 14 MPa, 56 times the paper's 250 kPa and 28 times
+// DIN 18134's 0.5 MN/m^2 (1e6 N on the 0.3 m plate): a stress typed into F_max.
+constexpr double kMaxPlateStress = 1.4e7;
 
 constexpr long long kMaxTiles = 1'000'000;
 
@@ -279,7 +319,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
         "< geometry.box_size = " + formatValue(c.box_size) + " (the plate must fit the funnel)");
   }
 
-  // [foundation]
+  // [foundation] (its pairs of exclusive keys with the loading's below)
   ck.nonNegative("foundation.release_time", c.release_time);
   bool moduli_ok = bedding(ck, "foundation.kb1", c.kb1, false);
   moduli_ok = bedding(ck, "foundation.kb2", c.kb2, false) && moduli_ok;
@@ -299,7 +339,36 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
 
   // [loading], [time]
   const bool din = c.protocol == LoadingProtocol::Din18134;
-  ck.nonNegative("loading.F_max", c.F_max);
+  const bool diameter_ok = std::isfinite(c.plate_diameter) && c.plate_diameter > 0.0;
+  const bool force_ok = ck.nonNegative("loading.F_max", c.F_max);
+  exclusiveKeys(problems, c);
+  if (!std::isnan(c.sigma_max)) {
+    if (din) {
+      ck.fail("loading.sigma_max", c.sigma_max,
+              "nan (unset) with loading.protocol = \"din18134\" (the ramp's stress; the DIN "
+              "schedule's top stress is loading.din_sigma_max)");
+    } else if (ck.nonNegative("loading.sigma_max", c.sigma_max)) {
+      if (!(c.sigma_max <= kMaxPlateStress)) {
+        ck.fail("loading.sigma_max", c.sigma_max,
+                "at most " + formatValue(kMaxPlateStress) +
+                    " (14 MPa, 56 times the paper's 250 kPa: no plate load test goes near it)");
+      } else if (diameter_ok && force_ok && !given(c, "loading.F_max") &&
+                 c.F_max != c.sigma_max * plateArea(c)) {
+        // Fields set directly after a source resolved sigma_max (a source keeps them in step).
+        ck.fail("loading.F_max", c.F_max,
+                "loading.sigma_max x pi (plate.diameter / 2)^2 = " +
+                    formatValue(c.sigma_max * plateArea(c)) +
+                    " with loading.sigma_max set: give one of them");
+      }
+    }
+  } else if (force_ok && diameter_ok && !(c.F_max <= kMaxPlateStress * plateArea(c))) {
+    ck.fail("loading.F_max", c.F_max,
+            "at most " + formatValue(std::round(kMaxPlateStress * plateArea(c))) +
+                " on the plate of plate.diameter = " + formatValue(c.plate_diameter) +
+                " m (a stress of 14 MPa, 56 times the paper's 250 kPa): a stress typed as a "
+                "force? give it as loading.sigma_max [Pa] = " +
+                formatValue(c.F_max) + " in place of F_max");
+  }
   const bool ramp_ok = ck.positive("loading.ramp_time", c.ramp_time);
   if (din) validateDin(ck, c);
   if (ck.nonNegative("loading.seating_stress", c.seating_stress) && c.seating_stress > 0.0) {

@@ -151,7 +151,11 @@ TEST(PlateLoadConfig, WithSectionsResetEqualsTheTextRouteForEveryKey) {
       if (la != lb) keys.push_back(lb);
     return keys;
   }();
-  EXPECT_EQ(changed.size(), sc::configKeys().size()) << joined(changed);
+  // Every key printed by toToml (loading.sigma_max is an input only, resolved into F_max).
+  const auto keys = sc::configKeys();
+  const auto printed =
+      std::count_if(keys.begin(), keys.end(), [](const sc::ConfigKeyInfo& k) { return k.printed; });
+  EXPECT_EQ(changed.size(), static_cast<std::size_t>(printed)) << joined(changed);
 
   std::vector<std::string> sections;
   for (const sc::ConfigKeyInfo& k : sc::configKeys()) {
