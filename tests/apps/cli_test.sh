@@ -124,7 +124,9 @@ fi
 # The main command without the soft-contact CSV: Fig. 5 is skipped with a message saying why,
 # the other figures are drawn (a tiny run on a 0.03 s timeline).
 short=(--set time.t_plate=0.01 --set time.t_ref=0.02 --set loading.ramp_time=0.01 --set loading.t_end=0.03)
-if "$pl" --preset tiny "${short[@]}" --scenario fixed --threads 1 --out "$tmp/run" --renders "$tmp/renders" \
+# It sets a bedding modulus and the load as a stress, which its config.toml must read back as.
+if "$pl" --preset tiny "${short[@]}" --set foundation.kb1=2e7 --set loading.sigma_max=2e5 \
+     --scenario fixed --threads 1 --out "$tmp/run" --renders "$tmp/renders" \
      --soft-contact-csv "$tmp/none.csv" 2>"$tmp/err" >/dev/null &&
    grep -q "Fig. 5 skipped: .*none.csv not found" "$tmp/err" && [ -f "$tmp/renders/fig7a_fixed.png" ] &&
    [ ! -e "$tmp/renders/fig5_soft_contact.png" ]; then
@@ -132,6 +134,13 @@ if "$pl" --preset tiny "${short[@]}" --scenario fixed --threads 1 --out "$tmp/ru
 else
   echo "FAIL: plate-load without the soft-contact CSV does not say that Fig. 5 was skipped: $(cat "$tmp/err")"
   fails=$((fails + 1))
+fi
+# The config.toml a run writes reads back as the same run: valid, and the folder's configuration.
+if "$pl" --config "$tmp/run/config.toml" --scenario fixed --check --out "$tmp/run" >/dev/null 2>"$tmp/err" &&
+   grep -q "^# k1 not written: kb1 gives it" "$tmp/run/config.toml"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --config RUN/config.toml --check --out RUN: $(cat "$tmp/err")"; fails=$((fails + 1))
 fi
 # make-packing and render-figures: bad input and I/O failures get one line naming the program,
 # exit 2, and nothing written.

@@ -399,6 +399,21 @@ PlateLoadConfig withSectionsReset(const PlateLoadConfig& c,
   return t;
 }
 
+namespace {
+
+// The key whose value replaces b's (foundation.kb1 for foundation.k1) when that key is set, else
+// nullptr: b's own value is then unused.
+const char* replacedBy(const Binding& b, const PlateLoadConfig& c) {
+  for (const ExclusivePair& p : kExclusivePairs) {
+    if (b.key != p.direct) continue;
+    const Binding* alt = findBinding(p.alternative);
+    if (alt->printed && !std::isnan(doubleValue(*alt, c))) return p.alternative;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 std::string toToml(const PlateLoadConfig& c) {
   std::vector<std::pair<std::string, std::string>> lines;  // "key = value", comment
   std::size_t width = 0;
@@ -406,7 +421,14 @@ std::string toToml(const PlateLoadConfig& c) {
   for (const auto& b : bindings()) {
     if (!b.printed) continue;
     printed.push_back(&b);
-    lines.emplace_back(leafOf(b.key) + " = " + valueText(b, c), b.unit + " " + b.description);
+    // An unused per-tile value is left out (commented), so that the file read back gives one key
+    // of the pair, as validate() requires, and the same configuration (configFingerprint).
+    if (const char* by = replacedBy(b, c)) {
+      lines.emplace_back("# " + leafOf(b.key) + " not written: " + leafOf(by) + " gives it",
+                         b.unit + " " + b.description);
+    } else {
+      lines.emplace_back(leafOf(b.key) + " = " + valueText(b, c), b.unit + " " + b.description);
+    }
     width = std::max(width, lines.back().first.size());
   }
   std::string out =
@@ -426,6 +448,7 @@ std::string toToml(const PlateLoadConfig& c) {
 }
 
 std::string configFingerprint(const PlateLoadConfig& c) {
+  static const PlateLoadConfig defaults{};
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
   auto feed = [&h](const std::string& s) {
     for (const char ch : s) {
@@ -438,7 +461,9 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     // particles.packing came after the fingerprints of existing folders: at its default ("") it
     // is left out, so that those folders and their settled.ckpt keep their keys.
     if (b.key == "particles.packing" && c.packing.empty()) continue;
-    feed(b.key + " = " + valueText(b, c) + "\n");
+    // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
+    // leaves it out, and the file read back has the default there.
+    feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");
   }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

@@ -140,3 +140,36 @@ TEST(PlateLoadConfigTraps, FMaxAndSigmaMaxInOneSourceAreRefused) {
   EXPECT_TRUE(anyContains(problemsWith({"loading.protocol=din18134", "loading.sigma_max=1e5"}),
                           "loading.sigma_max [Pa] = 1e+05 is invalid: allowed nan (unset)"));
 }
+
+TEST(PlateLoadConfigTraps, WrittenConfigReadsBackAsTheSameRunWhenABeddingModulusIsSet) {
+  // A run's config.toml must load, validate and fingerprint as the run did (--config of it, the
+  // output-folder check, the sweep's re-reads): a bedding modulus set leaves its per-tile value
+  // out of the text, whatever the earlier source gave it.
+  PlateLoadConfig c =
+      sc::loadPlateLoadConfig(writeTemp("traps_reload_base", "[foundation]\nk1 = 5000.0\n"));
+  sc::applyOverrides(c, {"foundation.kb1=2e7", "foundation.cb2=3e7", "loading.sigma_max=2e5"});
+  ASSERT_TRUE(sc::validate(c).empty()) << joined(sc::validate(c));
+  const std::string text = sc::toToml(c);
+  EXPECT_NE(text.find("# k1 not written: kb1 gives it"), std::string::npos) << text;
+  EXPECT_NE(text.find("# c2 not written: cb2 gives it"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nk2 = 6250"), std::string::npos) << text;  // its modulus is unset
+  const PlateLoadConfig back = sc::loadPlateLoadConfig(writeTemp("traps_reload", text));
+  EXPECT_TRUE(sc::validate(back).empty()) << joined(sc::validate(back));
+  EXPECT_EQ(sc::configFingerprint(back), sc::configFingerprint(c));
+  EXPECT_EQ(sc::toToml(back), text);
+  const subgrade::rheology::BurgersParams a = sc::tileBurgersParams(c),
+                                          b = sc::tileBurgersParams(back);
+  EXPECT_EQ(a.k1, b.k1);
+  EXPECT_EQ(a.c1, b.c1);
+  EXPECT_EQ(a.k2, b.k2);
+  EXPECT_EQ(a.c2, b.c2);
+  EXPECT_EQ(back.F_max, c.F_max);
+  // The unused per-tile value does not enter the fingerprint: the defaults' k1 gives the same.
+  PlateLoadConfig d;
+  sc::applyOverrides(d, {"foundation.kb1=2e7", "foundation.cb2=3e7", "loading.sigma_max=2e5"});
+  EXPECT_EQ(sc::configFingerprint(d), sc::configFingerprint(c));
+  // A written file of the version before, with both keys of a pair, is refused, not misread.
+  PlateLoadConfig old = sc::loadPlateLoadConfig(
+      writeTemp("traps_reload_old", "[foundation]\nk1 = 12500.0\nkb1 = 2e7\n"));
+  EXPECT_TRUE(anyContains(sc::validate(old), "are both given"));
+}
