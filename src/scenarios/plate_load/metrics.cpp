@@ -54,4 +54,27 @@ ScenarioMetrics scenarioMetrics(std::span<const TimeSeriesRow> rows, const TimeS
   return m;
 }
 
+TileSupportSummary tileSupportSummary(const PlateLoadConfig& cfg,
+                                      std::span<const rheology::BurgersParams> per_tile) {
+  TileSupportSummary s;
+  s.tiles = static_cast<int>(per_tile.size());
+  s.tile_top_area = tileTopArea(cfg);
+  s.kb1 = cfg.kb1;
+  s.cb1 = cfg.cb1;
+  s.kb2 = cfg.kb2;
+  s.cb2 = cfg.cb2;
+  if (per_tile.empty()) return s;
+  s.min = s.max = per_tile.front();
+  using P = rheology::BurgersParams;
+  for (const P& p : per_tile) {
+    for (double P::*f : {&P::k1, &P::c1, &P::k2, &P::c2}) {
+      s.min.*f = std::min(s.min.*f, p.*f);
+      s.max.*f = std::max(s.max.*f, p.*f);
+      // Exact equality: a set derived from the same modulus and area is the same double.
+      s.shared = s.shared && p.*f == per_tile.front().*f;
+    }
+  }
+  return s;
+}
+
 }  // namespace subgrade::scenarios

@@ -4,6 +4,7 @@
 /// config in, numbers out, no simulation.
 #include <span>
 
+#include "rheology/burgers.hpp"
 #include "scenarios/plate_load/config.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
 
@@ -38,5 +39,22 @@ struct ScenarioMetrics {
 ScenarioMetrics scenarioMetrics(std::span<const TimeSeriesRow> rows, const TimeSeriesRow& final_row,
                                 const PlateLoadConfig& cfg, double dt, double particle_weight,
                                 double layer_thickness);
+
+/// The Burgers parameters the tiles' supports use (summary.json's foundation.tile_supports).
+struct TileSupportSummary {
+  int tiles = 0;                ///< supported tiles [-]
+  double tile_top_area = 0.0;   ///< top area of one tile, which the bedding moduli multiply [m^2]
+  bool shared = true;           ///< every tile has the same set (then min == max)
+  rheology::BurgersParams min;  ///< smallest k1 [N/m], c1 [N s/m], k2 [N/m], c2 [N s/m] of any tile
+  rheology::BurgersParams max;  ///< largest of each over the tiles
+  /// The bedding moduli they came from, NaN where the per-tile value was given:
+  /// kb1, kb2 [N/m^3], cb1, cb2 [N s/m^3].
+  double kb1 = 0.0, cb1 = 0.0, kb2 = 0.0, cb2 = 0.0;
+};
+
+/// Summarises the parameters of each supported tile (`per_tile`, one set per tile) with the
+/// config's tile top area and bedding moduli.
+TileSupportSummary tileSupportSummary(const PlateLoadConfig& cfg,
+                                      std::span<const rheology::BurgersParams> per_tile);
 
 }  // namespace subgrade::scenarios

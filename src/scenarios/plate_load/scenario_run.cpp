@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -40,6 +42,36 @@ PlateLoadConfig withThreads(const PlateLoadConfig& cfg, int threads) {
   PlateLoadConfig c = cfg;
   c.threads = threads;
   return c;
+}
+
+// summary.json's foundation.tile_supports: one set when every tile shares it, else each value's
+// range; the bedding moduli null where the per-tile value was given (JSON has no NaN).
+nlohmann::json tileSupportsJson(const TileSupportSummary& s) {
+  auto value = [&s](double rheology::BurgersParams::*f) -> nlohmann::json {
+    if (s.shared) return s.min.*f;
+    return {{"min", s.min.*f}, {"max", s.max.*f}};
+  };
+  auto modulus = [](double v) -> nlohmann::json {
+    return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+  };
+  using P = rheology::BurgersParams;
+  return {
+      {"tiles", s.tiles},
+      {"shared_by_all_tiles", s.shared},
+      {"tile_top_area_m2", s.tile_top_area},
+      {"k1_N_per_m", value(&P::k1)},
+      {"c1_N_s_per_m", value(&P::c1)},
+      {"k2_N_per_m", value(&P::k2)},
+      {"c2_N_s_per_m", value(&P::c2)},
+      {"dashpots", "c1 < 0: the Maxwell dashpot is off; c2 < 0: the Kelvin-Voigt branch is off"},
+      {"from_bedding_moduli",
+       {{"kb1_N_per_m3", modulus(s.kb1)},
+        {"cb1_N_s_per_m3", modulus(s.cb1)},
+        {"kb2_N_per_m3", modulus(s.kb2)},
+        {"cb2_N_s_per_m3", modulus(s.cb2)},
+        {"note",
+         "per-tile value = modulus x tile_top_area_m2; null: the per-tile value was "
+         "given (foundation.k1, c1, k2, c2)"}}}};
 }
 
 }  // namespace
@@ -253,8 +285,14 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
   summary["subgrade_version"] = version();
   summary["loading_protocol"] = loadingProtocolName(cfg.protocol);
   if (m_scenario == PlateScenario::Viscoelastic)
-    summary["foundation"] = {{"release_time_s", cfg.release_time},
-                             {"release_held_total_N", m_sim.releaseHeldTotal()}};
+    summary["foundation"] = {
+        {"release_time_s", cfg.release_time},
+        {"release_held_total_N", m_sim.releaseHeldTotal()},
+        // One support holds every tile with tileBurgersParams(cfg) (plate_load.cpp).
+        {"tile_supports", tileSupportsJson(tileSupportSummary(
+                              cfg, std::vector<rheology::BurgersParams>(
+                                       static_cast<std::size_t>(cfg.tiles_nx * cfg.tiles_ny),
+                                       tileBurgersParams(cfg))))}};
   if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);
   return summary.dump(2);
 }

@@ -142,3 +142,31 @@ TEST(RampPlateLoad, FollowsTheSeatingScheduleAndIsThePapersRampWithoutIt) {
   EXPECT_EQ(rampPlateLoad(c, 3.25), 1000.0);         // F_max 0.25 s later than without seating
   EXPECT_EQ(rampPlateLoad(c, 3.9), 1000.0);
 }
+
+TEST(TileSupportSummary, OneSharedSetIsSaidOnceAndDifferentSetsGiveTheirRange) {
+  PlateLoadConfig c;  // 0.6 m box of 24 x 24 tiles: 6.25e-4 m^2 each
+  c.box_size = 0.6;
+  c.tiles_nx = c.tiles_ny = 24;
+  c.kb1 = 2e7;
+  const subgrade::rheology::BurgersParams p = tileBurgersParams(c);
+  const std::vector<subgrade::rheology::BurgersParams> same(576, p);
+  const TileSupportSummary s = tileSupportSummary(c, same);
+  EXPECT_EQ(s.tiles, 576);
+  EXPECT_TRUE(s.shared);
+  EXPECT_EQ(s.tile_top_area, tileTopArea(c));
+  EXPECT_NEAR(s.tile_top_area, 0.025 * 0.025, 1e-18);
+  EXPECT_EQ(s.min.k1, 2e7 * tileTopArea(c));
+  EXPECT_EQ(s.max.k1, s.min.k1);
+  EXPECT_EQ(s.min.k2, c.k2);  // no kb2: the per-tile value
+  EXPECT_EQ(s.kb1, 2e7);
+  EXPECT_TRUE(std::isnan(s.kb2));
+  std::vector<subgrade::rheology::BurgersParams> differ = same;
+  differ[7].c2 = 3.0 * p.c2;
+  differ[9].k1 = 0.5 * p.k1;
+  const TileSupportSummary d = tileSupportSummary(c, differ);
+  EXPECT_FALSE(d.shared);
+  EXPECT_EQ(d.min.k1, 0.5 * p.k1);
+  EXPECT_EQ(d.max.k1, p.k1);
+  EXPECT_EQ(d.min.c2, p.c2);
+  EXPECT_EQ(d.max.c2, 3.0 * p.c2);
+}
