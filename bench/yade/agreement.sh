@@ -43,8 +43,8 @@ for case in sys.argv[2:]:
         print(f"| {name} | {sets} | (failed: see {name}.log) | | | |")
         continue
     j = json.load(open(os.path.join(d, "summary.json")))
-    s174 = next(float(r["plate_settlement"]) for r in csv.DictReader(open(os.path.join(d, "timeseries.csv")))
-                if float(r["F"]) >= 17400.0)
+    s174 = next(float(r["plate_settlement_m"]) for r in csv.DictReader(open(os.path.join(d, "timeseries.csv")))
+                if float(r["F_N"]) >= 17400.0)
     p = j["plate"]
     print(f"| {name} | `{sets}` | {s174*1e3:.1f} | {p['settlement_end_m']*1e3:.1f} | {p['creep_m']*1e3:.2f} | "
           f"{j['balance']['hold_mean_relative_error']*100:+.2f} % |")

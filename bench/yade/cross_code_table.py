@@ -3,7 +3,8 @@ subgrade, per seed and eta, from OUT/seedS/{yade_etaE_dtDT.csv, subgrade_etaE/fi
 
 Usage: python3 bench/yade/cross_code_table.py OUT T_END "ETAS" DT SEED...   (DT: Yade's step as named)
 
-Both files have the columns t [s], F [N], plate_settlement [m, positive down since t_ref], one row
+Both files have the columns t_s [s], F_N [N], plate_settlement_m [m, positive down since t_ref]
+(Yade files written before the unit suffixes: t, F, plate_settlement), one row
 every 0.01 s; the settlement at 17.4 kN is interpolated linearly in F on the ramp, that at T_END
 linearly in t. The difference is (subgrade - Yade) / Yade.
 """
@@ -16,11 +17,15 @@ F_READ = 17400.0  # [N]
 
 def rows(path):
     with open(path) as f:
-        return [(float(r["t"]), float(r["F"]), float(r["plate_settlement"])) for r in csv.DictReader(f)]
+        table = list(csv.DictReader(f))
+    names = ("t_s", "F_N", "plate_settlement_m")
+    if table and "t_s" not in table[0]:
+        names = ("t", "F", "plate_settlement")  # a Yade file of the script before the suffixes
+    return [tuple(float(r[n]) for n in names) for r in table]
 
 
 def at(rs, col, x):
-    """plate_settlement where column col (0 t, 1 F) first reaches x, interpolated; None if never."""
+    """plate_settlement_m where column col (0 t, 1 F) first reaches x, interpolated; None if never."""
     for a, b in zip(rs, rs[1:]):
         if a[col] <= x <= b[col] and b[col] > a[col]:
             w = (x - a[col]) / (b[col] - a[col])

@@ -28,7 +28,7 @@
 # (includeMoment), NewtonIntegrator(damping=0), dt = 8.14e-6 s (0.25 of Yade's P-wave step;
 # --dt S sets another); the 20-sided plate (diameter 0.3 m, 25 mm) as clumped facets of 10 kg,
 # vertical translation only.
-# Writes t, F, plate_settlement (m, positive down, since t_ref) at t_ref + k 0.01 s to OUT.csv
+# Writes t_s, F_N, plate_settlement_m (positive down, since t_ref) at t_ref + k 0.01 s to OUT.csv
 # (OUT.csv.part while running, renamed when done); progress on stdout. A bad packing file: one
 # line per problem on stderr, exit status 2, nothing written.
 import math
@@ -209,7 +209,7 @@ def stage():
     if state["z_ref"] is None and t >= T_REF:
         state["z_ref"] = b.state.pos[2]
         state["out"] = open(OUT + ".part", "w")
-        state["out"].write("t,F,plate_settlement\n")
+        state["out"].write("t_s,F_N,plate_settlement_m\n")
     if state["z_ref"] is None:
         return
     F = F_MAX * min(1.0, (t - T_REF) / RAMP)

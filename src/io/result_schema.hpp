@@ -10,27 +10,32 @@
 
 namespace subgrade::io {
 
+// Column names carry their SI unit as a suffix (_s, _N, _m, _Pa, _J, _m_per_s; _1 dimensionless,
+// none for a count or an index). Settlements of the plate and the tiles are positive down;
+// particle coordinates, displacements and velocities are components along the z-up axes.
+
 /// timeseries.csv of a plate-load scenario: one row per output.sample_interval.
 struct TimeSeriesCsv {
   static constexpr std::string_view file = "timeseries.csv";
-  static constexpr std::string_view t = "t";  ///< force time [s]
-  static constexpr std::string_view F = "F";  ///< plate load, downward [N]
+  static constexpr std::string_view t = "t_s";  ///< force time [s]
+  static constexpr std::string_view F = "F_N";  ///< plate load, positive down [N]
   static constexpr std::string_view plate_settlement =
-      "plate_settlement";  ///< since t_ref, positive down [m]
-  static constexpr std::string_view tiles_force_z =
-      "tiles_force_z";  ///< on the tiles, positive down [N]
-  static constexpr std::string_view tiles_mean_uz =
-      "tiles_mean_uz";  ///< since t_ref, negative down [m]
-  static constexpr std::string_view tiles_max_uz = "tiles_max_uz";  ///< largest |uz|, signed [m]
-  static constexpr std::string_view kinetic_energy = "kinetic_energy";  ///< of all bodies [J]
+      "plate_settlement_m";  ///< since t_ref, positive down [m]
+  static constexpr std::string_view tiles_force =
+      "tiles_force_N";  ///< vertical force on the tiles from the layer, positive down [N]
+  static constexpr std::string_view tiles_mean_settlement =
+      "tiles_mean_settlement_m";  ///< mean over the tiles since t_ref, positive down [m]
+  /// Of the tile that moved most since t_ref (largest |displacement|), positive down [m]
+  static constexpr std::string_view tiles_max_settlement = "tiles_max_settlement_m";
+  static constexpr std::string_view kinetic_energy = "kinetic_energy_J";  ///< of all bodies [J]
   static constexpr std::string_view unbalanced_force =
-      "unbalanced_force";  ///< mean net / mean contact force [-]
+      "unbalanced_force_1";  ///< mean net / mean contact force [-]
   static constexpr std::array<std::string_view, 8> columns = {t,
                                                               F,
                                                               plate_settlement,
-                                                              tiles_force_z,
-                                                              tiles_mean_uz,
-                                                              tiles_max_uz,
+                                                              tiles_force,
+                                                              tiles_mean_settlement,
+                                                              tiles_max_settlement,
                                                               kinetic_energy,
                                                               unbalanced_force};
 };
@@ -38,31 +43,31 @@ struct TimeSeriesCsv {
 /// tiles.csv of a plate-load scenario: one row per bottom tile.
 struct TilesCsv {
   static constexpr std::string_view file = "tiles.csv";
-  static constexpr std::string_view i = "i";  ///< index along x, 0..tiles_nx-1 [-]
-  static constexpr std::string_view j = "j";  ///< index along y, 0..tiles_ny-1 [-]
-  static constexpr std::string_view x = "x";  ///< centre x [m]
-  static constexpr std::string_view y = "y";  ///< centre y [m]
-  static constexpr std::string_view Fz =
-      "Fz";  ///< vertical force from the layer, positive down [N]
-  static constexpr std::string_view uz =
-      "uz";  ///< vertical displacement since t_ref, negative down [m]
-  static constexpr std::array<std::string_view, 6> columns = {i, j, x, y, Fz, uz};
+  static constexpr std::string_view i = "i";    ///< index along x, 0..tiles_nx-1 [-]
+  static constexpr std::string_view j = "j";    ///< index along y, 0..tiles_ny-1 [-]
+  static constexpr std::string_view x = "x_m";  ///< centre x [m]
+  static constexpr std::string_view y = "y_m";  ///< centre y [m]
+  static constexpr std::string_view force =
+      "force_N";  ///< vertical, from the layer, positive down [N]
+  static constexpr std::string_view settlement =
+      "settlement_m";  ///< vertical displacement since t_ref, positive down [m]
+  static constexpr std::array<std::string_view, 6> columns = {i, j, x, y, force, settlement};
 };
 
-/// particles.csv of a plate-load scenario: one row per particle.
+/// particles.csv of a plate-load scenario: one row per particle (z-up components).
 struct ParticlesCsv {
   static constexpr std::string_view file = "particles.csv";
-  static constexpr std::string_view id = "id";  ///< body id [-]
-  static constexpr std::string_view x = "x";    ///< centre x [m]
-  static constexpr std::string_view y = "y";    ///< centre y [m]
-  static constexpr std::string_view z = "z";    ///< centre z [m]
-  static constexpr std::string_view r = "r";    ///< radius [m]
-  static constexpr std::string_view ux = "ux";  ///< displacement since t_ref, x [m]
-  static constexpr std::string_view uy = "uy";  ///< displacement since t_ref, y [m]
-  static constexpr std::string_view uz = "uz";  ///< displacement since t_ref, z [m]
-  static constexpr std::string_view vx = "vx";  ///< velocity x [m/s]
-  static constexpr std::string_view vy = "vy";  ///< velocity y [m/s]
-  static constexpr std::string_view vz = "vz";  ///< velocity z [m/s]
+  static constexpr std::string_view id = "id";          ///< body id [-]
+  static constexpr std::string_view x = "x_m";          ///< centre x [m]
+  static constexpr std::string_view y = "y_m";          ///< centre y [m]
+  static constexpr std::string_view z = "z_m";          ///< centre z, up [m]
+  static constexpr std::string_view r = "r_m";          ///< radius [m]
+  static constexpr std::string_view ux = "ux_m";        ///< displacement since t_ref, x [m]
+  static constexpr std::string_view uy = "uy_m";        ///< displacement since t_ref, y [m]
+  static constexpr std::string_view uz = "uz_m";        ///< displacement since t_ref, z up [m]
+  static constexpr std::string_view vx = "vx_m_per_s";  ///< velocity x [m/s]
+  static constexpr std::string_view vy = "vy_m_per_s";  ///< velocity y [m/s]
+  static constexpr std::string_view vz = "vz_m_per_s";  ///< velocity z, up [m/s]
   static constexpr std::array<std::string_view, 11> columns = {id, x,  y,  z,  r, ux,
                                                                uy, uz, vx, vy, vz};
 };
@@ -72,24 +77,26 @@ struct LoadSettlementCsv {
   static constexpr std::string_view file = "load_settlement.csv";
   static constexpr std::string_view cycle =
       "cycle";  ///< 1 first loading and unloading, 2 reloading [-]
-  static constexpr std::string_view branch = "branch";  ///< 0 loading, 1 unloading [-]
-  static constexpr std::string_view sigma = "sigma";    ///< nominal stress under the plate [Pa]
+  static constexpr std::string_view branch = "branch";   ///< 0 loading, 1 unloading [-]
+  static constexpr std::string_view sigma = "sigma_Pa";  ///< nominal stress under the plate [Pa]
   static constexpr std::string_view settlement =
-      "settlement";                           ///< since the preload, positive down [m]
-  static constexpr std::string_view t = "t";  ///< time of the reading [s]
+      "settlement_m";                           ///< since the preload, positive down [m]
+  static constexpr std::string_view t = "t_s";  ///< time of the reading [s]
   static constexpr std::array<std::string_view, 5> columns = {cycle, branch, sigma, settlement, t};
 };
 
 /// soft_contact.csv of the soft-contact case: one row per output time, DEM and reference.
 struct SoftContactCsv {
   static constexpr std::string_view file = "soft_contact.csv";
-  static constexpr std::string_view t = "t";          ///< time [s]
-  static constexpr std::string_view x_dem = "x_dem";  ///< position of m_I, DEM, positive down [m]
-  static constexpr std::string_view y_dem = "y_dem";  ///< position of m_II, DEM, positive down [m]
-  static constexpr std::string_view R_dem = "R_dem";  ///< contact force, DEM [N]
-  static constexpr std::string_view x_ref = "x_ref";  ///< position of m_I, reference [m]
-  static constexpr std::string_view y_ref = "y_ref";  ///< position of m_II, reference [m]
-  static constexpr std::string_view R_ref = "R_ref";  ///< contact force, reference [N]
+  static constexpr std::string_view t = "t_s";  ///< time [s]
+  static constexpr std::string_view x_dem =
+      "x_dem_m";  ///< displacement of m_I, DEM, positive down [m]
+  static constexpr std::string_view y_dem =
+      "y_dem_m";  ///< displacement of m_II, DEM, positive down [m]
+  static constexpr std::string_view R_dem = "R_dem_N";  ///< contact force, DEM [N]
+  static constexpr std::string_view x_ref = "x_ref_m";  ///< displacement of m_I, reference [m]
+  static constexpr std::string_view y_ref = "y_ref_m";  ///< displacement of m_II, reference [m]
+  static constexpr std::string_view R_ref = "R_ref_N";  ///< contact force, reference [N]
   static constexpr std::array<std::string_view, 7> columns = {t,     x_dem, y_dem, R_dem,
                                                               x_ref, y_ref, R_ref};
 };

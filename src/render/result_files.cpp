@@ -39,7 +39,8 @@ SoftContactSeries readSoftContactCsv(const fs::path& csv) {
     const auto& t = column(cols, Csv::t);
     for (std::size_t k = 1; k < t.size(); ++k) {
       if (!(t[k] > t[k - 1])) {
-        problems.add(csv.string() + ": column 't' must increase, but row " + std::to_string(k + 1) +
+        problems.add(csv.string() + ": column '" + std::string(Csv::t) +
+                     "' must increase, but row " + std::to_string(k + 1) +
                      " has t = " + formatValue(t[k]) + " after t = " + formatValue(t[k - 1]));
         break;
       }
@@ -275,8 +276,12 @@ PlateLoadScenario readPlateLoadScenario(const fs::path& dir, Problems& problems)
         }
         continue;
       }
-      TileRecord r{static_cast<int>(i), static_cast<int>(jj), col(Tcsv::x)[k],
-                   col(Tcsv::y)[k],     col(Tcsv::Fz)[k],     col(Tcsv::uz)[k]};
+      TileRecord r{static_cast<int>(i),
+                   static_cast<int>(jj),
+                   col(Tcsv::x)[k],
+                   col(Tcsv::y)[k],
+                   col(Tcsv::force)[k],
+                   0.0 - col(Tcsv::settlement)[k]};  // the file's settlement is positive down
       if (!seen.insert({r.i, r.j}).second && bad++ < kMaxListed) {
         problems.add(tcsv.string() + ": line " + std::to_string(k + 2) + ": tile (" +
                      std::to_string(r.i) + ", " + std::to_string(r.j) + ") appears twice");

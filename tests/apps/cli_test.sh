@@ -156,12 +156,12 @@ expect1 "^render-figures: .*--bogus" -- "$rf" --bogus --out "$tmp/out"
 expect1 "^render-figures: --out is required" -- "$rf" --plate-load "$tmp/nothing"
 expect1 "^render-figures: nothing to render" -- "$rf" --out "$tmp/out"
 expect1 "^render-figures: $tmp/nothing: results folder not found" -- "$rf" --plate-load "$tmp/nothing" --out "$tmp/out"
-printf 't,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.001,0,0,abc,0,0,0\n' > "$tmp/bad.csv"
-expect1 "^render-figures: .*bad.csv.*'R_dem'" -- "$rf" --soft-contact "$tmp/bad.csv" --out "$tmp/out"
+printf 't_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n0,0,0,0,0,0,0\n0.001,0,0,abc,0,0,0\n' > "$tmp/bad.csv"
+expect1 "^render-figures: .*bad.csv.*'R_dem_N'" -- "$rf" --soft-contact "$tmp/bad.csv" --out "$tmp/out"
 # Every input is checked before anything is drawn: the problems of both are listed.
 expect_lines 2 "^render-figures: $tmp/nothing: results folder not found" -- \
   "$rf" --soft-contact "$tmp/bad.csv" --plate-load "$tmp/nothing" --out "$tmp/out"
-printf 't,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.001,0,0,1,0,0,1\n' > "$tmp/good.csv"
+printf 't_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n0,0,0,0,0,0,0\n0.001,0,0,1,0,0,1\n' > "$tmp/good.csv"
 expect1 "^render-figures: cannot create the output folder $tmp/afile/out" -- \
   "$rf" --soft-contact "$tmp/good.csv" --out "$tmp/afile/out"
 # Every executable's --help lists the shared exit statuses; plate-load adds the interruptions.

@@ -137,7 +137,7 @@ for i in $(seq 1 "$n_pack"); do
 done
 
 # --- Soft-contact CSV for Fig. 5: a small valid series, then mutated.
-awk 'BEGIN { print "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref";
+awk 'BEGIN { print "t_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N";
              for (k = 0; k < 60; k++) { t = k * 0.01; x = 0.01 * sin(t); printf "%g,%g,%g,%g,%g,%g,%g\n", t, x, x / 2, 100 * x, x, x / 2, 100 * x } }' \
   > "$tmp/soft_contact.csv"
 for i in $(seq 1 "$n_csv"); do

@@ -62,8 +62,8 @@ constexpr double kVisco[3] = {0.010, 0.012, 0.014};
 // t = 0.4 s, past the first row at F_max. Each seed has its own sampling interval dt [s].
 void writeTimeSeries(const fs::path& csv, double a, double dt) {
   std::string s =
-      "t,F,plate_settlement,tiles_force_z,tiles_mean_uz,tiles_max_uz,kinetic_energy,"
-      "unbalanced_force\n";
+      "t_s,F_N,plate_settlement_m,tiles_force_N,tiles_mean_settlement_m,tiles_max_settlement_m,"
+      "kinetic_energy_J,unbalanced_force_1\n";
   for (int k = 0;; ++k) {
     const double t = k * dt;
     if (t > kTEnd + 1e-12) break;

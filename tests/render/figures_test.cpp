@@ -48,7 +48,7 @@ void writeScenario(const fs::path& dir, const std::string& scenario, double forc
     "tile_size": 0.25, "tile_height": 0.05, "tile_top_z": 0.0,
     "plate": {"center": [0.5, 0.5, 0.21], "radius": 0.15, "thickness": 0.02, "edges": 20},
     "t": 5.0, "mean_diameter": 0.1})");
-  std::string p = "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n";
+  std::string p = "id,x_m,y_m,z_m,r_m,ux_m,uy_m,uz_m,vx_m_per_s,vy_m_per_s,vz_m_per_s\n";
   int id = 0;
   for (int k = 0; k < 9; ++k) {
     for (int l = 0; l < 2; ++l) {
@@ -58,12 +58,12 @@ void writeScenario(const fs::path& dir, const std::string& scenario, double forc
     }
   }
   writeFile(dir / "particles.csv", p);
-  std::string t = "i,j,x,y,Fz,uz\n";
+  std::string t = "i,j,x_m,y_m,force_N,settlement_m\n";
   for (int j = 0; j < 4; ++j) {
     for (int i = 0; i < 4; ++i) {
       t += std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(0.125 + 0.25 * i) +
            "," + std::to_string(0.125 + 0.25 * j) + "," +
-           std::to_string(force_scale * (10 * i + j)) + ",-0.001\n";
+           std::to_string(force_scale * (10 * i + j)) + ",0.001\n";
     }
   }
   writeFile(dir / "tiles.csv", t);
@@ -74,7 +74,7 @@ void writeScenario(const fs::path& dir, const std::string& scenario, double forc
 void writeLoadSettlement(const fs::path& dir, double scale) {
   const double a1 = 4e-8 * scale, a2 = -4e-14 * scale;
   const auto s = [&](double sigma) { return a1 * sigma + a2 * sigma * sigma; };
-  std::string csv = "cycle,branch,sigma,settlement,t\n";
+  std::string csv = "cycle,branch,sigma_Pa,settlement_m,t_s\n";
   double t = 0.0;
   const auto row = [&](int cycle, int branch, double sigma, double settlement) {
     csv += std::to_string(cycle) + "," + std::to_string(branch) + "," + std::to_string(sigma) +
@@ -213,14 +213,17 @@ TEST(PlateLoadFigures, MissingOrMalformedFoldersThrowInputErrorAndWriteNothing) 
   writeScenario(tmp.path() / "in" / "fixed", "fixed", 1.0);
   const fs::path v = tmp.path() / "in" / "viscoelastic";
   writeScenario(v, "viscoelastic", 1.0);
-  writeFile(v / "tiles.csv", "i,j,x,y,uz\n0,0,0.1,0.1,0\n");
+  writeFile(v / "tiles.csv", "i,j,x_m,y_m,settlement_m\n0,0,0.1,0.1,0\n");
   expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "tiles.csv",
-                   "missing column 'Fz'");
+                   "missing column 'force_N'");
   writeScenario(v, "viscoelastic", 1.0);
-  writeFile(v / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n0,0.5,0.5,abc,0.01,0,0,0,0,0,0\n");
+  writeFile(v / "particles.csv",
+            "id,x_m,y_m,z_m,r_m,ux_m,uy_m,uz_m,vx_m_per_s,vy_m_per_s,vz_m_per_s\n0,0.5,0.5,abc,0."
+            "01,0,0,0,0,0,0\n");
   expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv",
                    "'abc' is not a finite number");
-  writeFile(v / "particles.csv", "id,x,y,z,r,ux,uy,uz,vx,vy,vz\n");
+  writeFile(v / "particles.csv",
+            "id,x_m,y_m,z_m,r_m,ux_m,uy_m,uz_m,vx_m_per_s,vy_m_per_s,vz_m_per_s\n");
   expectInputError([&] { renderPlateLoadFigures(tmp.path() / "in", out); }, "particles.csv",
                    "empty");
   writeScenario(v, "viscoelastic", 1.0);
@@ -237,7 +240,7 @@ TEST(SoftContactFigure, RendersTheFigureAndRejectsBadCsv) {
   TempDir tmp("soft");
   // Free fall from x = -0.9 m, then a half sine of contact force: enough for the layout and the
   // zoom.
-  std::string csv = "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n";
+  std::string csv = "t_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n";
   for (int k = 0; k <= 1000; ++k) {
     const double t = 0.001 * k;
     const double x = -0.9 + 5.0 * t * t;
@@ -260,16 +263,17 @@ TEST(SoftContactFigure, RendersTheFigureAndRejectsBadCsv) {
   const fs::path out2 = tmp.path() / "out2";
   expectInputError([&] { renderSoftContactFigure(tmp.path() / "missing.csv", out2); },
                    "missing.csv", "not found");
-  writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref\n0,0,0,0,0,0\n");
+  writeFile(tmp.path() / "bad.csv", "t_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m\n0,0,0,0,0,0\n");
   expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
-                   "missing column 'R_ref'");
-  writeFile(tmp.path() / "bad.csv", "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n");
+                   "missing column 'R_ref_N'");
+  writeFile(tmp.path() / "bad.csv", "t_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n");
   expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
                    "empty");
-  writeFile(tmp.path() / "bad.csv",
-            "t,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.1,1,2,x,4,5,6\n");
+  writeFile(
+      tmp.path() / "bad.csv",
+      "t_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n0,0,0,0,0,0,0\n0.1,1,2,x,4,5,6\n");
   expectInputError([&] { renderSoftContactFigure(tmp.path() / "bad.csv", out2); }, "bad.csv",
-                   "line 3, column 'R_dem': 'x'");
+                   "line 3, column 'R_dem_N': 'x'");
   EXPECT_FALSE(fs::exists(out2));
 }
 

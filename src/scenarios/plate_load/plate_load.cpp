@@ -410,7 +410,8 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
                  for (size_t k = 0; k < m_tiles.size(); ++k)
                    f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
                             static_cast<int>(k) / m_cfg.tiles_nx, tiles.centre[k].x(),
-                            tiles.centre[k].y(), fz[k], tiles.uz[k]);
+                            tiles.centre[k].y(), fz[k],
+                            0.0 - tiles.uz[k]);  // settlement, positive down; never -0
                });
   std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
   std::vector<double> rad(pos.size()), dmag(pos.size());

@@ -244,8 +244,9 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
         {"F_N", fr.F},
         {"plate_settlement_m", fr.plate_settlement},
         {"tiles_force_z_N", fr.tiles_force_z},
-        {"tiles_mean_uz_m", fr.tiles_mean_uz},
-        {"tiles_max_uz_m", fr.tiles_max_uz},
+        // Settlements positive down, as in timeseries.csv.
+        {"tiles_mean_settlement_m", 0.0 - fr.tiles_mean_uz},
+        {"tiles_max_settlement_m", 0.0 - fr.tiles_max_uz},
         {"kinetic_energy_J", fr.kinetic_energy},
         {"unbalanced_force", fr.unbalanced_force}}},
       {"balance",

@@ -1,7 +1,9 @@
 // timeseries.csv: the writer and the reader of the resume copy.
 #include "scenarios/plate_load/time_series_csv.hpp"
 
+#include <fstream>
 #include <string>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
@@ -18,13 +20,28 @@ void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& row
   const char* fmt = exact ? "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
                           : "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g\n";
   for (const auto& r : rows)
-    f.printf(fmt, r.t, r.F, r.plate_settlement, r.tiles_force_z, r.tiles_mean_uz, r.tiles_max_uz,
-             r.kinetic_energy, r.unbalanced_force);
+    // The tiles' displacements (z up) are written as settlements, positive down; 0.0 - x
+    // negates exactly and writes a zero as 0, not -0.
+    f.printf(fmt, r.t, r.F, r.plate_settlement, r.tiles_force_z, 0.0 - r.tiles_mean_uz,
+             0.0 - r.tiles_max_uz, r.kinetic_energy, r.unbalanced_force);
   f.commit();
 }
 
 std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
   static const std::vector<std::string> kColumns = io::columnNames(io::TimeSeriesCsv::columns);
+  // The header before the unit suffixes, whose tile columns were negative down: said as such
+  // rather than as a missing column.
+  static constexpr std::string_view kUnsuffixed =
+      "t,F,plate_settlement,tiles_force_z,tiles_mean_uz,tiles_max_uz,kinetic_energy,"
+      "unbalanced_force";
+  {
+    std::ifstream in(file);
+    std::string header;
+    if (std::getline(in, header) && header == kUnsuffixed)
+      throw InputError({file.string() +
+                        " has the columns of a subgrade version before the unit suffixes "
+                        "(t,F,...,tiles_mean_uz with its tiles negative down): it is not read"});
+  }
   Problems pr;
   auto cols =
       io::readNumericCsv(file, kColumns, pr, {.allow_non_finite = true, .allow_empty = true});
@@ -41,6 +58,8 @@ std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
                         &r.kinetic_energy,
                         &r.unbalanced_force};
     for (std::size_t c = 0; c < kColumns.size(); ++c) *fields[c] = cols[kColumns[c]][k];
+    r.tiles_mean_uz = 0.0 - r.tiles_mean_uz;  // the file's settlements back to z-up values
+    r.tiles_max_uz = 0.0 - r.tiles_max_uz;
   }
   return rows;
 }

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -348,19 +350,19 @@ TEST(PlateLoadSeries, ReadsBackWithCountsArraysAndTimesAndEndsInTheFinalState) {
   const auto& fz = tiles.arrays.at("CellData/Fz").values;
   const auto& tuz = tiles.arrays.at("CellData/uz").values;
   size_t k = 0;
-  double uz_min = 0.0;
+  double settlement_max = 0.0;
   while (std::getline(tcsv, line)) {
     int i, j;
     double x, y, f, u;
     ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf", &i, &j, &x, &y, &f, &u), 6);
     ASSERT_LT(k, fz.size());
     EXPECT_NEAR(fz[k], f, 1e-6 * std::abs(f) + 1e-6);
-    EXPECT_NEAR(tuz[k], u, 1e-6 * std::abs(u) + 1e-12);
-    uz_min = std::min(uz_min, u);
+    EXPECT_NEAR(tuz[k], -u, 1e-6 * std::abs(u) + 1e-12);  // the CSV's settlement is positive down
+    settlement_max = std::max(settlement_max, u);
     ++k;
   }
   EXPECT_EQ(k, fz.size());
-  EXPECT_LT(uz_min, -1e-3);  // the foundation gave way under the plate
+  EXPECT_GT(settlement_max, 1e-3);  // the foundation gave way under the plate
 }
 
 TEST(PlateLoadSeries, AKilledRunLeavesAReadableSeriesAndResumingContinuesItIdentically) {

@@ -45,18 +45,18 @@ std::vector<TileRow> readTiles(const fs::path& p) {
 /// The tiles' force in the first sample of a scenario's timeseries.csv (t_ref) [N].
 double ts0TilesForce(const fs::path& dir) {
   Problems pr;
-  auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv", {"tiles_force_z"}, pr);
-  return ts["tiles_force_z"].empty() ? 0.0 : ts["tiles_force_z"].front();
+  auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv", {"tiles_force_N"}, pr);
+  return ts["tiles_force_N"].empty() ? 0.0 : ts["tiles_force_N"].front();
 }
 
 /// Root mean square of tiles_force_z / (tiles_force_z at t_ref + F) - 1 over a scenario's series:
 /// how far the tiles' force strays from the weight plus the load while the layer rings.
 double forceScatter(const fs::path& scenario_dir) {
   Problems pr;
-  auto ts = io::readNumericCsv(scenario_dir / "timeseries.csv", {"F", "tiles_force_z"}, pr);
+  auto ts = io::readNumericCsv(scenario_dir / "timeseries.csv", {"F_N", "tiles_force_N"}, pr);
   EXPECT_TRUE(pr.empty());
-  const auto& F = ts["F"];
-  const auto& R = ts["tiles_force_z"];
+  const auto& F = ts["F_N"];
+  const auto& R = ts["tiles_force_N"];
   double sq = 0.0;
   for (size_t k = 1; k < R.size(); ++k) sq += std::pow(R[k] / (R.front() + F[k]) - 1.0, 2);
   EXPECT_GT(R.size(), 20u);
@@ -131,11 +131,11 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
     };
     Problems pr;
     auto ts = io::readNumericCsv(dir / "viscoelastic/timeseries.csv",
-                                 {"t", "tiles_force_z", "tiles_mean_uz"}, pr);
+                                 {"t_s", "tiles_force_N", "tiles_mean_settlement_m"}, pr);
     ASSERT_TRUE(pr.empty());
-    const auto& t = ts["t"];
-    const auto& R = ts["tiles_force_z"];
-    const auto& mean_uz = ts["tiles_mean_uz"];
+    const auto& t = ts["t_s"];
+    const auto& R = ts["tiles_force_N"];
+    const auto& mean_settlement = ts["tiles_mean_settlement_m"];
     const double n_tiles = cfg.tiles_nx * cfg.tiles_ny;
     double x = 0.0, hold_sum = 0.0, sum = 0.0, sq = 0.0;
     int hold_n = 0, n = 0;
@@ -143,10 +143,10 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
       const double a = std::exp(-bp.k2 / bp.c2 * (t[k] - t[k - 1]));
       const double Rs0 = support_force(t[k - 1], R[k - 1]), Rs1 = support_force(t[k], R[k]);
       x = x * a + (1.0 - a) * 0.5 * (Rs0 + Rs1) / bp.k2;
-      const double predicted = -(Rs1 / bp.k1 + x) / n_tiles;
+      const double predicted = (Rs1 / bp.k1 + x) / n_tiles;  // positive down
       if (t[k] < cfg.t_ref + 0.05)
         continue;  // the first samples: the supports are still picking up the weight
-      const double ratio = mean_uz[k] / predicted;
+      const double ratio = mean_settlement[k] / predicted;
       sum += ratio;
       sq += (ratio - 1.0) * (ratio - 1.0);
       ++n;
@@ -222,10 +222,10 @@ TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
   // The weight of the layer and the plate, computed here from particles.csv (not by the run).
   const PlateLoadConfig cfg = tinyConfig();
   Problems pr;
-  auto particles = io::readNumericCsv(dir / "viscoelastic/particles.csv", {"r"}, pr);
+  auto particles = io::readNumericCsv(dir / "viscoelastic/particles.csv", {"r_m"}, pr);
   ASSERT_TRUE(pr.empty());
   double weight = cfg.plate_mass * cfg.gravity;
-  for (const double r : particles["r"])
+  for (const double r : particles["r_m"])
     weight += cfg.particles.density * 4.0 / 3.0 * M_PI * r * r * r * cfg.gravity;
   for (const auto& s : info.scenarios) {
     EXPECT_NEAR(s.expected_tiles_force, weight + cfg.F_max, 1e-9 * weight) << s.name;
@@ -233,11 +233,12 @@ TEST(PlateLoad, TilesCarryTheWeightAndTheLoad) {
     // frictionless walls carry nothing, the tiles everything. The first sample of the series;
     // 3 % because the layer still rings a little (measured -1.3 %).
     Problems p2;
-    auto ts = io::readNumericCsv(dir / s.name / "timeseries.csv", {"t", "F", "tiles_force_z"}, p2);
+    auto ts =
+        io::readNumericCsv(dir / s.name / "timeseries.csv", {"t_s", "F_N", "tiles_force_N"}, p2);
     ASSERT_TRUE(p2.empty());
-    ASSERT_NEAR(ts["t"].front(), cfg.t_ref, 1e-4);
-    EXPECT_LT(ts["F"].front(), 1e-5 * cfg.F_max);  // the ramp has just begun
-    EXPECT_NEAR(ts["tiles_force_z"].front() / weight, 1.0, 0.03) << s.name;
+    ASSERT_NEAR(ts["t_s"].front(), cfg.t_ref, 1e-4);
+    EXPECT_LT(ts["F_N"].front(), 1e-5 * cfg.F_max);  // the ramp has just begun
+    EXPECT_NEAR(ts["tiles_force_N"].front() / weight, 1.0, 0.03) << s.name;
     // The tiny layer still rings during its short hold: the force averaged over the last 0.15 s
     // balances the weight and the load within the 2 % (measured: -0.15 % and +0.48 %).
     EXPECT_NEAR(s.hold_mean_tiles_force / s.expected_tiles_force, 1.0, 0.02) << s.name;
