@@ -162,13 +162,20 @@ void writeScalarArrays(VtkSink& sink, const std::vector<VtkScalarField>& fields)
 
 void writeVtkPoints(const std::filesystem::path& file, const std::vector<Vec3>& points,
                     const std::vector<VtkScalarField>& scalars,
-                    const std::vector<VtkVectorField>& vectors, const std::string& title) {
+                    const std::vector<VtkVectorField>& vectors, const std::string& title,
+                    const std::vector<VtkIntField>& ints) {
   const std::size_t n = points.size();
   Problems problems;
   checkTitle(problems, title);
   checkCount(problems, "points", n, 2);
   std::set<std::string> seen;
   checkScalars(problems, "point scalar array", scalars, n, "point", seen);
+  for (const auto& f : ints) {
+    checkName(problems, "point integer array", f.name, seen);
+    if (f.values.size() != n)
+      problems.add("point integer array \"" + f.name + "\": " + std::to_string(f.values.size()) +
+                   " values, must be " + std::to_string(n) + " (one per point)");
+  }
   for (const auto& f : vectors) {
     checkName(problems, "point vector array", f.name, seen);
     if (f.values.size() != n)
@@ -187,9 +194,15 @@ void writeVtkPoints(const std::filesystem::path& file, const std::vector<Vec3>& 
     sink.putInt(static_cast<std::int32_t>(i));
   }
   sink.text("\n");
-  if (!scalars.empty() || !vectors.empty()) {
+  if (!scalars.empty() || !vectors.empty() || !ints.empty()) {
     sink.line("POINT_DATA " + std::to_string(n));
     writeScalarArrays(sink, scalars);
+    for (const auto& f : ints) {
+      sink.line("SCALARS " + f.name + " int 1");
+      sink.line("LOOKUP_TABLE default");
+      for (std::int32_t v : f.values) sink.putInt(v);
+      sink.text("\n");
+    }
     for (const auto& f : vectors) {
       sink.line("VECTORS " + f.name + " double");
       for (const Vec3& v : f.values) sink.putVec(v);

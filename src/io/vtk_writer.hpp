@@ -13,6 +13,7 @@
 /// Scale Array "radius", Scale Factor 2 (the sphere source has radius 0.5, i.e. a diameter of 1
 /// per unit of the array), Glyph Mode "All Points"; colour by any point array.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,14 +36,24 @@ struct VtkVectorField {
   std::vector<Vec3> values;  ///< one per point [SI unit of the quantity]
 };
 
+/// A named integer array, one value per point (e.g. the body id). Names: 1-255 characters, no
+/// whitespace and none of " < > &, unique within the file (the same rule for every array here;
+/// the legacy files also refuse '%').
+struct VtkIntField {
+  std::string name;                  ///< array name shown in ParaView, e.g. "id"
+  std::vector<std::int32_t> values;  ///< one per point [-]
+};
+
 /// Particles as POLYDATA: POINTS [m], one VERTICES cell per point (so ParaView renders them
-/// without a filter), POINT_DATA with the scalar then the vector arrays. Throws InputError if an
-/// array's size differs from points.size(), a name is empty, has whitespace or '%', is longer than
-/// 255 characters or is repeated, or the title has a line break or more than 255 characters;
-/// IoError if the file cannot be written (no file is left behind).
+/// without a filter), POINT_DATA with the scalar, then the integer ("SCALARS NAME int 1"), then
+/// the vector arrays. Throws InputError if an array's size differs from points.size(), a name is
+/// empty, has whitespace or '%', is longer than 255 characters or is repeated, or the title has a
+/// line break or more than 255 characters; IoError if the file cannot be written (no file is left
+/// behind).
 void writeVtkPoints(const std::filesystem::path& file, const std::vector<Vec3>& points,
                     const std::vector<VtkScalarField>& scalars,
-                    const std::vector<VtkVectorField>& vectors, const std::string& title);
+                    const std::vector<VtkVectorField>& vectors, const std::string& title,
+                    const std::vector<VtkIntField>& ints = {});
 
 /// Axis-aligned boxes (the tiles) as an UNSTRUCTURED_GRID of VTK_HEXAHEDRON cells (type 12),
 /// 8 corners per box, no shared points, CELL_DATA with the scalar arrays (e.g. "Fz" [N]).

@@ -26,13 +26,6 @@
 
 namespace subgrade::io {
 
-/// A named integer array, one value per point (e.g. the body id). Names: 1-255 characters, no
-/// whitespace and none of " < > &, unique within the file (the same rule for every array here).
-struct VtkIntField {
-  std::string name;                  ///< array name shown in ParaView, e.g. "id"
-  std::vector<std::int32_t> values;  ///< one per point [-]
-};
-
 /// Points (the particles) as PolyData with one vertex cell per point, PointData: the scalar,
 /// vector and integer arrays. time: the frame's simulated time [s], finite. Throws InputError for
 /// a size mismatch, a bad or repeated name, a non-finite time; IoError if it cannot be written.

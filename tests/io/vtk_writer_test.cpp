@@ -186,6 +186,43 @@ TEST(VtkPoints, PercentInANameIsAnInputError) {
   expectNoFile(p);
 }
 
+TEST(VtkPoints, IntegerArraysFollowTheScalarsAsBigEndianInts) {
+  const fs::path p = tempPath("ints.vtk");
+  const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<std::int32_t> ids = {3, -70000, 2147483647};
+  subgrade::io::writeVtkPoints(p, points, {{"radius", {0.1, 0.2, 0.3}}},
+                               {{"velocity", std::vector<Vec3>(3, Vec3::Zero())}}, "ints",
+                               {{"id", ids}});
+  VtkReader r(p);
+  for (int i = 0; i < 4; ++i) r.line();
+  EXPECT_EQ(r.line(), "POINTS 3 double");
+  ASSERT_TRUE(r.block(3 * 3 * 8));
+  EXPECT_EQ(r.line(), "VERTICES 3 6");
+  ASSERT_TRUE(r.block(6 * 4));
+  EXPECT_EQ(r.line(), "POINT_DATA 3");
+  EXPECT_EQ(r.line(), "SCALARS radius double 1");
+  EXPECT_EQ(r.line(), "LOOKUP_TABLE default");
+  ASSERT_TRUE(r.block(3 * 8));
+  EXPECT_EQ(r.line(), "SCALARS id int 1");
+  EXPECT_EQ(r.line(), "LOOKUP_TABLE default");
+  ASSERT_TRUE(r.block(3 * 4));
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(r.blockInt(i), ids[i]);
+  EXPECT_EQ(r.line(), "VECTORS velocity double");
+  ASSERT_TRUE(r.block(3 * 3 * 8));
+  EXPECT_TRUE(r.atEnd());
+  fs::remove(p);
+  // Checked like the other arrays: the size, and a name used twice.
+  try {
+    subgrade::io::writeVtkPoints(p, points, {{"id", {1, 2, 3}}}, {}, "t", {{"id", {1, 2}}});
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems().size(), 2u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"id\": 2 values, must be 3"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("\"id\": used twice"), std::string::npos);
+  }
+  expectNoFile(p);
+}
+
 TEST(VtkPoints, UnwritablePathThrowsIoErrorAndLeavesNoFile) {
   const fs::path p = tempPath("no_such_dir") / "points.vtk";
   EXPECT_THROW(subgrade::io::writeVtkPoints(p, {{0, 0, 0}}, {{"radius", {1.0}}}, {}, "t"), IoError);

@@ -415,6 +415,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
                });
   std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
   std::vector<double> rad(pos.size()), dmag(pos.size());
+  std::vector<std::int32_t> ids(pos.size());
   for (int k = 0; k < m_n_particles; ++k) {
     const BodyId i = m_first_particle + k;
     pos[k] = w.positionAtForces(i);
@@ -422,6 +423,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     vel[k] = w.velocityAtForces(i);
     rad[k] = w.radius(i);
     dmag[k] = disp[k].norm();
+    ids[k] = i;
   }
   writeCsvRows(dir / io::ParticlesCsv::file, io::csvHeader(io::ParticlesCsv::columns),
                [&](io::OutputFile& f) {
@@ -434,7 +436,8 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
   io::writeVtkPoints(
       dir / "particles.vtk", pos, {{"radius", rad}, {"displacement_magnitude", dmag}},
       {{"displacement", disp}, {"velocity", vel}},
-      std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario));
+      std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario),
+      {{"id", ids}});  // the arrays of the frames (writeFrame), and displacement_magnitude
   io::writeVtkBoxes(dir / "tiles.vtk", tiles.centre, tiles.half_extents,
                     {{"Fz", fz}, {"uz", tiles.uz}},
                     std::string("subgrade plate-load tiles, scenario ") + scenarioName(m_scenario));

@@ -363,6 +363,33 @@ TEST(PlateLoadSeries, ReadsBackWithCountsArraysAndTimesAndEndsInTheFinalState) {
   }
   EXPECT_EQ(k, fz.size());
   EXPECT_GT(settlement_max, 1e-3);  // the foundation gave way under the plate
+  // The legacy files of the final state carry every array of the frames (the header lines of
+  // their arrays: "SCALARS NAME TYPE 1" or "VECTORS NAME double").
+  auto legacyArrays = [](const fs::path& vtk) {
+    std::ifstream in(vtk, std::ios::binary);
+    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::set<std::string> names;
+    for (const char* kind : {"\nSCALARS ", "\nVECTORS "}) {
+      for (std::size_t at = all.find(kind); at != std::string::npos; at = all.find(kind, at + 1)) {
+        const std::size_t from = at + std::strlen(kind);
+        names.insert(all.substr(from, all.find(' ', from) - from));
+      }
+    }
+    return names;
+  };
+  const auto vtk_particles = legacyArrays(dir / "viscoelastic/particles.vtk");
+  for (const auto& [name, array] : last.arrays) {
+    if (name.rfind("PointData/", 0) == 0) {
+      EXPECT_TRUE(vtk_particles.count(name.substr(10))) << name << " missing in particles.vtk";
+    }
+  }
+  EXPECT_TRUE(vtk_particles.count("id"));
+  const auto vtk_tiles = legacyArrays(dir / "viscoelastic/tiles.vtk");
+  for (const auto& [name, array] : tiles.arrays) {
+    if (name.rfind("CellData/", 0) == 0) {
+      EXPECT_TRUE(vtk_tiles.count(name.substr(9))) << name << " missing in tiles.vtk";
+    }
+  }
 }
 
 TEST(PlateLoadSeries, AKilledRunLeavesAReadableSeriesAndResumingContinuesItIdentically) {
