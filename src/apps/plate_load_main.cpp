@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
   std::string soft_contact_csv = "out/soft-contact/soft_contact.csv";
   std::vector<std::string> overrides;
   std::string specimen;
-  bool resume = false, no_render = false, force = false, check = false;
+  bool resume = false, no_render = false, force = false, check = false, config_reference = false;
   double stop_at = 0.0;
   int threads = 0;
   auto* preset_opt =
@@ -199,6 +199,8 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--check", check,
       "validate the configuration, the plate mesh and the scene, then exit writing nothing");
+  app.add_flag("--config-reference", config_reference,
+               "print docs/config-reference.md (every key as Markdown) and exit");
   app.footer(keysHelp() + apps::exitStatusHelp(true));
 
   bench::BenchConfig bench;
@@ -230,6 +232,10 @@ int main(int argc, char** argv) {
   if (const auto status = apps::parseCommandLine(app, argc, argv, "plate-load", " (see --help)"))
     return *status;
   return apps::guardedMain("plate-load", [&] {
+    if (config_reference) {
+      std::fputs(scenarios::configReferenceMarkdown().c_str(), stdout);
+      return apps::kExitSuccess;
+    }
     if (*bench_cmd) {
       const auto r = bench::runBench(bench, stderr);
       std::printf("bench: %d particles, L = %g m, %d thread(s), dt = %g s, W = %ld, T = %ld\n",

@@ -32,3 +32,8 @@ set_tests_properties(cli.slurm_sweep PROPERTIES TIMEOUT 900)
 add_test(NAME cli.specimen
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/specimen_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# docs/config-reference.md equals plate-load --config-reference (generated from the bindings table).
+add_test(NAME cli.config_reference
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/config_reference_test.sh $<TARGET_FILE:plate-load>
+                 ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

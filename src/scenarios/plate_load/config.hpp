@@ -266,6 +266,11 @@ struct ConfigKeyInfo {
 /// the inputs that toToml() leaves out (loading.sigma_max) too.
 std::vector<ConfigKeyInfo> configKeys();
 
+/// docs/config-reference.md: every key of configKeys() as Markdown tables, one per section, with
+/// its unit, default, the paper's value where its description names one, and the description
+/// (plate-load --config-reference prints it; a test compares it with the file).
+std::string configReferenceMarkdown();
+
 /// Reads a TOML file over `base` (keys absent from the file keep base's values). Throws IoError
 /// naming the path when the file cannot be read; InputError for a TOML syntax error
 /// ("FILE:line:column: ..." with toml++'s description) or, listing every problem of the file at
