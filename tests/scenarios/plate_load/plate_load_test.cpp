@@ -25,7 +25,7 @@ using namespace subgrade::scenarios::testing;
 namespace {
 
 struct TileRow {
-  double x, y, Fz, uz;
+  double x, y, force, settlement;  ///< tiles.csv: [m], [m], positive down [N], positive down [m]
 };
 std::vector<TileRow> readTiles(const fs::path& p) {
   std::ifstream in(p);
@@ -35,7 +35,8 @@ std::vector<TileRow> readTiles(const fs::path& p) {
   while (std::getline(in, line)) {
     TileRow r{};
     int i, j;
-    EXPECT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf", &i, &j, &r.x, &r.y, &r.Fz, &r.uz),
+    EXPECT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf", &i, &j, &r.x, &r.y, &r.force,
+                          &r.settlement),
               6);
     rows.push_back(r);
   }
@@ -167,18 +168,18 @@ TEST(PlateLoad, ViscoelasticTilesFollowTheBurgersElementAndSettleUnderThePlate) 
   for (const auto& t : visco) {
     const double r = std::hypot(t.x - 0.25, t.y - 0.25);
     if (r < 0.15) {
-      under += t.uz;
+      under += t.settlement;
       ++n_under;
     }
     if (std::min({t.x, t.y, 0.5 - t.x, 0.5 - t.y}) < 0.025) {
-      edge += t.uz;
+      edge += t.settlement;
       ++n_edge;
     }
   }
   ASSERT_GT(n_under, 0);
   ASSERT_GT(n_edge, 0);
-  EXPECT_LT(under / n_under, 2.0 * edge / n_edge);  // uz < 0 is down: at least twice as deep
-  EXPECT_LT(under / n_under, -1e-3);
+  EXPECT_GT(under / n_under, 2.0 * edge / n_edge);  // positive down: at least twice as deep
+  EXPECT_GT(under / n_under, 1e-3);
   // The plate settles more on the soft foundation.
   EXPECT_GT(info.scenarios[1].final_row.plate_settlement,
             info.scenarios[0].final_row.plate_settlement);
@@ -337,7 +338,7 @@ TEST(PlateLoad, DinProtocolReadsEveryStepOfTheScheduleAndEvaluatesEv) {
   std::ifstream csv(dir / "fixed/load_settlement.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "cycle,branch,sigma,settlement,t");
+  EXPECT_EQ(line, "cycle,branch,sigma_Pa,settlement_m,t_s");
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 15);
