@@ -36,6 +36,11 @@ expect 2 "materials.kr \[N m/rad\] = -5 is invalid" -- "$pl" --preset tiny --set
 expect 2 "particles.deposition_friction \[-\] = -0.3 is invalid" -- "$pl" --preset tiny --set particles.deposition_friction=-0.3 --out "$tmp/out"
 expect 2 "materials.rolling_model \[-\] = \"yad\" is invalid: allowed yade, epsd2 or none" -- "$pl" --preset tiny --set materials.rolling_model=yad --out "$tmp/out"
 expect 2 "--scenario" -- "$pl" --preset tiny --scenario rubber --out "$tmp/out"
+# Inputs that were accepted and wrong: one line each, exit 2, nothing written.
+expect 2 "foundation.kb1 \[N/m\^3\] = 20 is invalid: .*MN/m\^3" -- "$pl" --preset tiny --set foundation.kb1=20 --out "$tmp/out"
+expect 2 "foundation.k2 \[N/m\] = 6250 and foundation.kb2 \[N/m\^3\] = 1e\+07 are both given" -- "$pl" --preset tiny --set foundation.k2=6250 --set foundation.kb2=1e7 --out "$tmp/out"
+expect 2 "loading.F_max \[N\] = 2500000 is invalid: .*loading.sigma_max" -- "$pl" --preset tiny --set loading.F_max=2.5e6 --out "$tmp/out"
+expect 2 "loading.F_max .* and loading.sigma_max \[Pa\] = 250000 are both given" -- "$pl" --preset tiny --set loading.F_max=17715 --set loading.sigma_max=250000 --out "$tmp/out"
 # The DIN 18134 protocol's parameters: exactly one line each.
 expect_lines() {  # expect_lines N PATTERN -- command...: status 2, N lines on stderr, one matching PATTERN, nothing written
   local lines=$1 pattern=$2; shift 3
@@ -119,7 +124,9 @@ fi
 # The main command without the soft-contact CSV: Fig. 5 is skipped with a message saying why,
 # the other figures are drawn (a tiny run on a 0.03 s timeline).
 short=(--set time.t_plate=0.01 --set time.t_ref=0.02 --set loading.ramp_time=0.01 --set loading.t_end=0.03)
-if "$pl" --preset tiny "${short[@]}" --scenario fixed --threads 1 --out "$tmp/run" --renders "$tmp/renders" \
+# It sets a bedding modulus and the load as a stress, which its config.toml must read back as.
+if "$pl" --preset tiny "${short[@]}" --set foundation.kb1=2e7 --set loading.sigma_max=2e5 \
+     --scenario fixed --threads 1 --out "$tmp/run" --renders "$tmp/renders" \
      --soft-contact-csv "$tmp/none.csv" 2>"$tmp/err" >/dev/null &&
    grep -q "Fig. 5 skipped: .*none.csv not found" "$tmp/err" && [ -f "$tmp/renders/fig7a_fixed.png" ] &&
    [ ! -e "$tmp/renders/fig5_soft_contact.png" ]; then
@@ -127,6 +134,13 @@ if "$pl" --preset tiny "${short[@]}" --scenario fixed --threads 1 --out "$tmp/ru
 else
   echo "FAIL: plate-load without the soft-contact CSV does not say that Fig. 5 was skipped: $(cat "$tmp/err")"
   fails=$((fails + 1))
+fi
+# The config.toml a run writes reads back as the same run: valid, and the folder's configuration.
+if "$pl" --config "$tmp/run/config.toml" --scenario fixed --check --out "$tmp/run" >/dev/null 2>"$tmp/err" &&
+   grep -q "^# k1 not written: kb1 gives it" "$tmp/run/config.toml"; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plate-load --config RUN/config.toml --check --out RUN: $(cat "$tmp/err")"; fails=$((fails + 1))
 fi
 # make-packing and render-figures: bad input and I/O failures get one line naming the program,
 # exit 2, and nothing written.
@@ -142,12 +156,12 @@ expect1 "^render-figures: .*--bogus" -- "$rf" --bogus --out "$tmp/out"
 expect1 "^render-figures: --out is required" -- "$rf" --plate-load "$tmp/nothing"
 expect1 "^render-figures: nothing to render" -- "$rf" --out "$tmp/out"
 expect1 "^render-figures: $tmp/nothing: results folder not found" -- "$rf" --plate-load "$tmp/nothing" --out "$tmp/out"
-printf 't,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.001,0,0,abc,0,0,0\n' > "$tmp/bad.csv"
-expect1 "^render-figures: .*bad.csv.*'R_dem'" -- "$rf" --soft-contact "$tmp/bad.csv" --out "$tmp/out"
+printf 't_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n0,0,0,0,0,0,0\n0.001,0,0,abc,0,0,0\n' > "$tmp/bad.csv"
+expect1 "^render-figures: .*bad.csv.*'R_dem_N'" -- "$rf" --soft-contact "$tmp/bad.csv" --out "$tmp/out"
 # Every input is checked before anything is drawn: the problems of both are listed.
 expect_lines 2 "^render-figures: $tmp/nothing: results folder not found" -- \
   "$rf" --soft-contact "$tmp/bad.csv" --plate-load "$tmp/nothing" --out "$tmp/out"
-printf 't,x_dem,y_dem,R_dem,x_ref,y_ref,R_ref\n0,0,0,0,0,0,0\n0.001,0,0,1,0,0,1\n' > "$tmp/good.csv"
+printf 't_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n0,0,0,0,0,0,0\n0.001,0,0,1,0,0,1\n' > "$tmp/good.csv"
 expect1 "^render-figures: cannot create the output folder $tmp/afile/out" -- \
   "$rf" --soft-contact "$tmp/good.csv" --out "$tmp/afile/out"
 # Every executable's --help lists the shared exit statuses; plate-load adds the interruptions.

@@ -6,14 +6,17 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "core/error.hpp"
 #include "scenarios/plate_load/config_keys.hpp"
+#include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
 
@@ -264,6 +267,61 @@ std::string overrideProblem(PlateLoadConfig& c, const std::string& assignment) {
   return {};
 }
 
+// ---------------------------------------------------------------------------------------------
+// Sources: the keys a file or the overrides of one call give.
+
+// The keys a file gives, its sub-tables included (the file has no problems left).
+std::vector<std::string> givenIn(const toml::table& t, const std::string& prefix) {
+  std::vector<std::string> keys;
+  for (const auto& [k, node] : t) {
+    const std::string path =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (findBinding(path) != nullptr) {
+      keys.push_back(path);
+    } else if (const auto* sub = node.as_table()) {
+      for (std::string& s : givenIn(*sub, path)) keys.push_back(std::move(s));
+    }
+  }
+  return keys;
+}
+
+bool contains(const std::vector<std::string>& keys, const std::string& key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+void forget(std::vector<std::string>& keys, const std::string& key) {
+  keys.erase(std::remove(keys.begin(), keys.end(), key), keys.end());
+}
+
+// Records the keys one source gave (in `layer`, assigned to c) and settles the keys that exclude
+// each other (config.hpp's head): within the source both stay recorded for validate() to report;
+// one of a pair replaces the earlier sources' other. Then resolves sigma_max into F_max.
+void finishSource(PlateLoadConfig& c, const std::vector<std::string>& layer) {
+  // A NaN alternative (kb1 = nan, as a preset writes it) is not given.
+  auto given = [&c, &layer](const std::string& key) {
+    if (!contains(layer, key)) return false;
+    const Binding* b = findBinding(key);
+    return kindOf(*b) != FieldKind::Double || !std::isnan(doubleValue(*b, c));
+  };
+  for (const ExclusivePair& p : kExclusivePairs) {
+    const bool direct = given(p.direct), alternative = given(p.alternative);
+    if (direct && !alternative) {
+      *doubleRef(*findBinding(p.alternative), c) = std::numeric_limits<double>::quiet_NaN();
+      forget(c.given_keys, p.alternative);
+    } else if (alternative && !direct) {
+      forget(c.given_keys, p.direct);  // its value stays, unused
+    }
+  }
+  for (const std::string& key : layer) {
+    if (!given(key)) {
+      forget(c.given_keys, key);
+    } else if (!contains(c.given_keys, key)) {
+      c.given_keys.push_back(key);
+    }
+  }
+  if (!std::isnan(c.sigma_max)) c.F_max = c.sigma_max * plateArea(c);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -272,7 +330,7 @@ std::vector<ConfigKeyInfo> configKeys() {
   const PlateLoadConfig defaults{};
   std::vector<ConfigKeyInfo> keys;
   for (const auto& b : bindings()) {
-    keys.push_back({b.key, b.unit, b.description, valueText(b, defaults)});
+    keys.push_back({b.key, b.unit, b.description, valueText(b, defaults), b.printed});
   }
   return keys;
 }
@@ -302,22 +360,24 @@ PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoad
   Problems problems;
   for (auto& f : found) problems.add(std::move(f.message));
   problems.throwIfAny();
+  finishSource(base, givenIn(root, ""));
   return base;
 }
 
 void applyOverride(PlateLoadConfig& c, const std::string& assignment) {
-  PlateLoadConfig next = c;
-  if (std::string p = overrideProblem(next, assignment); !p.empty()) throw InputError({p});
-  c = std::move(next);
+  applyOverrides(c, {assignment});
 }
 
 void applyOverrides(PlateLoadConfig& c, const std::vector<std::string>& assignments) {
   PlateLoadConfig next = c;
   Problems problems;
+  std::vector<std::string> layer;
   for (const auto& a : assignments) {
     if (std::string p = overrideProblem(next, a); !p.empty()) problems.add(p);
+    layer.push_back(trim(a.substr(0, a.find('='))));
   }
   problems.throwIfAny();
+  finishSource(next, layer);
   c = std::move(next);
 }
 
@@ -334,23 +394,49 @@ PlateLoadConfig withSectionsReset(const PlateLoadConfig& c,
   for (const Binding& b : bindings()) {
     if (inSections(b.key, sections)) copyField(b, t, defaults);
   }
+  // As a source giving the defaults would: a sigma_max kept sets F_max from the plate's diameter.
+  if (!std::isnan(t.sigma_max)) t.F_max = t.sigma_max * plateArea(t);
   return t;
 }
+
+namespace {
+
+// The key whose value replaces b's (foundation.kb1 for foundation.k1) when that key is set, else
+// nullptr: b's own value is then unused.
+const char* replacedBy(const Binding& b, const PlateLoadConfig& c) {
+  for (const ExclusivePair& p : kExclusivePairs) {
+    if (b.key != p.direct) continue;
+    const Binding* alt = findBinding(p.alternative);
+    if (alt->printed && !std::isnan(doubleValue(*alt, c))) return p.alternative;
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 std::string toToml(const PlateLoadConfig& c) {
   std::vector<std::pair<std::string, std::string>> lines;  // "key = value", comment
   std::size_t width = 0;
+  std::vector<const Binding*> printed;
   for (const auto& b : bindings()) {
-    lines.emplace_back(leafOf(b.key) + " = " + valueText(b, c), b.unit + " " + b.description);
+    if (!b.printed) continue;
+    printed.push_back(&b);
+    // An unused per-tile value is left out (commented), so that the file read back gives one key
+    // of the pair, as validate() requires, and the same configuration (configFingerprint).
+    if (const char* by = replacedBy(b, c)) {
+      lines.emplace_back("# " + leafOf(b.key) + " not written: " + leafOf(by) + " gives it",
+                         b.unit + " " + b.description);
+    } else {
+      lines.emplace_back(leafOf(b.key) + " = " + valueText(b, c), b.unit + " " + b.description);
+    }
     width = std::max(width, lines.back().first.size());
   }
   std::string out =
       "# subgrade plate-load test configuration (paper 2.3, Table 1): every key, SI units.\n"
       "# Comments give the unit and meaning; values print in shortest exact form.\n";
   std::string section;
-  const auto& table = bindings();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const std::string sec = sectionOf(table[i].key);
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    const std::string sec = sectionOf(printed[i]->key);
     if (sec != section) {
       out += "\n[" + sec + "]\n";
       section = sec;
@@ -361,7 +447,62 @@ std::string toToml(const PlateLoadConfig& c) {
   return out;
 }
 
+namespace {
+
+// The paper's value as a key's description gives it: "(paper: X)", "(Table 1: X)", "(paper's
+// values imply X)" or "not in the paper"; empty where it says nothing.
+std::string papersValue(const std::string& description) {
+  for (const char* open : {"(paper: ", "(Table 1: ", "(paper's values imply "}) {
+    const std::size_t at = description.find(open);
+    if (at == std::string::npos) continue;
+    const std::size_t from = at + std::string_view(open).size();
+    std::string v = description.substr(from, description.find(')', from) - from);
+    if (std::string_view(open) == "(paper's values imply ") v = "implied: " + v;
+    return v;
+  }
+  return description.find("not in the paper") != std::string::npos ? "not in the paper" : "";
+}
+
+// Text for a Markdown table cell: '|' escaped.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (const char ch : s) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
+}  // namespace
+
+std::string configReferenceMarkdown() {
+  std::string out =
+      "# Configuration reference\n\n"
+      "<!-- Generated by `plate-load --config-reference > docs/config-reference.md` from the\n"
+      "     bindings table (src/scenarios/plate_load/config_keys.cpp); do not edit by hand. -->\n\n"
+      "Every key of a plate-load configuration file (TOML) and of `--set section.key=value`, in "
+      "file order, with its unit (SI), the default (`PlateLoadConfig{}`, the paper's test) and the "
+      "paper's value where the table names one. Presets (assets/presets/) and config files give "
+      "some of them; the rest keep these defaults. Keys that exclude each other: a per-tile "
+      "value and its bedding modulus (`foundation.k1` and `kb1`, `c1` and `cb1`, `k2` and `kb2`, "
+      "`c2` and `cb2`), and `loading.F_max` and `loading.sigma_max`: one of each pair per file or "
+      "command line. A config.toml written by a run holds every key but the input-only ones, and "
+      "leaves out a per-tile value whose bedding modulus is set.\n";
+  std::string section;
+  for (const auto& k : configKeys()) {
+    const std::string sec = k.key.substr(0, k.key.rfind('.'));
+    if (sec != section) {
+      out += "\n## [" + sec +
+             "]\n\n| Key | Unit | Default | Paper | Description |\n|---|---|---|---|"
+             "---|\n";
+      section = sec;
+    }
+    out += "| `" + k.key + "` | " + cell(k.unit) + " | `" + cell(k.default_value) + "` | " +
+           cell(papersValue(k.description)) + " | " + cell(k.description) +
+           (k.printed ? "" : " (an input only: not written to config.toml)") + " |\n";
+  }
+  return out;
+}
+
 std::string configFingerprint(const PlateLoadConfig& c) {
+  static const PlateLoadConfig defaults{};
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
   auto feed = [&h](const std::string& s) {
     for (const char ch : s) {
@@ -370,10 +511,13 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     }
   };
   for (const auto& b : bindings()) {
+    if (!b.printed) continue;
     // particles.packing came after the fingerprints of existing folders: at its default ("") it
     // is left out, so that those folders and their settled.ckpt keep their keys.
     if (b.key == "particles.packing" && c.packing.empty()) continue;
-    feed(b.key + " = " + valueText(b, c) + "\n");
+    // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
+    // leaves it out, and the file read back has the default there.
+    feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");
   }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

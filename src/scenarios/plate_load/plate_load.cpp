@@ -410,10 +410,12 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
                  for (size_t k = 0; k < m_tiles.size(); ++k)
                    f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", static_cast<int>(k) % m_cfg.tiles_nx,
                             static_cast<int>(k) / m_cfg.tiles_nx, tiles.centre[k].x(),
-                            tiles.centre[k].y(), fz[k], tiles.uz[k]);
+                            tiles.centre[k].y(), fz[k],
+                            0.0 - tiles.uz[k]);  // settlement, positive down; never -0
                });
   std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
   std::vector<double> rad(pos.size()), dmag(pos.size());
+  std::vector<std::int32_t> ids(pos.size());
   for (int k = 0; k < m_n_particles; ++k) {
     const BodyId i = m_first_particle + k;
     pos[k] = w.positionAtForces(i);
@@ -421,6 +423,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
     vel[k] = w.velocityAtForces(i);
     rad[k] = w.radius(i);
     dmag[k] = disp[k].norm();
+    ids[k] = i;
   }
   writeCsvRows(dir / io::ParticlesCsv::file, io::csvHeader(io::ParticlesCsv::columns),
                [&](io::OutputFile& f) {
@@ -433,7 +436,8 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
   io::writeVtkPoints(
       dir / "particles.vtk", pos, {{"radius", rad}, {"displacement_magnitude", dmag}},
       {{"displacement", disp}, {"velocity", vel}},
-      std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario));
+      std::string("subgrade plate-load particles, scenario ") + scenarioName(m_scenario),
+      {{"id", ids}});  // the arrays of the frames (writeFrame), and displacement_magnitude
   io::writeVtkBoxes(dir / "tiles.vtk", tiles.centre, tiles.half_extents,
                     {{"Fz", fz}, {"uz", tiles.uz}},
                     std::string("subgrade plate-load tiles, scenario ") + scenarioName(m_scenario));
