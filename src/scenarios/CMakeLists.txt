@@ -22,6 +22,8 @@ add_library(subgrade_scenarios STATIC
   plate_load/scenario_run.cpp
   plate_load/metrics.cpp
   plate_load/din.cpp
+  plate_load/cyclic.cpp
+  plate_load/cyclic_cycles.cpp
 )
 target_link_libraries(subgrade_scenarios
   PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io subgrade_din18134

@@ -44,7 +44,8 @@ namespace subgrade::scenarios {
 /// loading.protocol: how the plate is loaded from t_ref on.
 enum class LoadingProtocol {
   Ramp,     ///< "ramp": the paper's, linear to F_max in ramp_time, held to t_end
-  Din18134  ///< "din18134": the load cycles of DIN 18134 (scenarios/din18134.hpp)
+  Din18134,  ///< "din18134": the load cycles of DIN 18134 (scenarios/din18134.hpp)
+  Cyclic     ///< "cyclic": haversine pulses after a seating stage (plate_load/cyclic.hpp)
 };
 
 /// plate.dofs: the degrees of freedom of the plate.
@@ -178,6 +179,22 @@ struct PlateLoadConfig {
   /// the layer failing before din_sigma_max [m] (10 % of the 0.3 m plate: the usual bearing-failure
   /// settlement of plate and footing tests)
   double din_failure_settlement = 0.03;
+  /// cyclic: the stress held between the pulses, reached by a linear rise over the first half
+  /// of cyclic_seating_time and held for the second half [Pa] (10 % of the peak: the contact
+  /// stress of AASHTO T 307)
+  double cyclic_seating_stress = 2.5e4;
+  /// cyclic: the seating stage before the first pulse; permanent settlement counts from its end
+  /// [s] (0.6 s: longer than the foundation's release_time)
+  double cyclic_seating_time = 0.6;
+  double cyclic_peak = 2.5e5;  ///< cyclic: peak stress of every pulse (the paper's 250 kPa) [Pa]
+  int cyclic_cycles = 100;     ///< cyclic: number of pulses [-]
+  double cyclic_pulse = 0.1;   ///< cyclic: haversine pulse duration (AASHTO T 307) [s]
+  double cyclic_rest = 0.9;    ///< cyclic: rest at the seating stress after each pulse [s]
+  /// cyclic: a stepped schedule, peak stresses separated by commas or spaces ("1e5, 2e5"); when
+  /// set it replaces cyclic_peak and cyclic_cycles [Pa]; "" = one stage
+  std::string cyclic_peaks;
+  /// cyclic: the pulses of each stage of cyclic_peaks, as many numbers as it has [-]
+  std::string cyclic_counts;
 
   // [time]
   double gravity = 10.0;  ///< [m/s^2]

@@ -15,7 +15,8 @@ namespace subgrade::scenarios {
 namespace {
 
 // The values of each choice, in the order the messages list them.
-constexpr LoadingProtocol kProtocols[] = {LoadingProtocol::Ramp, LoadingProtocol::Din18134};
+constexpr LoadingProtocol kProtocols[] = {LoadingProtocol::Ramp, LoadingProtocol::Din18134,
+                                          LoadingProtocol::Cyclic};
 constexpr PlateDofs kPlateDofs[] = {PlateDofs::Guided, PlateDofs::Free, PlateDofs::Vertical};
 constexpr FaceRadius kFaceRadii[] = {FaceRadius::Hertz, FaceRadius::Yade};
 constexpr rheology::RollingModel kRollingModels[] = {rheology::RollingModel::YadeMindlin,
@@ -67,6 +68,8 @@ const char* loadingProtocolName(LoadingProtocol p) {
       return "ramp";
     case LoadingProtocol::Din18134:
       return "din18134";
+    case LoadingProtocol::Cyclic:
+      return "cyclic";
   }
   return "?";
 }
@@ -321,7 +324,9 @@ std::vector<Binding> makeBindings() {
       &C::cb2);
 
   add("loading.protocol", "[-]",
-      "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2)", &C::protocol);
+      "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2) | cyclic "
+      "(repeated haversine pulses, cycles.csv)",
+      &C::protocol);
   add("loading.F_max", "[N]", "ramp: final vertical plate load (paper: 17715 = 250 kPa on 0.3 m)",
       &C::F_max);
   add("loading.ramp_time", "[s]", "ramp: from the start of loading (t_ref) to F_max (paper: 1.78)",
@@ -350,6 +355,27 @@ std::vector<Binding> makeBindings() {
   add("loading.din_failure_settlement", "[m]",
       "din18134: settlement since the preload that counts as the layer failing (10 % of 0.3 m)",
       &C::din_failure_settlement);
+  add("loading.cyclic_seating_stress", "[Pa]",
+      "cyclic: stress held between the pulses, reached over the first half of the seating time "
+      "(AASHTO T 307: 10 % of the peak)",
+      &C::cyclic_seating_stress);
+  add("loading.cyclic_seating_time", "[s]",
+      "cyclic: seating stage before the first pulse; permanent settlement counts from its end",
+      &C::cyclic_seating_time);
+  add("loading.cyclic_peak", "[Pa]", "cyclic: peak stress of every pulse (paper's load: 250 kPa)",
+      &C::cyclic_peak);
+  add("loading.cyclic_cycles", "[-]", "cyclic: number of pulses", &C::cyclic_cycles);
+  add("loading.cyclic_pulse", "[s]", "cyclic: haversine pulse duration (AASHTO T 307: 0.1)",
+      &C::cyclic_pulse);
+  add("loading.cyclic_rest", "[s]", "cyclic: rest at the seating stress after each pulse (0.9)",
+      &C::cyclic_rest);
+  add("loading.cyclic_peaks", "[Pa]",
+      "cyclic: stepped schedule, peak stresses \"1e5, 2e5\"; replaces cyclic_peak and "
+      "cyclic_cycles; \"\" = one stage",
+      &C::cyclic_peaks);
+  add("loading.cyclic_counts", "[-]",
+      "cyclic: pulses of each stage of cyclic_peaks, \"50, 50\" (as many as peaks)",
+      &C::cyclic_counts);
 
   add("time.gravity", "[m/s^2]", "gravitational acceleration, downward (paper: 10)", &C::gravity);
   add("time.t_plate", "[s]", "the plate is placed on the layer", &C::t_plate);

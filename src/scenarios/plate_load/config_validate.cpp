@@ -14,6 +14,7 @@
 #include "scenarios/din18134.hpp"
 #include "scenarios/plate_load/config.hpp"
 #include "scenarios/plate_load/config_keys.hpp"
+#include "scenarios/plate_load/cyclic.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
@@ -302,6 +303,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   ck.nonNegative("loading.F_max", c.F_max);
   const bool ramp_ok = ck.positive("loading.ramp_time", c.ramp_time);
   if (din) validateDin(ck, c);
+  if (isCyclic(c)) problems.addAll(cyclicProblems(c));
   if (ck.nonNegative("loading.seating_stress", c.seating_stress) && c.seating_stress > 0.0) {
     const double sigma_max = c.F_max / plateArea(c);
     if (din)
@@ -316,7 +318,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   const bool tp_ok = ck.positive("time.t_plate", c.t_plate);
   const bool tr_ok = ck.finite("time.t_ref", c.t_ref);
   // din18134 ends where its schedule ends: t_end is the ramp protocol's only.
-  const bool te_ok = !din && ck.finite("loading.t_end", c.t_end);
+  const bool te_ok = !din && !isCyclic(c) && ck.finite("loading.t_end", c.t_end);
   const std::string order = " (times must be ordered 0 < t_plate < t_ref < t_end)";
   if (tp_ok && tr_ok && !(c.t_ref > c.t_plate)) {
     ck.fail("time.t_ref", c.t_ref, "> time.t_plate = " + formatValue(c.t_plate) + order);

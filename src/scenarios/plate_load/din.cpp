@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/output_file.hpp"
 #include "io/result_schema.hpp"
+#include "scenarios/plate_load/cyclic.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
@@ -49,6 +50,7 @@ double plateArea(const PlateLoadConfig& c) {
 }
 
 double loadingEndTime(const PlateLoadConfig& c) {
+  if (isCyclic(c)) return c.t_ref + cyclicSchedule(c).duration();
   if (!isDin(c)) return c.t_end;
   return c.t_ref + din18134::duration(din18134::schedule(dinProtocol(c)));
 }
@@ -68,17 +70,23 @@ double rampPlateLoad(const PlateLoadConfig& c, double t) {
 }
 
 double seatingReadTime(const PlateLoadConfig& c) {
+  if (isCyclic(c)) return c.t_ref + c.cyclic_seating_time;
   if (isDin(c) || !(c.seating_stress > 0.0)) return c.t_ref;
   const double rate = c.F_max / c.ramp_time;
   return c.t_ref + c.seating_stress * plateArea(c) / rate + c.seating_time;
 }
 
 double finalPlateLoad(const PlateLoadConfig& c) {
+  if (isCyclic(c)) return c.cyclic_seating_stress * plateArea(c);  // held after the last pulse
   if (!isDin(c)) return c.F_max;
   return din18134::schedule(dinProtocol(c)).back().sigma * plateArea(c);
 }
 
 double finalHoldStart(const PlateLoadConfig& c) {
+  if (isCyclic(c)) {
+    const CyclicSchedule s = cyclicSchedule(c);
+    return c.t_ref + s.cycleStart(s.cycles() - 1) + s.pulse;  // the last rest
+  }
   if (!isDin(c)) return c.t_ref + c.ramp_time + (c.seating_stress > 0.0 ? c.seating_time : 0.0);
   return c.t_ref + din18134::schedule(dinProtocol(c)).back().t_hold;
 }

@@ -188,6 +188,7 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
       w.addCallback([this](world::DemWorld& wd) { applyRelease(wd); });
     }
   }
+  if (isCyclic(m_cfg)) m_cyclic = cyclicSchedule(m_cfg);
   if (m_cfg.protocol == LoadingProtocol::Din18134) {
     m_schedule = din18134::schedule(dinProtocol(m_cfg));
     // The settlement is read at the end of each hold: the first step whose force time reaches it
@@ -207,6 +208,7 @@ double PlateLoadSimulation::plateLoad(double t) const {
   if (!m_started_scenario || t < m_cfg.t_ref) return 0.0;
   if (!m_schedule.empty())
     return din18134::stressAt(m_schedule, t - m_cfg.t_ref) * plateArea(m_cfg);
+  if (!m_cyclic.stages.empty()) return m_cyclic.stressAt(t - m_cfg.t_ref) * plateArea(m_cfg);
   return rampPlateLoad(m_cfg, t);
 }
 

@@ -14,6 +14,7 @@
 #include "io/checkpoint.hpp"
 #include "scenarios/din18134.hpp"
 #include "scenarios/plate_load/config.hpp"
+#include "scenarios/plate_load/cyclic.hpp"
 #include "world/burgers_support.hpp"
 #include "world/dem_world.hpp"
 
@@ -150,6 +151,7 @@ class PlateLoadSimulation {
   std::vector<Vec3> m_reference;              // every body at t_ref (empty before)
   std::vector<din18134::Step> m_schedule;     // din18134 only
   std::vector<din18134::Reading> m_readings;  // settlement since t_ref, in schedule order
+  CyclicSchedule m_cyclic;                    // cyclic only: parsed once, read every step
 };
 
 /// The DIN 18134 parameters of the [loading] keys, plate radius aside.

@@ -14,6 +14,7 @@
 #include "scenarios/plate_load/checkpoint_files.hpp"
 #include "scenarios/plate_load/stepper.hpp"
 #include "scenarios/plate_load/time_series_csv.hpp"
+#include "scenarios/plate_load/cyclic_cycles.hpp"
 
 namespace fs = std::filesystem;
 
@@ -59,7 +60,7 @@ ScenarioRun::ScenarioRun(const ScenarioShared& shared, PlateScenario s, int thre
   m_dt = m_sim.dt();
   m_ref_step = m_shared.settled.world.steps;
   m_series.emplace(m_dir, cfg.vtk_interval, m_dt, m_ref_step);
-  m_every_sample = std::max(1L, stepIndex(cfg.sample_interval, m_dt));
+  m_every_sample = std::max(1L, stepIndex(effectiveSampleInterval(cfg), m_dt));
   m_every_ckpt =
       cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, m_dt)) : 0;
   m_end_step = m_ref_step + stepIndex(loadingEndTime(cfg) - cfg.t_ref, m_dt);
@@ -171,6 +172,7 @@ void ScenarioRun::write() {
     si.din = true;
     si.din_result = writeDinResults(cfg, m_sim.dinReadings(), m_dir);
   }
+  if (isCyclic(cfg)) writeCyclesCsv(m_dir, runCycles(cfg, m_rows));
   si.settlement_at_F_max = m.settlement_at_F_max;
   si.creep_end_of_hold = m.creep_end_of_hold;
   io::OutputFile f(m_dir / "summary.json");
@@ -256,6 +258,8 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
     summary["foundation"] = {{"release_time_s", cfg.release_time},
                              {"release_held_total_N", m_sim.releaseHeldTotal()}};
   if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);
+  if (isCyclic(cfg))
+    summary["cyclic"] = nlohmann::json::parse(cyclicSummaryJson(cfg, runCycles(cfg, m_rows)));
   return summary.dump(2);
 }
 
