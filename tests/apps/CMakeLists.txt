@@ -32,3 +32,9 @@ set_tests_properties(cli.slurm_sweep PROPERTIES TIMEOUT 900)
 add_test(NAME cli.specimen
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/specimen_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The cyclic protocol end to end (tiny, 2 short cycles): bad schedules exit 2, the load follows
+# the schedule, a run stopped mid-pulse and resumed equals an uninterrupted one.
+add_test(NAME cli.cyclic
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cyclic_test.sh $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.cyclic PROPERTIES TIMEOUT 300)

@@ -5,3 +5,7 @@ subgrade_test(scenarios_test
 subgrade_test(din18134_test
   SOURCES din18134_test.cpp
   LIBS subgrade_din18134)
+# The cyclic protocol: its schedule, bad schedules, cycle detection on a synthetic series.
+subgrade_test(cyclic_test
+  SOURCES plate_load/cyclic_schedule_test.cpp plate_load/cyclic_cycles_test.cpp
+  LIBS subgrade_scenarios nlohmann_json::nlohmann_json)
