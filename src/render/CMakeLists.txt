@@ -10,6 +10,8 @@ add_library(subgrade_render STATIC
   figure_soft_contact.cpp
   figure_section.cpp
   figure_load_settlement.cpp
+  figure_cycles.cpp
+  figure_cycles_data.cpp
   figure_overview.cpp
   figure_ensemble_data.cpp
   figure_ensemble.cpp

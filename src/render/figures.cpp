@@ -57,6 +57,12 @@ std::vector<fs::path> renderPlateLoadFigures(const fs::path& results_dir, const 
     any_din = any_din || (sc.has_load_settlement && !sc.load_settlement.readings.empty());
   if (any_din)
     images.emplace_back(out_dir / "fig8_load_settlement.png", renderLoadSettlement(all).image);
+  const auto cycles = readCycleResults(results_dir);
+  if (!loopCycles(cycles).empty()) {
+    images.emplace_back(out_dir / "cyclic_permanent.png", renderCyclePermanent(cycles).image);
+    images.emplace_back(out_dir / "cyclic_loops.png", renderCycleLoops(cycles).image);
+    images.emplace_back(out_dir / "cyclic_modulus.png", renderCycleModulus(cycles).image);
+  }
   ensureDir(out_dir);
   std::vector<fs::path> written;
   for (const auto& [path, img] : images) {

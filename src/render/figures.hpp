@@ -64,14 +64,40 @@ Rgb loadSettlementColor(const std::string& scenario);
 /// px).
 Image renderOverview(const PlateLoadScenario& sc);
 
+/// One scenario of a cyclic run (loading.protocol = cyclic): its cycles.csv and the load and
+/// plate settlement of its timeseries.csv.
+struct CyclesScenario {
+  std::string scenario;                  ///< "fixed" or "viscoelastic"
+  std::vector<double> cycle;             ///< 1-based index [-]
+  std::vector<double> t_start, t_end;    ///< the cycle's pulse start and rest end [s]
+  std::vector<double> permanent;         ///< settlement at the end of the rest since seating [m]
+  std::vector<double> resilient;         ///< peak minus end-of-rest settlement [m]
+  std::vector<double> modulus;           ///< resilient modulus of the plate [Pa]
+  std::vector<double> t, F, settlement;  ///< the series: [s], plate load [N], positive down [m]
+};
+/// The scenarios under results_dir (fixed/, viscoelastic/) that hold a cycles.csv; throws
+/// InputError for a malformed cycles.csv or timeseries.csv.
+std::vector<CyclesScenario> readCycleResults(const std::filesystem::path& results_dir);
+/// The cycles whose loops are drawn: 1, 10, 100 and the last, those reached [-].
+std::vector<int> loopCycles(const std::vector<CyclesScenario>& all);
+/// Permanent settlement [mm] against the cycle count on a log axis, every scenario (1700 x 1100
+/// px). Asserts at least one scenario with a cycle.
+RenderedFigure renderCyclePermanent(const std::vector<CyclesScenario>& all);
+/// Load-settlement loops of the cycles of loopCycles(), settlement downward (1700 x 1100 px).
+RenderedFigure renderCycleLoops(const std::vector<CyclesScenario>& all);
+/// Resilient modulus of the plate [MPa] against the cycle count on a log axis (1700 x 1100 px).
+RenderedFigure renderCycleModulus(const std::vector<CyclesScenario>& all);
+
 /// Fig. 5 from a soft_contact.csv; writes out_dir/fig5_soft_contact.png and returns the path.
 /// Throws InputError (nothing written) for a missing or malformed CSV.
 std::filesystem::path renderSoftContactFigure(const std::filesystem::path& csv,
                                               const std::filesystem::path& out_dir);
 
 /// Figs. 6, 7, the overview and, when a scenario holds load_settlement.csv, Fig. 8
-/// (fig8_load_settlement.png) from a plate-load results folder holding fixed/ and/or viscoelastic/;
-/// returns written paths. Throws InputError (nothing written) for a missing or malformed folder.
+/// (fig8_load_settlement.png), when a scenario holds cycles.csv the cyclic figures
+/// (cyclic_permanent.png, cyclic_loops.png, cyclic_modulus.png) from a plate-load results folder
+/// holding fixed/ and/or viscoelastic/; returns written paths. Throws InputError (nothing written)
+/// for a missing or malformed folder.
 std::vector<std::filesystem::path> renderPlateLoadFigures(const std::filesystem::path& results_dir,
                                                           const std::filesystem::path& out_dir);
 

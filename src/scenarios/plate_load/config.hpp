@@ -43,7 +43,7 @@ namespace subgrade::scenarios {
 
 /// loading.protocol: how the plate is loaded from t_ref on.
 enum class LoadingProtocol {
-  Ramp,     ///< "ramp": the paper's, linear to F_max in ramp_time, held to t_end
+  Ramp,      ///< "ramp": the paper's, linear to F_max in ramp_time, held to t_end
   Din18134,  ///< "din18134": the load cycles of DIN 18134 (scenarios/din18134.hpp)
   Cyclic     ///< "cyclic": haversine pulses after a seating stage (plate_load/cyclic.hpp)
 };

@@ -12,9 +12,9 @@
 #include "core/version.hpp"
 #include "io/output_file.hpp"
 #include "scenarios/plate_load/checkpoint_files.hpp"
+#include "scenarios/plate_load/cyclic_cycles.hpp"
 #include "scenarios/plate_load/stepper.hpp"
 #include "scenarios/plate_load/time_series_csv.hpp"
-#include "scenarios/plate_load/cyclic_cycles.hpp"
 
 namespace fs = std::filesystem;
 
