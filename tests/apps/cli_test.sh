@@ -50,7 +50,7 @@ expect_lines() {  # expect_lines N PATTERN -- command...: status 2, N lines on s
 }
 expect1() { expect_lines 1 "$@"; }  # expect1 PATTERN -- command...: status 2, one line matching PATTERN
 din="--set loading.protocol=din18134"
-expect1 "loading.protocol \[-\] = \"astm\" is invalid: allowed ramp or din18134" -- "$pl" --preset tiny --set loading.protocol=astm --out "$tmp/out"
+expect1 "loading.protocol \[-\] = \"astm\" is invalid: allowed ramp, din18134 or cyclic" -- "$pl" --preset tiny --set loading.protocol=astm --out "$tmp/out"
 expect1 "loading.din_steps \[-\] = 2 is invalid" -- "$pl" --preset tiny $din --set loading.din_steps=2 --out "$tmp/out"
 expect1 "loading.din_steps \[-\] = 1 is invalid" -- "$pl" --preset tiny $din --set loading.din_steps=1 --out "$tmp/out"
 expect1 "loading.din_hold \[s\] = 0 is invalid" -- "$pl" --preset tiny $din --set loading.din_hold=0 --out "$tmp/out"

@@ -269,7 +269,7 @@ PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoad
 /// strictly (the whole text, std::from_chars; "inf" and "nan" are accepted so that validate()
 /// rejects them with the key's range). Throws InputError for a missing '=', an unknown key (with
 /// a suggestion), a value that does not parse as the key's type, or a choice's name it does not
-/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp or din18134"); `c` is then
+/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp, din18134 or cyclic"); `c` is then
 /// unchanged.
 void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 

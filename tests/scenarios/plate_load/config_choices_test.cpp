@@ -83,7 +83,7 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
   // A name not allowed: one line naming the value and what is allowed; c unchanged.
   const std::pair<const char*, const char*> bad[] = {
       {"loading.protocol=astm",
-       "loading.protocol [-] = \"astm\" is invalid: allowed ramp or din18134"},
+       "loading.protocol [-] = \"astm\" is invalid: allowed ramp, din18134 or cyclic"},
       {"plate.dofs=tilt", "plate.dofs [-] = \"tilt\" is invalid: allowed guided, free or vertical"},
       {"materials.face_radius=Yade",
        "materials.face_radius [-] = \"Yade\" is invalid: allowed hertz or yade"},
@@ -105,7 +105,7 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
       loadProblems("bad_choices", "[loading]\nprotocol = \"astm\"\n[plate]\ndofs = 3\n");
   ASSERT_EQ(problems.size(), 2u) << joined(problems);
   EXPECT_TRUE(anyContains(problems, "loading.protocol [-] = \"astm\" in ")) << joined(problems);
-  EXPECT_TRUE(anyContains(problems, ":2:1 is invalid: allowed ramp or din18134"))
+  EXPECT_TRUE(anyContains(problems, ":2:1 is invalid: allowed ramp, din18134 or cyclic"))
       << joined(problems);
   EXPECT_TRUE(anyContains(problems, "plate.dofs [-] = 3 in ")) << joined(problems);
   EXPECT_TRUE(anyContains(problems, "has the wrong type (integer): expected a string"))
