@@ -16,6 +16,9 @@
 ///   [loading]    protocol F_max ramp_time t_end (protocol "ramp")
 ///                din_preload din_sigma_max din_steps din_change_time din_hold
 ///                din_failure_settlement (protocol "din18134", scenarios/din18134.hpp)
+///                cyclic_seating_stress cyclic_seating_time cyclic_peak cyclic_cycles
+///                cyclic_pulse cyclic_rest cyclic_peaks cyclic_counts (protocol "cyclic",
+///                plate_load/cyclic.hpp)
 ///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
 ///   [output]     sample_interval checkpoint_interval vtk_interval progress_interval threads
 /// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
@@ -231,6 +234,7 @@ struct PlateLoadConfig {
 /// t_end >= t_ref + ramp_time (F_max is reached); din18134 (scenarios/din18134.hpp): din_steps
 /// >= 3, din_hold, din_change_time, din_preload, din_failure_settlement > 0, din_sigma_max >
 /// din_preload and each of its steps (din_sigma_max / din_steps, / 4) above the preload;
+/// cyclic: cyclicProblems() (plate_load/cyclic.hpp);
 /// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are
 /// signed 64-bit), plate.mesh non-empty. Does not open the mesh file (the scene builder does), and
 /// does not depend on the machine: hostProblems() compares the particle count with this machine's
@@ -269,8 +273,8 @@ PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoad
 /// strictly (the whole text, std::from_chars; "inf" and "nan" are accepted so that validate()
 /// rejects them with the key's range). Throws InputError for a missing '=', an unknown key (with
 /// a suggestion), a value that does not parse as the key's type, or a choice's name it does not
-/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp, din18134 or cyclic"); `c` is then
-/// unchanged.
+/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp, din18134 or cyclic"); `c` is
+/// then unchanged.
 void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 
 /// Applies every override in order; throws one InputError listing the problems of all of them
