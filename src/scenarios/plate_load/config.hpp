@@ -16,6 +16,9 @@
 ///   [loading]    protocol F_max sigma_max ramp_time t_end (protocol "ramp")
 ///                din_preload din_sigma_max din_steps din_change_time din_hold
 ///                din_failure_settlement (protocol "din18134", scenarios/din18134.hpp)
+///                cyclic_seating_stress cyclic_seating_time cyclic_peak cyclic_cycles
+///                cyclic_pulse cyclic_rest cyclic_peaks cyclic_counts (protocol "cyclic",
+///                plate_load/cyclic.hpp)
 ///   [time]       gravity t_plate t_ref dt dt_fraction verlet_distance
 ///   [output]     sample_interval checkpoint_interval vtk_interval progress_interval threads
 /// Doubles accept TOML integers and floats (inf and nan too, which validate() then reports);
@@ -54,8 +57,9 @@ namespace subgrade::scenarios {
 
 /// loading.protocol: how the plate is loaded from t_ref on.
 enum class LoadingProtocol {
-  Ramp,     ///< "ramp": the paper's, linear to F_max in ramp_time, held to t_end
-  Din18134  ///< "din18134": the load cycles of DIN 18134 (scenarios/din18134.hpp)
+  Ramp,      ///< "ramp": the paper's, linear to F_max in ramp_time, held to t_end
+  Din18134,  ///< "din18134": the load cycles of DIN 18134 (scenarios/din18134.hpp)
+  Cyclic     ///< "cyclic": haversine pulses after a seating stage (plate_load/cyclic.hpp)
 };
 
 /// plate.dofs: the degrees of freedom of the plate.
@@ -193,6 +197,22 @@ struct PlateLoadConfig {
   /// the layer failing before din_sigma_max [m] (10 % of the 0.3 m plate: the usual bearing-failure
   /// settlement of plate and footing tests)
   double din_failure_settlement = 0.03;
+  /// cyclic: the stress held between the pulses, reached by a linear rise over the first half
+  /// of cyclic_seating_time and held for the second half [Pa] (10 % of the peak: the contact
+  /// stress of AASHTO T 307)
+  double cyclic_seating_stress = 2.5e4;
+  /// cyclic: the seating stage before the first pulse; permanent settlement counts from its end
+  /// [s] (0.6 s: longer than the foundation's release_time)
+  double cyclic_seating_time = 0.6;
+  double cyclic_peak = 2.5e5;  ///< cyclic: peak stress of every pulse (the paper's 250 kPa) [Pa]
+  int cyclic_cycles = 100;     ///< cyclic: number of pulses [-]
+  double cyclic_pulse = 0.1;   ///< cyclic: haversine pulse duration (AASHTO T 307) [s]
+  double cyclic_rest = 0.9;    ///< cyclic: rest at the seating stress after each pulse [s]
+  /// cyclic: a stepped schedule, peak stresses separated by commas or spaces ("1e5, 2e5"); when
+  /// set it replaces cyclic_peak and cyclic_cycles [Pa]; "" = one stage
+  std::string cyclic_peaks;
+  /// cyclic: the pulses of each stage of cyclic_peaks, as many numbers as it has [-]
+  std::string cyclic_counts;
 
   // [time]
   double gravity = 10.0;  ///< [m/s^2]
@@ -238,6 +258,7 @@ struct PlateLoadConfig {
 /// t_end >= t_ref + ramp_time (F_max is reached); din18134 (scenarios/din18134.hpp): din_steps
 /// >= 3, din_hold, din_change_time, din_preload, din_failure_settlement > 0, din_sigma_max >
 /// din_preload and each of its steps (din_sigma_max / din_steps, / 4) above the preload;
+/// cyclic: cyclicProblems() (plate_load/cyclic.hpp);
 /// 0 < dt_fraction <= 1, vtk_interval >= 0, threads 1..256, seed <= 2^63 - 1 (TOML integers are
 /// signed 64-bit), plate.mesh non-empty. Does not open the mesh file (the scene builder does), and
 /// does not depend on the machine: hostProblems() compares the particle count with this machine's
@@ -286,8 +307,8 @@ PlateLoadConfig loadPlateLoadConfig(const std::filesystem::path& file, PlateLoad
 /// strictly (the whole text, std::from_chars; "inf" and "nan" are accepted so that validate()
 /// rejects them with the key's range). Throws InputError for a missing '=', an unknown key (with
 /// a suggestion), a value that does not parse as the key's type, or a choice's name it does not
-/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp or din18134"); `c` is then
-/// unchanged.
+/// allow ("loading.protocol [-] = "astm" is invalid: allowed ramp, din18134 or cyclic"); `c` is
+/// then unchanged.
 void applyOverride(PlateLoadConfig& c, const std::string& assignment);
 
 /// Applies every override in order; throws one InputError listing the problems of all of them
