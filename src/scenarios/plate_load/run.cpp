@@ -10,6 +10,7 @@
 #include <exception>
 #include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -161,8 +162,14 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
     if (every_ckpt > 0 && n % every_ckpt == 0 && n < ref_step)
       writeRotatedCheckpoint(settling_file, captureSettling(sim, specimen_fp, info.layer));
   };
+  ProgressNotifier notifier(opt, cfg.progress_interval, "settling", sim.world().stepCount(),
+                            ref_step, sim.dt());
+  auto on_step_notify = [&] {
+    on_step();
+    notifier.onStep(sim.world().stepCount(), sim.time());
+  };
   Stepper st(sim, cfg, opt.progress, "settling", opt.interrupt);
-  bool done = st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", on_step);
+  bool done = st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", on_step_notify);
   if (done && !sim.hasPlate()) {
     info.layer = sim.measureLayer();
     if (opt.progress)
@@ -175,7 +182,7 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
     writeSpecimenFile(cfg, sim, info.layer, specimen_fp, opt.out_dir / kSpecimenFile);
     sim.placePlate();
   }
-  done = done && st.runTo(ref_step, "plate settling", on_step);
+  done = done && st.runTo(ref_step, "plate settling", on_step_notify);
   if (!done) {
     writeRotatedCheckpoint(settling_file, captureSettling(sim, specimen_fp, info.layer));
     info.interrupted = true;
@@ -183,6 +190,7 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
     info.checkpoint = settling_file;
     return false;
   }
+  notifier.finish(sim.world().stepCount(), sim.time());
   // The layer as deposited (at t_plate) is kept with the specimen so that a reuse reports it.
   settled = captureSettling(sim, specimen_fp, info.layer);
   settled.label = "settled";
@@ -250,6 +258,37 @@ void runScenarios(const PlateLoadConfig& cfg, const TriangleMesh& mesh,
 }
 
 }  // namespace
+
+ProgressNotifier::ProgressNotifier(const PlateLoadRunOptions& opt, double interval,
+                                   std::string label, long first_step, long last_step, double dt)
+    : m_fn(opt.on_progress),
+      m_interval(interval),
+      m_label(std::move(label)),
+      m_first(first_step),
+      m_last(last_step),
+      m_dt(dt),
+      m_t0(Clock::now()),
+      m_last_call(m_t0) {}
+
+void ProgressNotifier::notify(long step, double t, bool done) {
+  const auto now = Clock::now();
+  if (!done && std::chrono::duration<double>(now - m_last_call).count() < m_interval) return;
+  m_last_call = now;
+  RunProgress p;
+  p.label = m_label;
+  p.t = t;
+  p.t_end = static_cast<double>(m_last) * m_dt;
+  p.steps = step - m_first;
+  const long total = m_last - m_first;
+  p.fraction = total > 0
+                   ? std::clamp(static_cast<double>(p.steps) / static_cast<double>(total), 0.0, 1.0)
+                   : 1.0;
+  const double el = std::chrono::duration<double>(now - m_t0).count();
+  p.eta_seconds =
+      p.steps > 0 ? el / static_cast<double>(p.steps) * static_cast<double>(m_last - step) : 0.0;
+  p.done = done;
+  m_fn(p);
+}
 
 PlateLoadRunInfo runPlateLoad(const PlateLoadConfig& cfg_in, const PlateLoadRunOptions& opt) {
   const CheckedInput in = checkInput(cfg_in, opt);

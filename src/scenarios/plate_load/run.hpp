@@ -1,9 +1,11 @@
 #pragma once
 /// Running the plate load test: settle once, run each scenario from the same settled state, write
 /// every output (runPlateLoad), and the checks made before a run.
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,17 @@ struct PlateLoadRunInfo {
   std::filesystem::path checkpoint;  ///< the checkpoint written when interrupted
 };
 
+/// Where a run is, for PlateLoadRunOptions::on_progress.
+struct RunProgress {
+  std::string label;         ///< "settling", "fixed" or "viscoelastic"
+  double t = 0.0;            ///< simulated time [s]
+  double t_end = 0.0;        ///< simulated time this part ends at [s]
+  double fraction = 0.0;     ///< share of this part's steps done, 0..1 [-]
+  double eta_seconds = 0.0;  ///< estimated wall time to the end of this part [s]
+  long steps = 0;            ///< steps taken by this part so far [-]
+  bool done = false;         ///< the part has reached t_end
+};
+
 /// How runPlateLoad runs: where it writes, what it continues from, when it stops.
 struct PlateLoadRunOptions {
   std::filesystem::path out_dir = "out/plate-load";  ///< the result folder
@@ -70,6 +83,37 @@ struct PlateLoadRunOptions {
   const volatile std::sig_atomic_t* interrupt = nullptr;
   bool check_only =
       false;  ///< validate everything (config, mesh, scene) and return without writing
+  /// Called from the stepping thread at the progress lines' cadence (at most once per
+  /// output.progress_interval of wall time) and once when a part is done; empty = never.
+  std::function<void(const RunProgress&)> on_progress;
+};
+
+/// Calls PlateLoadRunOptions::on_progress for one part of a run (settling or a scenario), steps
+/// first_step..last_step, checking the clock every 64 steps.
+class ProgressNotifier {
+ public:
+  /// interval: output.progress_interval [s]; dt the time step [s].
+  ProgressNotifier(const PlateLoadRunOptions& opt, double interval, std::string label,
+                   long first_step, long last_step, double dt);
+  /// After each step: `step` the world's step count, t its time [s].
+  void onStep(long step, double t) {
+    if (!m_fn || (++m_calls & 63) != 0) return;
+    notify(step, t, false);
+  }
+  /// Once at the end of the part (completed).
+  void finish(long step, double t) {
+    if (m_fn) notify(step, t, true);
+  }
+
+ private:
+  void notify(long step, double t, bool done);
+  const std::function<void(const RunProgress&)>& m_fn;
+  double m_interval;
+  std::string m_label;
+  long m_first, m_last;
+  double m_dt;
+  long m_calls = 0;
+  std::chrono::steady_clock::time_point m_t0, m_last_call;
 };
 
 /// Settles (or reuses a settled.ckpt of the same specimen: out_dir's or opt.specimen), runs each

@@ -126,8 +126,14 @@ bool ScenarioRun::run() {
   const PlateLoadRunOptions& opt = m_shared.opt;
   const auto t0 = Clock::now();
   Stepper st(m_sim, m_shared.cfg, opt.progress, m_name, opt.interrupt, m_shared.abort);
-  const bool completed =
-      st.runTo(m_stop_step + (m_stop_step == m_end_step ? 1 : 0), "loading", [this] { onStep(); });
+  const long target = m_stop_step + (m_stop_step == m_end_step ? 1 : 0);
+  ProgressNotifier notifier(opt, m_shared.cfg.progress_interval, m_name, m_sim.world().stepCount(),
+                            target, m_dt);
+  const bool completed = st.runTo(target, "loading", [this, &notifier] {
+    onStep();
+    notifier.onStep(m_sim.world().stepCount(), m_sim.time());
+  });
+  if (completed) notifier.finish(m_sim.world().stepCount(), m_sim.time());
   PlateLoadRunInfo::Scenario& si = m_outcome.si;
   si.name = m_name;
   si.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
