@@ -17,6 +17,8 @@ pkgs=(
   clang-format           # the format check of the suite (scripts/check-format.sh)
   parallel               # plate-load sweep runs its job list through GNU parallel
   slurm-wlm munge        # the Slurm test of plate-load sweep --slurm (a one-node Slurm on localhost)
+  pybind11-dev python3-dev python3-numpy  # the Python module subgrade (python/)
+  python3-scipy python3-matplotlib python3-pytest  # its examples and tests (tests/python/)
 )
 missing=()
 for p in "${pkgs[@]}"; do
