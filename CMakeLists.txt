@@ -40,6 +40,8 @@ function(subgrade_warnings tgt)
     -Wno-restrict)  # GCC 12 false positives inside std::string (GCC bug 105329)
 endfunction()
 
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries are linked into the Python module too
+
 add_subdirectory(src/core)
 add_subdirectory(src/rheology)
 add_subdirectory(src/reference)
@@ -49,6 +51,21 @@ add_subdirectory(src/scenarios)
 add_subdirectory(src/bench)
 add_subdirectory(src/render)
 add_subdirectory(src/apps)
+
+# The Python module `subgrade` (python/), when an interpreter with numpy and pybind11 are found.
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+include(CMakeDependentOption)
+cmake_dependent_option(SUBGRADE_PYTHON "Build the Python module subgrade (pybind11)" ON
+  "Python3_FOUND;pybind11_FOUND" OFF)
+if(SUBGRADE_PYTHON)
+  add_subdirectory(python)
+else()
+  message(STATUS "subgrade: Python 3 (with numpy) or pybind11 not found: no Python module, its tests skipped")
+endif()
 
 if(SUBGRADE_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,31 @@
+#pragma once
+/// The pieces of the Python module _subgrade, one function per source file, and the C++ errors
+/// the module turns into Python exceptions.
+#include <pybind11/pybind11.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace subgrade::python {
+
+/// A run that failed after its input was accepted (an unhealthy step, another error): raised in
+/// Python as subgrade.SimulationError with the CLI's message.
+class SimulationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Registers subgrade.Burgers.
+void bindBurgers(pybind11::module_& m);
+/// Registers subgrade.soft_contact.
+void bindSoftContact(pybind11::module_& m);
+/// Registers the C++ side of subgrade.PlateLoad.
+void bindPlateLoad(pybind11::module_& m);
+
+/// The one lookup of shipped data files (presets, the plate mesh) for the module: a relative path
+/// that does not exist in the working directory is taken from the source tree the module was
+/// built from (as plate-load's resolveAsset does); `what` names the option in messages.
+std::filesystem::path resolveDataFile(const std::filesystem::path& relative, const char* what);
+
+}  // namespace subgrade::python
