@@ -33,7 +33,9 @@ namespace {
 /// An override's value as the CLI's --set text: bools as true/false, floats round-trip.
 std::string overrideText(const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::float_>(v)) return py::repr(v).cast<std::string>();
+  // As a plain float: numpy scalars print their type in repr().
+  if (py::isinstance<py::float_>(v))
+    return py::repr(py::float_(v.cast<double>())).cast<std::string>();
   return py::str(v).cast<std::string>();
 }
 

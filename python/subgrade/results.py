@@ -69,7 +69,10 @@ class Results(dict):
         self.out = str(out)
         self.info = None
         cfg = os.path.join(self.out, "config.toml")
-        self.config = open(cfg, encoding="utf-8").read() if os.path.exists(cfg) else None
+        self.config = None
+        if os.path.exists(cfg):
+            with open(cfg, encoding="utf-8") as f:
+                self.config = f.read()
         for name in ("fixed", "viscoelastic"):
             d = os.path.join(self.out, name)
             if os.path.isdir(d) and os.path.exists(os.path.join(d, "summary.json")):

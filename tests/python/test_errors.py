@@ -78,3 +78,18 @@ def test_simulation_error(tmp_path):
     sim = subgrade.PlateLoad(preset="tiny", set={"loading.F_max": 1.0e9, "loading.ramp_time": 0.01})
     with pytest.raises(subgrade.SimulationError, match="unhealthy"):
         sim.run(out=str(tmp_path / "boom"), scenario="fixed", quiet=True)
+
+
+def test_set_values_reach_the_config():
+    import numpy as np
+
+    sim = subgrade.PlateLoad(preset="tiny", set={"loading.F_max": np.float64(12345.5),
+                                                 "output.threads": 1,
+                                                 "loading.protocol": "din18134"})
+    toml = sim.toml
+    assert "F_max = 12345.5 " in toml
+    assert "threads = 1 " in toml
+    assert 'protocol = "din18134"' in toml
+    info = sim.check(out="unused-folder")
+    assert info["particles"] > 100 and info["dt"] > 0
+    assert not os.path.exists("unused-folder")
