@@ -55,6 +55,23 @@ add_subdirectory(src/apps)
 include(cmake/subgrade_install.cmake)
 
 # The Python module `subgrade` (python/), when an interpreter with numpy and pybind11 are found.
+# The first python3 in PATH may be one without numpy (pyenv, a bare virtualenv): then the system's
+# interpreter is taken when it has numpy, so that a fresh Debian with python3-numpy builds the module.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  find_program(subgrade_path_python3 NAMES python3 NO_CACHE)
+  if(subgrade_path_python3)
+    execute_process(COMMAND ${subgrade_path_python3} -c "import numpy"
+                    RESULT_VARIABLE subgrade_path_numpy OUTPUT_QUIET ERROR_QUIET)
+    if(NOT subgrade_path_numpy EQUAL 0)
+      execute_process(COMMAND /usr/bin/python3 -c "import numpy"
+                      RESULT_VARIABLE subgrade_system_numpy OUTPUT_QUIET ERROR_QUIET)
+      if(subgrade_system_numpy EQUAL 0)
+        message(STATUS "subgrade: ${subgrade_path_python3} has no numpy; the module is built for /usr/bin/python3")
+        set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+      endif()
+    endif()
+  endif()
+endif()
 find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND)
   set(PYBIND11_FINDPYTHON ON)

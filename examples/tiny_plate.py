@@ -15,14 +15,6 @@ import numpy as np
 import subgrade
 
 
-def column(table, *words):
-    """The first column whose name contains every word (names carry units, e.g. t_s)."""
-    for name in table:
-        if all(w in name for w in words):
-            return name
-    raise KeyError(f"no column with {words} among {list(table)}")
-
-
 def progress(p):
     print(f"  [{p['label']}] t = {p['t']:.3f} s of {p['t_end']:.3f} s "
           f"({100 * p['fraction']:.0f} %, ETA {p['eta']:.0f} s)", file=sys.stderr)
@@ -38,8 +30,8 @@ def plot(results, out):
     fig, ax = plt.subplots(figsize=(6, 4))
     for name, r in results.items():
         ts = r.timeseries
-        t = ts[next(iter(ts))]  # the first column is the time
-        s = ts[column(ts, "settlement", "plate")]
+        t = ts["t_s"]  # column names carry their SI unit (docs/outputs.md)
+        s = ts["plate_settlement_m"]  # positive down
         ax.plot(t, s * 1e3, label=name)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("plate settlement [mm]")
@@ -51,9 +43,8 @@ def plot(results, out):
     fig, axes = plt.subplots(1, len(results), figsize=(5 * len(results), 4), squeeze=False)
     for ax, (name, r) in zip(axes[0], results.items()):
         tiles = r.tiles
-        names = list(tiles)
-        i, j = tiles[names[0]].astype(int), tiles[names[1]].astype(int)
-        f = tiles[next(n for n in names[2:] if n.startswith("F"))]
+        i, j = tiles["i"].astype(int), tiles["j"].astype(int)
+        f = tiles["force_N"]  # the layer's vertical force on each tile, positive down
         grid = np.full((j.max() + 1, i.max() + 1), np.nan)
         grid[j, i] = f
         im = ax.imshow(grid, origin="lower", cmap="viridis")
@@ -74,7 +65,7 @@ def main(out, threads=None, progress=progress):
     results = sim.run(out=out, threads=threads, progress=progress)
     for name, r in results.items():
         ts = r.timeseries
-        s = ts[column(ts, "settlement", "plate")]
+        s = ts["plate_settlement_m"]
         print(f"  {name:13s} final plate settlement {s[-1] * 1e3:.3f} mm")
     for p in plot(results, os.path.join(out, "plots")):
         print(f"wrote {p}")

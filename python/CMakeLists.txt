@@ -5,10 +5,8 @@ pybind11_add_module(_subgrade
   src/burgers_bindings.cpp
   src/soft_contact_bindings.cpp
   src/plate_load_bindings.cpp
-  src/data_file.cpp
 )
-target_link_libraries(_subgrade PRIVATE subgrade_scenarios subgrade_rheology)
-target_compile_definitions(_subgrade PRIVATE SUBGRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(_subgrade PRIVATE subgrade_scenarios subgrade_rheology subgrade_core)
 target_include_directories(_subgrade PRIVATE ${PROJECT_SOURCE_DIR}/src)
 subgrade_warnings(_subgrade)
 

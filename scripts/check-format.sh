@@ -6,7 +6,7 @@
 set -uo pipefail
 cd "${1:-$(dirname "$0")/..}" || exit 2
 command -v clang-format >/dev/null || { echo "check-format: clang-format not found (apt-get install clang-format)" >&2; exit 2; }
-mapfile -t files < <(find src tests bench -type f \( -name '*.cpp' -o -name '*.hpp' \) | sort)
+mapfile -t files < <(find src tests bench python -type f \( -name '*.cpp' -o -name '*.hpp' \) | sort)
 bad=()
 for f in "${files[@]}"; do
   clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")

@@ -23,9 +23,4 @@ void bindSoftContact(pybind11::module_& m);
 /// Registers the C++ side of subgrade.PlateLoad.
 void bindPlateLoad(pybind11::module_& m);
 
-/// The one lookup of shipped data files (presets, the plate mesh) for the module: a relative path
-/// that does not exist in the working directory is taken from the source tree the module was
-/// built from (as plate-load's resolveAsset does); `what` names the option in messages.
-std::filesystem::path resolveDataFile(const std::filesystem::path& relative, const char* what);
-
 }  // namespace subgrade::python

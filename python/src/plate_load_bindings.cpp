@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "core/data_files.hpp"
 #include "core/error.hpp"
 #include "scenarios/plate_load/config.hpp"
 #include "scenarios/plate_load/preflight.hpp"
@@ -102,10 +103,12 @@ class PyPlateLoad {
       file = *config;
     } else {
       const std::string name = preset.value_or("quick");
-      file = resolveDataFile("assets/presets/" + name + ".toml", "preset");
-      if (!fs::exists(file))
-        throw InputError({"preset " + name + " is unknown: allowed paper, quick, tiny (no " +
-                          file.string() + ")"});
+      try {
+        file = findDataFile("assets/presets/" + name + ".toml", "preset");
+      } catch (const InputError& e) {
+        throw InputError(
+            {"preset " + name + " is unknown: allowed paper, quick, tiny (" + e.what() + ")"});
+      }
     }
     m_cfg = scenarios::loadPlateLoadConfig(file);
     if (set) {
@@ -114,7 +117,7 @@ class PyPlateLoad {
         assignments.push_back(py::str(k).cast<std::string>() + "=" + overrideText(v));
       scenarios::applyOverrides(m_cfg, assignments);
     }
-    m_cfg.plate_mesh = resolveDataFile(m_cfg.plate_mesh, "plate.mesh").string();
+    m_cfg.plate_mesh = findDataFile(m_cfg.plate_mesh, "plate.mesh").string();
   }
 
   /// The checks of plate-load --check: nothing written.

@@ -73,9 +73,10 @@ def test_io_errors(tmp_path):
 
 
 def test_simulation_error(tmp_path):
-    # A plate load far beyond what the layer carries: the plate sinks through the particles and
-    # the health check stops the run, as plate-load's exit status 3.
-    sim = subgrade.PlateLoad(preset="tiny", set={"loading.F_max": 1.0e9, "loading.ramp_time": 0.01})
+    # A plate load far beyond what the layer carries (0.9 MN, just under the largest F_max the
+    # input check accepts), applied in 0.01 s: the plate sinks through the particles and the health
+    # check stops the run, as plate-load's exit status 3.
+    sim = subgrade.PlateLoad(preset="tiny", set={"loading.F_max": 9.0e5, "loading.ramp_time": 0.01})
     with pytest.raises(subgrade.SimulationError, match="unhealthy"):
         sim.run(out=str(tmp_path / "boom"), scenario="fixed", quiet=True)
 

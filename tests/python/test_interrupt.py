@@ -3,6 +3,7 @@ stops the run after the current step with the CLI's checkpoint, then is raised i
 
 import os
 import signal
+import time
 
 import pytest
 
@@ -45,11 +46,26 @@ def test_sigint_without_progress_callable(tmp_path):
 
     out = tmp_path / "out"
     sim = subgrade.PlateLoad(preset="tiny")
-    timer = threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
+    # SIGINT once the settling is stepping (its first ParaView frame is written), not after a
+    # fixed delay: on a loaded machine the set-up alone can outlast any delay.
+    stop = threading.Event()
+
+    def interrupt_when_stepping():
+        deadline = time.monotonic() + 120.0
+        while not stop.is_set() and time.monotonic() < deadline:
+            frames = out / "settling" / "frames"
+            if frames.is_dir() and any(frames.iterdir()):
+                time.sleep(0.2)
+                os.kill(os.getpid(), signal.SIGINT)
+                return
+            time.sleep(0.05)
+
+    watcher = threading.Thread(target=interrupt_when_stepping, daemon=True)
+    watcher.start()
     try:
         with pytest.raises(KeyboardInterrupt):
             sim.run(out=str(out), quiet=True)
     finally:
-        timer.cancel()
+        stop.set()
+        watcher.join()
     assert (out / "settling.ckpt").exists()
