@@ -1,6 +1,7 @@
 # Rheology: the Burgers element and contact laws as pure functions. Links no Bullet.
 add_library(subgrade_rheology STATIC
   burgers.cpp
+  kelvin_chain.cpp
   linear_contact.cpp
   hertz_mindlin.cpp
 )
