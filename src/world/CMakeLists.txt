@@ -11,6 +11,7 @@ add_library(subgrade_world STATIC
   world_state.cpp
   contact_geometry.cpp
   burgers_support.cpp
+  rotational_support.cpp
   bullet/collision_adapter.cpp
 )
 target_link_libraries(subgrade_world

@@ -8,8 +8,62 @@
 #include "world/critical_time_step.hpp"
 #include "world/dem_world.hpp"
 #include "world/integrator.hpp"
+#include "world/rotational_support.hpp"
 
 namespace subgrade::world {
+
+void HealthCheck::addRotationalSupportRows(const HealthInputs& in,
+                                           std::vector<double>& lambda_rot) const {
+  // The rows of a body turning on a rotational support (a tilting tile): the support's moment
+  // stiffness over the body's smallest inertia about the constrained axes, and each touching
+  // contact's stiffness at the lever arm of the body's bounding radius (a bound on the distance
+  // to the contact point), coupled as a tangential spring on a sphere is. Nothing is added, and
+  // nothing is read, without such a support.
+  const BodyStore& b = in.bodies;
+  bool any = false;
+  for (const auto& cb : in.callbacks) {
+    const auto* rs = dynamic_cast<const RotationalBurgersSupport*>(cb.get());
+    if (!rs) continue;
+    if (!any) m_rot_supported.assign(static_cast<size_t>(b.size()), 0);
+    any = true;
+    const double k = rs->rotationalStiffness();
+    for (int j = 0; j < rs->size(); ++j) {
+      const BodyId i = rs->body(j);
+      if (b.inv_inertia_body[i].isZero()) continue;
+      double inertia = kInf;
+      for (int ax = 0; ax < 3; ++ax)
+        if (rs->axes()[ax]) inertia = std::min(inertia, b.inertia_body[i](ax, ax));
+      lambda_rot[i] += k / inertia;
+      m_rot_supported[i] = 1;
+    }
+  }
+  if (!any) return;
+  const CandidateList::Pairs& pairs = in.list.pairs();
+  const std::vector<std::uint8_t>& touch = in.list.touch();
+  const bool evaluated = in.pair_loop.valid();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (!touch[k]) continue;
+    const BodyId a = pairs[k].a, bb = pairs[k].b;
+    if (!m_rot_supported[a] && !m_rot_supported[bb]) continue;
+    const ContactModel& model = in.models.at(b.material[a], b.material[bb]);
+    double R_star = 0.0, overlap = 0.0;
+    if (model.kind == ContactModel::Kind::HertzMindlin) {
+      const double ra = b.kind[a] == ShapeKind::Sphere ? b.radius[a] : kInf;
+      R_star = hertzEffectiveRadius(model.hertz, ra, b.radius[bb]);
+      overlap = evaluated ? in.pair_loop.pairGeometry(in.list, k, b, *in.collision).overlap : 0.0;
+    }
+    const double kc = criticalStiffness(model, R_star, overlap);
+    for (int side = 0; side < 2; ++side) {
+      const BodyId i = side ? bb : a, j = side ? a : bb;
+      if (!m_rot_supported[i] || b.inv_inertia_body[i].isZero()) continue;
+      const double inertia = std::min(b.inertia_body[i](0, 0), b.inertia_body[i](1, 1));
+      const bool movable = b.inv_mass[j] > 0.0, sphere = b.kind[j] == ShapeKind::Sphere;
+      lambda_rot[i] += sphereRotationRow(kc, 0.0, b.bound_radius[i], b.mass[i], inertia,
+                                         movable ? b.mass[j] : kInf, sphere ? b.radius[j] : kInf,
+                                         sphere ? b.inertia_body[j](0, 0) : kInf);
+    }
+  }
+}
 
 double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& worst) const {
   // Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2: the translation rows (with the
@@ -63,6 +117,7 @@ double HealthCheck::estimateCriticalTimeStep(const HealthInputs& in, BodyId& wor
     }
   }
   for (const auto& cb : in.callbacks) cb->addStiffness(k_body);
+  addRotationalSupportRows(in, lambda_rot);
   double lmax = 0.0;
   worst = kNoBody;
   for (int i = 0; i < n; ++i) {

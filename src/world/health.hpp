@@ -44,8 +44,11 @@ class HealthCheck {
   double estimateCriticalTimeStep(const HealthInputs& in, BodyId& worst) const;
 
  private:
+  /// Adds the rotation rows of bodies on a rotational support to lambda_rot [1/s^2].
+  void addRotationalSupportRows(const HealthInputs& in, std::vector<double>& lambda_rot) const;
   mutable std::vector<double> m_k_body, m_lambda;  // per body: callback stiffness, eigenvalue bound
   mutable std::vector<double> m_lambda_rot;        // per sphere: the bound of its rotation rows
+  mutable std::vector<std::uint8_t> m_rot_supported;  // per body: 1 if on a rotational support
 };
 
 }  // namespace subgrade::world

@@ -155,6 +155,12 @@ std::string assignNode(const Binding& b, const toml::node& n, PlateLoadConfig& c
       if (!setChoice(b, c, s->get())) return head + " is invalid: allowed " + choicesAllowed(b);
       return {};
     }
+    case FieldKind::Bool: {
+      const auto* v = n.as_boolean();
+      if (v == nullptr) return wrongType("a boolean (true or false)");
+      c.*std::get<bool PlateLoadConfig::*>(b.field) = v->get();
+      return {};
+    }
   }
   return {};
 }
@@ -259,6 +265,10 @@ std::string overrideProblem(PlateLoadConfig& c, const std::string& assignment) {
       if (!setChoice(*b, c, text))
         return b->key + " " + b->unit + " = \"" + text + "\" is invalid: allowed " +
                choicesAllowed(*b);
+      return {};
+    case FieldKind::Bool:
+      if (text != "true" && text != "false") return head + " as a boolean: allowed true or false";
+      c.*std::get<bool PlateLoadConfig::*>(b->field) = text == "true";
       return {};
   }
   return {};

@@ -153,6 +153,16 @@ struct PlateLoadConfig {
   /// the tiles' force swings between 0.35 and 1.87 of the weight plus the load during the ramp
   /// (measured, quick preset; README "Release onto the supports"). Not in the paper.
   double release_time = 0.2;
+  /// Whether the tiles may tilt about x and y on a rotational Burgers support (not in the paper):
+  /// the Winkler integral of the bedding over a tile's top face, sx x sy, gives the moment
+  /// stiffness k1 sy^2 / 12 about x and k1 sx^2 / 12 about y (k_b a^4 / 12 for a square tile of
+  /// side a, k1 = k_b a^2), and the same for k2, c1, c2. false: the tiles move vertically only.
+  bool rotational = false;
+  /// Per-tile rotational values overriding that form on both tilt axes when set (not NaN).
+  double k1_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m/rad]; NaN = derived
+  double c1_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m s/rad]; negative = off
+  double k2_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m/rad]; NaN = derived
+  double c2_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m s/rad]; negative = off
 
   // [loading]
   /// "ramp" (the paper's: linear to F_max in ramp_time, held to t_end) or "din18134" (load
@@ -284,6 +294,12 @@ double tileTopArea(const PlateLoadConfig& c);
 /// replaced by its bedding modulus times tileTopArea() where that modulus is set (not NaN). A
 /// negative cb1 or cb2 stays negative (part off).
 rheology::BurgersParams tileBurgersParams(const PlateLoadConfig& c);
+
+/// The rotational Burgers parameters of each tile's support about world axis 0 (x) or 1 (y)
+/// [N m/rad, N m s/rad]: tileBurgersParams() times the tile's side across the axis squared / 12
+/// (sy about x, sx about y; the sign of a switched-off dashpot kept), each replaced by
+/// foundation.k1_rot, c1_rot, k2_rot, c2_rot where set (not NaN).
+rheology::BurgersParams tileRotationalParams(const PlateLoadConfig& c, int axis);
 
 /// Particle count that fills the layer: layer_thickness * box_size^2 * (1 - porosity_estimate)
 /// divided by the mean sphere volume (4/3) pi E[r^3], E[r^3] = (r_max^4 - r_min^4) /

@@ -115,6 +115,8 @@ FieldKind kindOf(const Binding& b) {
           return FieldKind::UInt64;
         else if constexpr (std::is_same_v<P, std::string PlateLoadConfig::*>)
           return FieldKind::String;
+        else if constexpr (std::is_same_v<P, bool PlateLoadConfig::*>)
+          return FieldKind::Bool;
         else if constexpr (std::is_same_v<P, double PlateLoadConfig::*> ||
                            std::is_same_v<P, MaterialField>)
           return FieldKind::Double;  // a plain double or a material's double
@@ -319,6 +321,21 @@ std::vector<Binding> makeBindings() {
   add("foundation.cb2", "[N s/m^3]",
       "bedding damping, c2 = cb2 x tile top area; negative = off, nan = unset (implied 2e7)",
       &C::cb2);
+  add("foundation.rotational", "[-]",
+      "true: tiles also tilt about x and y on a rotational Burgers support, k_theta = k sy^2/12 "
+      "about x, k sx^2/12 about y (Winkler bedding over the top face; not in the paper)",
+      &C::rotational);
+  add("foundation.k1_rot", "[N m/rad]",
+      "per-tile rotational Maxwell spring overriding k1 a^2/12; nan = derived", &C::k1_rot);
+  add("foundation.c1_rot", "[N m s/rad]",
+      "per-tile rotational Maxwell dashpot overriding c1 a^2/12; negative = off, nan = derived",
+      &C::c1_rot);
+  add("foundation.k2_rot", "[N m/rad]",
+      "per-tile rotational Kelvin-Voigt spring overriding k2 a^2/12; nan = derived", &C::k2_rot);
+  add("foundation.c2_rot", "[N m s/rad]",
+      "per-tile rotational Kelvin-Voigt dashpot overriding c2 a^2/12; negative = off, nan = "
+      "derived",
+      &C::c2_rot);
 
   add("loading.protocol", "[-]",
       "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2)", &C::protocol);
@@ -470,6 +487,8 @@ std::string valueText(const Binding& b, const PlateLoadConfig& c) {
       return tomlString(c.*std::get<std::string PlateLoadConfig::*>(b.field));
     case FieldKind::Choice:
       return tomlString(choiceName(b, c));
+    case FieldKind::Bool:
+      return c.*std::get<bool PlateLoadConfig::*>(b.field) ? "true" : "false";
   }
   return {};
 }

@@ -21,7 +21,8 @@ using FieldPtr =
     std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
                  std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*, MaterialField,
                  LoadingProtocol PlateLoadConfig::*, PlateDofs PlateLoadConfig::*,
-                 FaceRadius PlateLoadConfig::*, rheology::RollingModel PlateLoadConfig::*>;
+                 FaceRadius PlateLoadConfig::*, rheology::RollingModel PlateLoadConfig::*,
+                 bool PlateLoadConfig::*>;
 
 /// One configuration key.
 struct Binding {
@@ -31,8 +32,9 @@ struct Binding {
   FieldPtr field;           ///< the member it sets
 };
 
-/// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum.
-enum class FieldKind { Double, Int, UInt64, String, Choice };
+/// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum;
+/// Bool a TOML boolean (true or false).
+enum class FieldKind { Double, Int, UInt64, String, Choice, Bool };
 
 FieldKind kindOf(const Binding& b);                              ///< the kind of the bound member
 double* doubleRef(const Binding& b, PlateLoadConfig& c);         ///< Double keys only

@@ -167,6 +167,23 @@ rheology::BurgersParams tileBurgersParams(const PlateLoadConfig& c) {
   return p;
 }
 
+rheology::BurgersParams tileRotationalParams(const PlateLoadConfig& c, int axis) {
+  // The Winkler integral over the top face sx x sy: a tilt theta about x moves the point at y by
+  // theta y, and int k_b y^2 dA = k_b sx sy^3 / 12 = (k_b sx sy) sy^2 / 12.
+  const double across = c.box_size / (axis == 0 ? c.tiles_ny : c.tiles_nx);
+  const double f = across * across / 12.0;
+  auto pick = [f](double translational, double override_value) {
+    return std::isnan(override_value) ? translational * f : override_value;
+  };
+  const rheology::BurgersParams t = tileBurgersParams(c);
+  rheology::BurgersParams p;
+  p.k1 = pick(t.k1, c.k1_rot);
+  p.c1 = pick(t.c1, c.c1_rot);
+  p.k2 = pick(t.k2, c.k2_rot);
+  p.c2 = pick(t.c2, c.c2_rot);
+  return p;
+}
+
 double estimatedParticleCount(const PlateLoadConfig& c) {
   const double a = c.r_min;
   const double b = c.r_max;
@@ -295,6 +312,16 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
     for (const auto& p : rheology::validate(tileBurgersParams(c))) {
       problems.add("foundation." + p + note);
     }
+  }
+  if (c.rotational && tiles_ok && box_ok) {
+    // The tilt supports: k in [N m/rad] and c in [N m s/rad] where the messages say [N/m], [N s/m].
+    for (int axis = 0; axis < 2; ++axis)
+      for (const auto& p : rheology::validate(tileRotationalParams(c, axis)))
+        problems.add(std::string("foundation (rotational = true, tilt about ") +
+                     (axis == 0 ? "x" : "y") +
+                     "; k1_rot, c1_rot, k2_rot, c2_rot or the form k sy^2/12, sx^2/12, units "
+                     "[N m/rad], [N m s/rad]): " +
+                     p);
   }
 
   // [loading], [time]

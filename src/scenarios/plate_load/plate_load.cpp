@@ -180,9 +180,19 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
   m_reference.resize(static_cast<size_t>(w.bodyCount()));
   for (int i = 0; i < w.bodyCount(); ++i) m_reference[i] = w.position(i);
   if (s == PlateScenario::Viscoelastic) {
-    for (BodyId t : m_tiles) w.setDofs(t, world::DofMask::verticalOnly());
+    // Rotational foundation: the tiles also tilt about x and y, on their moment supports.
+    const world::DofMask tile_dofs = m_cfg.rotational ? world::DofMask{Vec3(0, 0, 1), Vec3(1, 1, 0)}
+                                                      : world::DofMask::verticalOnly();
+    for (BodyId t : m_tiles) w.setDofs(t, tile_dofs);
     m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg),
                                                           world::kVerticalAxis);
+    if (m_cfg.rotational) {
+      const rheology::BurgersParams about_x = tileRotationalParams(m_cfg, 0);
+      m_rot_support = &w.emplaceCallback<world::RotationalBurgersSupport>(
+          w, m_tiles,
+          std::array<rheology::BurgersParams, 3>{about_x, tileRotationalParams(m_cfg, 1), about_x},
+          world::kTiltAxes);
+    }
     if (m_cfg.release_time > 0.0) {
       m_release_pending = true;
       w.addCallback([this](world::DemWorld& wd) { applyRelease(wd); });
@@ -328,6 +338,17 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label,
       c.support_reference.push_back(m_support->reference(k));
     c.support_states = m_support->states();
   }
+  if (m_rot_support) {  // per tile: reference quaternion (x, y, z, w), then s, z, u_prev per axis
+    std::vector<double> ref, state;
+    for (int k = 0; k < m_rot_support->size(); ++k) {
+      const Quat& q = m_rot_support->reference(k);
+      ref.insert(ref.end(), {q.x(), q.y(), q.z(), q.w()});
+      for (const rheology::BurgersState& s : m_rot_support->states()[static_cast<size_t>(k)])
+        state.insert(state.end(), {s.s, s.z, s.u_prev});
+    }
+    c.arrays.emplace_back("rotational_support_reference", std::move(ref));
+    c.arrays.emplace_back("rotational_support_state", std::move(state));
+  }
   c.scalars.emplace_back("has_plate", hasPlate() ? 1.0 : 0.0);
   // The release of the tiles (viscoelastic, release_time > 0): pending, or each tile's hold.
   if (m_support && m_cfg.release_time > 0.0) {
@@ -356,6 +377,25 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
       throw InputError({"checkpoint '" + c.label + "' has no foundation state for " +
                         std::to_string(m_support->size()) + " tiles"});
     m_support->restore(c.support_reference, c.support_states);
+    if (m_rot_support) {
+      const size_t n = static_cast<size_t>(m_rot_support->size());
+      const std::vector<double>* ref = io::findArray(c, "rotational_support_reference");
+      const std::vector<double>* state = io::findArray(c, "rotational_support_state");
+      if (!ref || !state || ref->size() != 4 * n || state->size() != 9 * n)
+        throw InputError({"checkpoint '" + c.label + "' has no rotational foundation state for " +
+                          std::to_string(n) + " tiles"});
+      std::vector<Quat> q(n);
+      std::vector<std::array<rheology::BurgersState, 3>> st(n);
+      for (size_t k = 0; k < n; ++k) {
+        const double* r = ref->data() + 4 * k;
+        q[k] = Quat(r[3], r[0], r[1], r[2]);
+        for (size_t ax = 0; ax < 3; ++ax) {
+          const double* s = state->data() + 9 * k + 3 * ax;
+          st[k][ax] = rheology::BurgersState{s[0], s[1], s[2]};
+        }
+      }
+      m_rot_support->restore(std::move(q), std::move(st));
+    }
     if (m_cfg.release_time > 0.0) {
       const auto pending = scalars.find("release_pending");
       if (!pending)

@@ -16,6 +16,7 @@
 #include "scenarios/plate_load/config.hpp"
 #include "world/burgers_support.hpp"
 #include "world/dem_world.hpp"
+#include "world/rotational_support.hpp"
 
 namespace subgrade::scenarios {
 
@@ -141,6 +142,7 @@ class PlateLoadSimulation {
   BodyId m_plate = kNoBody;
   double m_dt_rayleigh = 0.0;
   world::BurgersSupport* m_support = nullptr;
+  world::RotationalBurgersSupport* m_rot_support = nullptr;  // foundation.rotational only
   // Release of the tiles onto their supports: each tile's force at t_ref, taken at the first
   // force evaluation of the scenario (m_release_pending until then).
   std::vector<double> m_release_hold;
