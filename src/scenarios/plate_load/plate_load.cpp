@@ -452,6 +452,17 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
                             static_cast<int>(k) / m_cfg.tiles_nx, tiles.centre[k].x(),
                             tiles.centre[k].y(), fz[k], tiles.uz[k]);
                });
+  if (m_rot_support) {  // foundation.rotational: each tile's tilt and the moment of its support
+    writeCsvRows(dir / "tiles_rotation.csv", "i,j,theta_x_rad,theta_y_rad,Mx_Nm,My_Nm",
+                 [&](io::OutputFile& f) {
+                   for (int k = 0; k < m_rot_support->size(); ++k) {
+                     const Vec3& th = m_rot_support->rotation(k);
+                     const Vec3& m = m_rot_support->moment(k);
+                     f.printf("%d,%d,%.9g,%.9g,%.9g,%.9g\n", k % m_cfg.tiles_nx, k / m_cfg.tiles_nx,
+                              th.x(), th.y(), m.x(), m.y());
+                   }
+                 });
+  }
   std::vector<Vec3> pos(static_cast<size_t>(m_n_particles)), disp(pos.size()), vel(pos.size());
   std::vector<double> rad(pos.size()), dmag(pos.size());
   for (int k = 0; k < m_n_particles; ++k) {
