@@ -2,6 +2,7 @@
 add_library(subgrade_rheology STATIC
   burgers.cpp
   kelvin_chain.cpp
+  creep_fit.cpp
   linear_contact.cpp
   hertz_mindlin.cpp
 )

@@ -4,3 +4,6 @@ subgrade_test(rheology_test
 subgrade_test(kelvin_chain_test
   SOURCES kelvin_chain_test.cpp
   LIBS subgrade_rheology)
+subgrade_test(creep_fit_test
+  SOURCES creep_fit_test.cpp
+  LIBS subgrade_rheology)

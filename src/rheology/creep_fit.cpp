@@ -1,0 +1,247 @@
+#include "rheology/creep_fit.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <unsupported/Eigen/NonLinearOptimization>
+
+#include "core/error.hpp"
+
+namespace subgrade::rheology {
+
+namespace {
+
+// Parameters of the compliance model in log form: x = [log a0, (log b0), log a_i.., (log tau_i..)]
+// with a0 = 1/k0, b0 = 1/c0, a_i = 1/k_i: positive by construction.
+struct Layout {
+  int n_units = 1;
+  bool maxwell = true;
+  bool free_times = true;
+  int size() const { return 1 + (maxwell ? 1 : 0) + n_units * (free_times ? 2 : 1); }
+  int a(int i) const { return 1 + (maxwell ? 1 : 0) + i; }
+  int tau(int i) const { return 1 + (maxwell ? 1 : 0) + n_units + i; }
+};
+
+// Levenberg-Marquardt functor: residuals (J(t_j) - y_j) / scale, analytic Jacobian.
+struct ComplianceFunctor {
+  using Scalar = double;
+  using InputType = Eigen::VectorXd;
+  using ValueType = Eigen::VectorXd;
+  using JacobianType = Eigen::MatrixXd;
+  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
+
+  const std::vector<double>* t;
+  const Eigen::VectorXd* y;
+  Layout lay;
+  const std::vector<double>* fixed_tau;
+  double scale;
+
+  int inputs() const { return lay.size(); }
+  int values() const { return static_cast<int>(y->size()); }
+  double tauOf(const Eigen::VectorXd& x, int i) const {
+    return lay.free_times ? std::exp(x[lay.tau(i)]) : (*fixed_tau)[static_cast<size_t>(i)];
+  }
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    for (int j = 0; j < values(); ++j) {
+      const double tj = (*t)[static_cast<size_t>(j)];
+      double v = std::exp(x[0]);
+      if (lay.maxwell) v += std::exp(x[1]) * tj;
+      for (int i = 0; i < lay.n_units; ++i)
+        v += std::exp(x[lay.a(i)]) * -std::expm1(-tj / tauOf(x, i));
+      f[j] = (v - (*y)[j]) / scale;
+    }
+    return 0;
+  }
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) const {
+    for (int j = 0; j < values(); ++j) {
+      const double tj = (*t)[static_cast<size_t>(j)];
+      jac(j, 0) = std::exp(x[0]) / scale;
+      if (lay.maxwell) jac(j, 1) = std::exp(x[1]) * tj / scale;
+      for (int i = 0; i < lay.n_units; ++i) {
+        const double tau = tauOf(x, i), ai = std::exp(x[lay.a(i)]), e = std::exp(-tj / tau);
+        jac(j, lay.a(i)) = ai * (1.0 - e) / scale;
+        if (lay.free_times) jac(j, lay.tau(i)) = -ai * e * tj / tau / scale;
+      }
+    }
+    return 0;
+  }
+};
+
+std::vector<double> logSpacedTimes(int n, double t_max) {
+  // From a fiftieth to a third of the record: the times a record of that length resolves.
+  const double lo = t_max / 50.0, hi = t_max / 3.0;
+  std::vector<double> tau(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    tau[static_cast<size_t>(i)] =
+        n == 1 ? std::sqrt(lo * hi) : lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1));
+  return tau;
+}
+
+}  // namespace
+
+CreepData readCreepCsv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw IoError("cannot read " + file.string());
+  Problems pr;
+  const std::string name = file.string();
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError({name + ": empty file: expected the header "
+                             "t_s,displacement_m,load_N"});
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "t_s,displacement_m,load_N")
+    throw InputError({name + ": header '" + line +
+                      "' is invalid: allowed exactly t_s,displacement_m,load_N (SI units)"});
+  CreepData d;
+  std::vector<double> loads;
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    double v[3];
+    const char* p = line.data();
+    const char* end = line.data() + line.size();
+    bool ok = true;
+    for (int c = 0; c < 3 && ok; ++c) {
+      const auto res = std::from_chars(p, end, v[c]);
+      ok = res.ec == std::errc() && std::isfinite(v[c]);
+      p = res.ptr;
+      if (ok && c < 2) ok = p < end && *p++ == ',';
+    }
+    if (!ok || p != end) {
+      pr.add(name + " line " + std::to_string(row) + ": '" + line +
+             "' is invalid: allowed three finite numbers t_s,displacement_m,load_N");
+      continue;
+    }
+    if (v[0] < 0.0)
+      pr.add(name + " line " + std::to_string(row) + ": t_s = " + formatValue(v[0]) +
+             " is invalid: allowed >= 0 (the load is applied at t = 0)");
+    if (!d.t.empty() && !(v[0] > d.t.back()))
+      pr.add(name + " line " + std::to_string(row) + ": t_s = " + formatValue(v[0]) +
+             " is invalid: allowed > the previous time " + formatValue(d.t.back()) +
+             " (strictly increasing)");
+    d.t.push_back(v[0]);
+    d.u.push_back(v[1]);
+    loads.push_back(v[2]);
+  }
+  if (pr.empty()) {
+    if (d.t.size() < 2)
+      pr.add(name + ": " + std::to_string(d.t.size()) +
+             " data rows are too few: allowed at least 2 (more than the fitted parameters)");
+    else if (!(loads[0] != 0.0))
+      pr.add(name + ": load_N = 0 is invalid: allowed a non-zero constant load");
+    else
+      for (size_t k = 1; k < loads.size(); ++k)
+        if (std::abs(loads[k] - loads[0]) > 1e-6 * std::abs(loads[0])) {
+          pr.add(name + ": load_N = " + formatValue(loads[k]) + " at t_s = " + formatValue(d.t[k]) +
+                 " differs from the first row's " + formatValue(loads[0]) +
+                 ": allowed a constant load (a creep test)");
+          break;
+        }
+  }
+  pr.throwIfAny();
+  d.load = loads[0];
+  return d;
+}
+
+std::vector<std::string> validate(const CreepFitOptions& o, const CreepData& d) {
+  std::vector<std::string> problems;
+  if (o.units < 1 || o.units > kMaxKelvinUnits)
+    problems.push_back("--units = " + std::to_string(o.units) + " is invalid: allowed 1.." +
+                       std::to_string(kMaxKelvinUnits));
+  const Layout lay{std::clamp(o.units, 1, kMaxKelvinUnits), o.maxwell, o.free_times};
+  if (static_cast<int>(d.t.size()) <= lay.size())
+    problems.push_back(std::to_string(d.t.size()) + " data rows are too few for " +
+                       std::to_string(lay.size()) + " parameters: allowed more rows than that");
+  return problems;
+}
+
+CreepFit fitCreep(const CreepData& data, const CreepFitOptions& o) {
+  Problems pr;
+  pr.addAll(validate(o, data));
+  pr.throwIfAny();
+  const int n = static_cast<int>(data.t.size());
+  Eigen::VectorXd y(n);
+  for (int j = 0; j < n; ++j) y[j] = data.u[static_cast<size_t>(j)] / data.load;
+  const double scale = std::max(y.cwiseAbs().maxCoeff(), 1e-300);
+  const std::vector<double> tau0 = logSpacedTimes(o.units, data.t.back());
+
+  // Linear least squares on the fixed times: y = a0 + b0 t + sum a_i (1 - e^{-t/tau_i}).
+  const Layout fixed{o.units, o.maxwell, false};
+  Eigen::MatrixXd a(n, fixed.size());
+  for (int j = 0; j < n; ++j) {
+    const double tj = data.t[static_cast<size_t>(j)];
+    a(j, 0) = 1.0;
+    if (o.maxwell) a(j, 1) = tj;
+    for (int i = 0; i < o.units; ++i)
+      a(j, fixed.a(i)) = -std::expm1(-tj / tau0[static_cast<size_t>(i)]);
+  }
+  const Eigen::VectorXd coef = a.colPivHouseholderQr().solve(y);
+
+  const Layout lay{o.units, o.maxwell, o.free_times};
+  Eigen::VectorXd x(lay.size());
+  // Start from the linear fit, with a term that came out non-positive set to a small share.
+  const double floor_term = 1e-3 * scale;
+  for (int i = 0; i < fixed.size(); ++i) x[i] = std::log(std::max(coef[i], floor_term));
+  if (o.maxwell) x[1] = std::log(std::max(coef[1], floor_term / data.t.back()));
+  if (o.free_times)
+    for (int i = 0; i < o.units; ++i) x[lay.tau(i)] = std::log(tau0[static_cast<size_t>(i)]);
+
+  ComplianceFunctor f{&data.t, &y, lay, &tau0, scale};
+  Eigen::LevenbergMarquardt<ComplianceFunctor> lm(f);
+  lm.parameters.xtol = 1e-14;
+  lm.parameters.ftol = 1e-14;
+  lm.parameters.maxfev = 2000 * lay.size();
+  lm.minimize(x);
+
+  CreepFit fit;
+  fit.iterations = static_cast<int>(lm.iter);
+  Eigen::VectorXd r(n);
+  f(x, r);
+  Eigen::MatrixXd jac(n, lay.size());
+  f.df(x, jac);
+  // Covariance of x from the residual variance and the normal matrix (both in units of scale).
+  const double dof = static_cast<double>(n - lay.size());
+  const double s2 = r.squaredNorm() / dof;
+  const Eigen::MatrixXd cov = s2 * (jac.transpose() * jac).inverse();
+  const auto sd = [&](int i) { return std::sqrt(std::max(cov(i, i), 0.0)); };
+
+  KelvinChainParams& p = fit.params;
+  p.k0 = std::exp(-x[0]);
+  fit.se_k0 = p.k0 * sd(0);
+  p.c0 = -1.0;
+  if (o.maxwell) {
+    p.c0 = std::exp(-x[1]);
+    fit.se_c0 = p.c0 * sd(1);
+  }
+  for (int i = 0; i < o.units; ++i) {
+    const double ki = std::exp(-x[lay.a(i)]), tau = f.tauOf(x, i);
+    p.addUnit(ki, ki * tau);
+    fit.se_k.push_back(ki * sd(lay.a(i)));
+    // log c = log tau - log a: the variances add less twice their covariance.
+    double var = cov(lay.a(i), lay.a(i));
+    if (o.free_times) var += cov(lay.tau(i), lay.tau(i)) - 2.0 * cov(lay.a(i), lay.tau(i));
+    fit.se_c.push_back(ki * tau * std::sqrt(std::max(var, 0.0)));
+  }
+  fit.u_fit.resize(static_cast<size_t>(n));
+  double ss = 0.0;
+  for (int j = 0; j < n; ++j) {
+    fit.u_fit[static_cast<size_t>(j)] = (r[j] * scale + y[j]) * data.load;
+    const double e = fit.u_fit[static_cast<size_t>(j)] - data.u[static_cast<size_t>(j)];
+    ss += e * e;
+  }
+  fit.rms_residual = std::sqrt(ss / n);
+  const std::vector<std::string> bad = validate(p);
+  if (!bad.empty()) {
+    Problems q;
+    q.addAll(bad, "the fitted chain is not valid (too few or too noisy data?): ");
+    q.throwIfAny();
+  }
+  return fit;
+}
+
+}  // namespace subgrade::rheology
