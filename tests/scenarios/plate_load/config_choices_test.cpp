@@ -139,6 +139,7 @@ TEST(PlateLoadConfig, WithSectionsResetEqualsTheTextRouteForEveryKey) {
                               : k.key == "plate.dofs"              ? "free"
                               : k.key == "materials.face_radius"   ? "yade"
                               : k.key == "materials.rolling_model" ? "none"
+                              : k.key == "foundation.rotational"   ? "true"
                                                                    : "3";
     sc::applyOverride(c, k.key + "=" + other);
   }
