@@ -1,6 +1,8 @@
 # Rheology: the Burgers element and contact laws as pure functions. Links no Bullet.
 add_library(subgrade_rheology STATIC
   burgers.cpp
+  kelvin_chain.cpp
+  creep_fit.cpp
   linear_contact.cpp
   hertz_mindlin.cpp
 )

@@ -17,11 +17,11 @@ namespace subgrade::scenarios::detail {
 /// A material's double: the material member, then its field.
 using MaterialField = std::pair<MaterialConfig PlateLoadConfig::*, double MaterialConfig::*>;
 /// The member a key binds.
-using FieldPtr =
-    std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
-                 std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*, MaterialField,
-                 LoadingProtocol PlateLoadConfig::*, PlateDofs PlateLoadConfig::*,
-                 FaceRadius PlateLoadConfig::*, rheology::RollingModel PlateLoadConfig::*>;
+using FieldPtr = std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
+                              std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*,
+                              MaterialField, LoadingProtocol PlateLoadConfig::*,
+                              PlateDofs PlateLoadConfig::*, FaceRadius PlateLoadConfig::*,
+                              rheology::RollingModel PlateLoadConfig::*, bool PlateLoadConfig::*>;
 
 /// One configuration key.
 struct Binding {
@@ -48,8 +48,9 @@ inline constexpr ExclusivePair kExclusivePairs[] = {{"foundation.k1", "foundatio
                                                     {"foundation.c2", "foundation.cb2"},
                                                     {"loading.F_max", "loading.sigma_max"}};
 
-/// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum.
-enum class FieldKind { Double, Int, UInt64, String, Choice };
+/// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum;
+/// Bool a TOML boolean (true or false).
+enum class FieldKind { Double, Int, UInt64, String, Choice, Bool };
 
 FieldKind kindOf(const Binding& b);                              ///< the kind of the bound member
 double* doubleRef(const Binding& b, PlateLoadConfig& c);         ///< Double keys only
