@@ -366,11 +366,11 @@ int main(int argc, char** argv) {
       const double expected =
           s.final_row.tiles_force_z;  // printed beside its reference in summary.json
       std::printf(
-          "  %-13s plate settlement %.3f mm, tiles carry %.1f N, mean tile uz %.3f mm, max %.3f "
-          "mm, "
-          "tile-force CV under the plate %.3f, %.3g particle-steps/s, %.1f s\n",
+          "  %-13s plate settlement %.3f mm, tiles carry %.1f N, tile settlement mean %.3f mm, "
+          "max %.3f mm, tile-force CV under the plate %.3f, %.3g particle-steps/s, %.1f s\n",
           s.name.c_str(), s.final_row.plate_settlement * 1e3, expected,
-          s.final_row.tiles_mean_uz * 1e3, s.final_row.tiles_max_uz * 1e3,
+          // settlements positive down, as in the CSV files (0.0 - x never prints -0)
+          (0.0 - s.final_row.tiles_mean_uz) * 1e3, (0.0 - s.final_row.tiles_max_uz) * 1e3,
           s.tiles_force_cv_footprint, s.particle_steps_per_second, s.wall_seconds);
       if (s.din) printDinResult(s.name, s.din_result);
     }

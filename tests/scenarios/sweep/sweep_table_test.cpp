@@ -94,7 +94,7 @@ TEST(SweepTable, EachProblemIsOneLineNamingTheLine) {
   one("preset particles.seed\ntiny 1 2\n", "t.table:2: 3 values for 2 columns");
   one("preset particles.r_min\ntiny nan\n", "t.table:2: particles.r_min [m] = nan is invalid");
   one("preset particles.seed\ntiny abc\n", "t.table:2: ");
-  one("preset loading.protocol\ntiny astm\n", "allowed ramp or din18134");
+  one("preset loading.protocol\ntiny astm\n", "allowed ramp, din18134 or cyclic");
   one("description preset\na tiny\na tiny\n",
       "t.table:3: description 'a' repeats line 2's: allowed a distinct description per row");
   one("preset particles.seed\ntiny 1\ntiny 1\n", "t.table:3: the same settings as line 2");
