@@ -11,7 +11,7 @@ foreach(lib IN LISTS subgrade_libraries)
   list(APPEND subgrade_library_targets subgrade_${lib})
 endforeach()
 
-install(TARGETS plate-load soft-contact make-packing render-figures
+install(TARGETS plate-load soft-contact make-packing render-figures fit-foundation
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${subgrade_library_targets} EXPORT subgradeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})  # include/subgrade: subgrade::core carries it

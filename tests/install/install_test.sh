@@ -22,7 +22,7 @@ prefix=$tmp/prefix
 if ! "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1; then
   cat "$tmp/install.log"; echo "FAIL: cmake --install"; exit 1
 fi
-for f in bin/plate-load bin/soft-contact bin/make-packing bin/render-figures \
+for f in bin/plate-load bin/soft-contact bin/make-packing bin/render-figures bin/fit-foundation \
          share/subgrade/assets/presets/tiny.toml share/subgrade/assets/presets/quick.toml \
          share/subgrade/assets/presets/paper.toml share/subgrade/assets/plate.obj \
          include/subgrade/world/burgers_support.hpp include/subgrade/rheology/burgers.hpp \
