@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(subgrade VERSION 0.3.0 DESCRIPTION "DEM granular layers on a viscoelastic (Burgers) foundation" LANGUAGES CXX)
+project(subgrade VERSION 0.4.0 DESCRIPTION "DEM granular layers on a viscoelastic (Burgers) foundation" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
