@@ -1,7 +1,7 @@
 # The command lines' handling of bad input (exit 2, nothing written) and their exit statuses.
 add_test(NAME cli.bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:soft-contact> $<TARGET_FILE:plate-load>
-                 $<TARGET_FILE:make-packing> $<TARGET_FILE:render-figures>
+                 $<TARGET_FILE:make-packing> $<TARGET_FILE:render-figures> $<TARGET_FILE:fit-foundation>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Crash safety: SIGKILL at random moments (fixed seed) and --resume give the uninterrupted outputs;
 # damaged checkpoints fall back to the previous one; SIGINT/SIGTERM stop with a resumable checkpoint.

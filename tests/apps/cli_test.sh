@@ -4,7 +4,7 @@
 # two are looked for beside PLATE_LOAD).
 set -u
 sc=$1 pl=$2
-mp=${3:-$(dirname "$pl")/make-packing} rf=${4:-$(dirname "$pl")/render-figures}
+mp=${3:-$(dirname "$pl")/make-packing} rf=${4:-$(dirname "$pl")/render-figures} ff=${5:-$(dirname "$pl")/fit-foundation}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0 passes=0
@@ -165,7 +165,7 @@ printf 't_s,x_dem_m,y_dem_m,R_dem_N,x_ref_m,y_ref_m,R_ref_N\n0,0,0,0,0,0,0\n0.00
 expect1 "^render-figures: cannot create the output folder $tmp/afile/out" -- \
   "$rf" --soft-contact "$tmp/good.csv" --out "$tmp/afile/out"
 # Every executable's --help lists the shared exit statuses; plate-load adds the interruptions.
-for exe in "$sc" "$pl" "$mp" "$rf"; do
+for exe in "$sc" "$pl" "$mp" "$rf" "$ff"; do
   help=$("$exe" --help); got=$?
   if [ "$got" -eq 0 ] && grep -q "^Exit status:" <<<"$help" && grep -qE "^  0 +success" <<<"$help" &&
      grep -qE "^  2 +bad input" <<<"$help" && grep -qE "^  3 +the run failed" <<<"$help"; then
@@ -187,7 +187,7 @@ else
 fi
 # Every executable prints "NAME VERSION" with --version, the version of CMakeLists.txt's project().
 want_version=$(sed -n 's/^project(subgrade VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
-for exe in "$sc" "$pl" "$mp" "$rf"; do
+for exe in "$sc" "$pl" "$mp" "$rf" "$ff"; do
   out=$("$exe" --version); got=$?
   if [ "$got" -eq 0 ] && [ -n "$want_version" ] && [ "$out" = "$(basename "$exe") $want_version" ]; then
     passes=$((passes + 1))
