@@ -10,3 +10,7 @@ subgrade_test(din18134_test
 subgrade_test(cyclic_test
   SOURCES plate_load/cyclic_schedule_test.cpp plate_load/cyclic_cycles_test.cpp
   LIBS subgrade_scenarios nlohmann_json::nlohmann_json)
+# The deposition's rest criterion (particles.settle_until = "rest") on the tiny preset.
+subgrade_test(deposition_rest_test
+  SOURCES plate_load/deposition_rest_test.cpp
+  LIBS subgrade_scenarios)

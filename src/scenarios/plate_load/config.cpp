@@ -525,6 +525,10 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     // particles.packing came after the fingerprints of existing folders: at its default ("") it
     // is left out, so that those folders and their settled.ckpt keep their keys.
     if (b.key == "particles.packing" && c.packing.empty()) continue;
+    // The rest criterion came later too: with settle_until = "time" its keys change nothing.
+    if (c.settle_until == "time" &&
+        (b.key == "particles.settle_until" || b.key.rfind("particles.rest_", 0) == 0))
+      continue;
     // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
     // leaves it out, and the file read back has the default there.
     feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");

@@ -121,6 +121,16 @@ struct PlateLoadConfig {
   /// A packing file (x y z r [m] per line) placed at rest at t_plate instead of the deposition;
   /// "" = deposit. Relative to the working directory, kept as written [path]
   std::string packing;
+  /// When the deposition ends (not in the paper): "time" = at t_plate; "rest" = at the first
+  /// check after rest_min_time where both rest thresholds hold, the layer then put at rest and
+  /// the clock moved on to t_plate (as an imported specimen) [-]
+  std::string settle_until = "time";
+  /// "rest": kinetic energy of the particles over sum(m g r) below which they count as at rest [-]
+  double rest_kinetic_energy = 1.0e-4;
+  /// "rest": mean |net force| / mean |contact force| below which the layer is in balance [-]
+  double rest_unbalanced_force = 0.01;
+  double rest_check_interval = 0.02;  ///< "rest": simulated time between two checks [s]
+  double rest_min_time = 0.3;         ///< "rest": no check before this time (the cloud lands) [s]
 
   // [materials.particles], [materials.tiles], [materials.plate], [materials.walls]
   MaterialConfig particles{};

@@ -249,6 +249,24 @@ std::vector<Binding> makeBindings() {
       "placed at rest at t_plate instead of depositing; \"\" = deposit (relative to the working "
       "directory)",
       &C::packing);
+  add("particles.settle_until", "[-]",
+      "when the deposition ends: time (at t_plate) | rest (at the first check after "
+      "rest_min_time where both rest thresholds hold; the layer is then put at rest and the clock "
+      "moves on to t_plate, as for an imported specimen; not in the paper)",
+      &C::settle_until);
+  add("particles.rest_kinetic_energy", "[-]",
+      "rest: kinetic energy of the particles (translation + rotation) over sum(m g r) below "
+      "which they are at rest",
+      &C::rest_kinetic_energy);
+  add("particles.rest_unbalanced_force", "[-]",
+      "rest: mean |net force on a particle| / mean |contact force| below which the layer is in "
+      "balance",
+      &C::rest_unbalanced_force);
+  add("particles.rest_check_interval", "[s]", "rest: simulated time between two checks",
+      &C::rest_check_interval);
+  add("particles.rest_min_time", "[s]",
+      "rest: no check before this time, so that the cloud has landed (<= t_plate)",
+      &C::rest_min_time);
 
   add("materials.restitution", "[-]",
       "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);

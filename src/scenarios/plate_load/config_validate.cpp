@@ -323,6 +323,15 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   }
   ck.nonNegative("particles.deposition_friction", c.deposition_friction);
   ck.nonNegative("particles.deposition_rolling_friction", c.deposition_rolling_friction);
+  if (c.settle_until != "time" && c.settle_until != "rest")
+    ck.fail("particles.settle_until", "\"" + c.settle_until + "\"", "\"time\" or \"rest\"");
+  ck.nonNegative("particles.rest_kinetic_energy", c.rest_kinetic_energy);
+  ck.nonNegative("particles.rest_unbalanced_force", c.rest_unbalanced_force);
+  ck.positive("particles.rest_check_interval", c.rest_check_interval);
+  if (ck.nonNegative("particles.rest_min_time", c.rest_min_time) && std::isfinite(c.t_plate) &&
+      c.rest_min_time > c.t_plate)
+    ck.fail("particles.rest_min_time", c.rest_min_time,
+            "<= time.t_plate = " + formatValue(c.t_plate));
   ck.nonNegative("materials.kr", c.kr);
   ck.nonNegative("materials.ktw", c.ktw);
   ck.nonNegative("materials.eta", c.eta);

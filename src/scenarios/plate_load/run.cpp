@@ -50,8 +50,8 @@ constexpr const char* kSpecimenFile = "specimen.txt";
 /// Writes DIR/specimen.txt at t_plate: the particles (x y z r [m], 17 digits) under a header
 /// saying what they are.
 void writeSpecimenFile(const PlateLoadConfig& cfg, const PlateLoadSimulation& sim,
-                       const LayerInfo& layer, const std::string& specimen_fp,
-                       const std::filesystem::path& file) {
+                       const LayerInfo& layer, const DepositionEnd& dep,
+                       const std::string& specimen_fp, const std::filesystem::path& file) {
   auto num = [](const char* fmt, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, fmt, v);
@@ -63,6 +63,7 @@ void writeSpecimenFile(const PlateLoadConfig& cfg, const PlateLoadSimulation& si
       "specimen fingerprint " + specimen_fp};
   header.push_back(cfg.packing.empty() ? "seed " + std::to_string(cfg.seed)
                                        : "imported from " + cfg.packing + " (nothing deposited)");
+  if (dep.rest_mode) header.push_back("deposition ended " + dep.reason(cfg));
   header.push_back("t_plate " + formatValue(cfg.t_plate) + " s");
   header.push_back("particles " + std::to_string(sim.particleCount()));
   header.push_back("layer thickness " + num("%.6g", layer.thickness) + " m");
@@ -110,6 +111,7 @@ void reuseSpecimen(const PlateLoadConfig& cfg, const TriangleMesh& mesh,
   PlateLoadSimulation sim(cfg, mesh);
   sim.restore(f.settled);
   info.layer = layerOf(f.settled, sim.measureLayer());
+  if (const auto dep = depositionEndOf(f.settled)) info.deposition = *dep;
   info.dt = sim.dt();
   info.dt_rayleigh = sim.rayleighTimeStep();
 }
@@ -134,10 +136,31 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
                  sim.particleCount(), cfg.r_min, cfg.r_max, sim.dt(),
                  sim.dt() / sim.rayleighTimeStep(), sim.rayleighTimeStep(), cfg.threads);
   FrameSeries series(opt.out_dir / "settling", cfg.vtk_interval, sim.dt(), 0);
+  const long plate_step = stepIndex(cfg.t_plate, sim.dt());
+  // particles.settle_until = "rest": the checks run inside the step loop (after the step, before
+  // its checkpoint), so that a checkpoint holds every check up to its step and a resumed run
+  // checks where a straight one does; `rest_stop` ends the stepping after the check that held.
+  DepositionEnd& dep = info.deposition;
+  dep.rest_mode = cfg.packing.empty() && settleUntil(cfg) == SettleUntil::Rest;
+  dep.plate_step = plate_step;
+  const RestSchedule schedule = restSchedule(cfg, sim.dt());
+  RestLog rest_log;
+  std::atomic<bool> rest_stop{false};
+  auto capture = [&] {
+    io::Checkpoint c = captureSettling(sim, specimen_fp, info.layer);
+    if (dep.rest_mode) addDepositionScalars(c, rest_log, sim.hasPlate() ? &dep : nullptr);
+    return c;
+  };
   io::Checkpoint part;
   if (opt.resume && readResumable(settling_file, specimen_fp, "settling", part, opt.progress)) {
     sim.restore(part);
     info.layer = layerOf(part, info.layer);
+    if (dep.rest_mode) {
+      rest_log = restLogOf(part);
+      if (const auto end = depositionEndOf(part)) dep = *end;
+      // Stopped at the check that held, before its end was recorded: it ends here again.
+      if (!sim.hasPlate() && !rest_log.empty() && atRest(cfg, rest_log.back())) rest_stop = true;
+    }
     series.resumeBefore(sim.time(), sim.dt());
     if (opt.progress)
       std::fprintf(opt.progress, "plate-load: [settling] resuming from t = %.4f s\n", sim.time());
@@ -156,11 +179,26 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
   const long ref_step = stepIndex(cfg.t_ref, sim.dt());
   const long every_ckpt =
       cfg.checkpoint_interval > 0 ? std::max(1L, stepIndex(cfg.checkpoint_interval, sim.dt())) : 0;
+  long next_check = schedule.nextAfter(sim.world().stepCount());
   auto on_step = [&] {
     series.onStep(sim);
     const long n = sim.world().stepCount();
+    if (dep.rest_mode && n == next_check && n < plate_step && !sim.hasPlate()) {
+      rest_log.push_back(sampleRest(sim));
+      const RestSample& r = rest_log.back();
+      if (atRest(cfg, r)) rest_stop = true;
+      next_check = schedule.nextAfter(n);
+      if (opt.progress)
+        std::fprintf(opt.progress,
+                     "plate-load: [settling] rest check t = %.4f s: kinetic energy / sum(m g r) "
+                     "%.3g (< %.3g?), unbalanced force mean %.3g (< %.3g?), max %.3g, top %.4f "
+                     "m, porosity %.3f%s\n",
+                     r.t, r.kinetic_ratio, cfg.rest_kinetic_energy, r.unbalanced_mean,
+                     cfg.rest_unbalanced_force, r.unbalanced_max, r.layer_top, r.porosity,
+                     rest_stop ? ": at rest" : "");
+    }
     if (every_ckpt > 0 && n % every_ckpt == 0 && n < ref_step)
-      writeRotatedCheckpoint(settling_file, captureSettling(sim, specimen_fp, info.layer));
+      writeRotatedCheckpoint(settling_file, capture());
   };
   ProgressNotifier notifier(opt, cfg.progress_interval, "settling", sim.world().stepCount(),
                             ref_step, sim.dt());
@@ -168,10 +206,38 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
     on_step();
     notifier.onStep(sim.world().stepCount(), sim.time());
   };
-  Stepper st(sim, cfg, opt.progress, "settling", opt.interrupt);
-  bool done = st.runTo(stepIndex(cfg.t_plate, sim.dt()), "settling under gravity", on_step_notify);
+  Stepper st(sim, cfg, opt.progress, "settling", opt.interrupt, &rest_stop);
+  bool done = rest_stop || st.runTo(plate_step, "settling under gravity", on_step_notify);
+  if (rest_stop && !sim.hasPlate()) {
+    // The layer as the check measured it (the contacts of its step: a state put at rest or
+    // restored from a checkpoint has none), then at rest at t_plate as an imported specimen.
+    const RestSample& r = rest_log.back();
+    info.layer.particles = sim.particleCount();
+    info.layer.thickness = r.thickness;
+    info.layer.porosity = r.porosity;
+    info.layer.coordination = r.coordination;
+    dep.at_rest = true;
+    dep.end_step = sim.world().stepCount();
+    dep.end_time = sim.time();
+    dep.last = r;
+    sim.placeAtRest(plate_step);
+    rest_stop = false;  // the stepper's stop flag: the plate settling steps on
+    done = true;
+  } else if (done && !sim.hasPlate() && dep.rest_mode) {
+    dep.end_step = plate_step;
+    dep.end_time = sim.time();
+    if (!rest_log.empty()) dep.last = rest_log.back();
+  }
+  if (dep.rest_mode && done && !sim.hasPlate()) {
+    writeRestLog(opt.out_dir / "deposition.csv", cfg, rest_log);
+    if (opt.progress)
+      std::fprintf(opt.progress,
+                   "plate-load: [settling] deposition ended %s after %ld steps (%ld steps of the "
+                   "%ld to t_plate saved); the clock moves on to t_plate = %.4f s\n",
+                   dep.reason(cfg).c_str(), dep.end_step, dep.stepsSaved(), plate_step, sim.time());
+  }
   if (done && !sim.hasPlate()) {
-    info.layer = sim.measureLayer();
+    if (!dep.at_rest) info.layer = sim.measureLayer();
     if (opt.progress)
       std::fprintf(opt.progress,
                    "plate-load: settled layer %.4f m thick, porosity %.3f, coordination number "
@@ -179,12 +245,12 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
                    "the materials' friction and rolling law (%s), placing the plate\n",
                    info.layer.thickness, info.layer.porosity, info.layer.coordination,
                    rheology::rollingModelName(cfg.rolling_model));
-    writeSpecimenFile(cfg, sim, info.layer, specimen_fp, opt.out_dir / kSpecimenFile);
+    writeSpecimenFile(cfg, sim, info.layer, dep, specimen_fp, opt.out_dir / kSpecimenFile);
     sim.placePlate();
   }
   done = done && st.runTo(ref_step, "plate settling", on_step_notify);
   if (!done) {
-    writeRotatedCheckpoint(settling_file, captureSettling(sim, specimen_fp, info.layer));
+    writeRotatedCheckpoint(settling_file, capture());
     info.interrupted = true;
     info.interrupted_at = sim.time();
     info.checkpoint = settling_file;
@@ -192,7 +258,7 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
   }
   notifier.finish(sim.world().stepCount(), sim.time());
   // The layer as deposited (at t_plate) is kept with the specimen so that a reuse reports it.
-  settled = captureSettling(sim, specimen_fp, info.layer);
+  settled = capture();
   settled.label = "settled";
   io::writeCheckpoint(settled_file, settled);
   removeCheckpoint(settling_file);

@@ -11,6 +11,7 @@
 
 #include "core/types.hpp"
 #include "scenarios/plate_load/config.hpp"
+#include "scenarios/plate_load/deposition_rest.hpp"
 // The scene's types (TimeSeriesRow, LayerInfo, DinResult); plate_load.hpp includes this header at
 // its end, so either may be included first.
 #include "scenarios/plate_load/plate_load.hpp"
@@ -24,6 +25,7 @@ struct PlateLoadRunInfo {
   double dt = 0.0, dt_rayleigh = 0.0;  ///< [s]
   double settle_wall_seconds = 0.0;    ///< wall time of the settling (zero if reused) [s]
   world::StepTimes settle_phases;  ///< wall time per step phase of the settling (zero if reused)
+  DepositionEnd deposition;        ///< how the deposition ended (rest_mode false: at t_plate)
   /// What one scenario did.
   struct Scenario {
     std::string name;           ///< "fixed" or "viscoelastic"
