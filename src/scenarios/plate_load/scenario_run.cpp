@@ -291,6 +291,19 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
     summary["specimen"]["packing"] = cfg.packing;
     summary["specimen"]["packing_hash"] = info.packing_hash;
   }
+  if (info.deposition.rest_mode) {
+    // particles.settle_until = "rest": when and why the deposition ended (absent for "time").
+    const DepositionEnd& d = info.deposition;
+    summary["layer"]["preparation"]["deposition"] = {{"settle_until", "rest"},
+                                                     {"at_rest", d.at_rest},
+                                                     {"ended_at_s", d.end_time},
+                                                     {"end_step", d.end_step},
+                                                     {"t_plate_step", d.plate_step},
+                                                     {"steps_saved", d.stepsSaved()},
+                                                     {"reason", d.reason(cfg)},
+                                                     {"kinetic_over_mgr", d.last.kinetic_ratio},
+                                                     {"unbalanced_force", d.last.unbalanced_mean}};
+  }
   summary["subgrade_version"] = version();
   summary["loading_protocol"] = loadingProtocolName(cfg.protocol);
   if (m_scenario == PlateScenario::Viscoelastic)
