@@ -200,17 +200,7 @@ class PyPlateLoad {
       lock.unlock();
       worker.join();
     }
-    if (failure) {
-      try {
-        std::rethrow_exception(failure);
-      } catch (const InputError&) {
-        throw;
-      } catch (const IoError&) {
-        throw;
-      } catch (const std::exception& e) {
-        throw SimulationFailure(e.what());
-      }
-    }
+    if (failure) withTranslatedErrors([&] { std::rethrow_exception(failure); });
     if (py_error) {
       if (info.interrupted && !quiet)
         std::fprintf(stderr,

@@ -28,16 +28,10 @@ py::dict softContact(double dt, double t_end) {
   reference::SoftContactSolution ref;
   {
     py::gil_scoped_release release;
-    try {
+    withTranslatedErrors([&] {
       dem = scenarios::runSoftContactDem(cfg);
       ref = scenarios::runSoftContactReference(cfg);
-    } catch (const InputError&) {
-      throw;
-    } catch (const IoError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw SimulationFailure(e.what());
-    }
+    });
   }
   const size_t n = std::min(dem.rows.size(), ref.samples.size());
   const auto& cols = io::SoftContactCsv::columns;
