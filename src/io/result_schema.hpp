@@ -101,6 +101,57 @@ struct SoftContactCsv {
                                                               x_ref, y_ref, R_ref};
 };
 
+/// cycles.csv of a cyclic plate-load scenario: one row per load pulse.
+struct CyclesCsv {
+  static constexpr std::string_view file = "cycles.csv";
+  static constexpr std::string_view cycle = "cycle";        ///< pulse number, from 1 [-]
+  static constexpr std::string_view t_start = "t_start_s";  ///< start of its pulse [s]
+  static constexpr std::string_view t_end = "t_end_s";      ///< end of its rest [s]
+  static constexpr std::string_view stress_peak =
+      "stress_peak_Pa";  ///< the schedule's peak stress [Pa]
+  static constexpr std::string_view settlement_peak =
+      "settlement_peak_m";  ///< largest plate settlement of the cycle, positive down [m]
+  static constexpr std::string_view settlement_min =
+      "settlement_min_m";  ///< plate settlement at the end of the rest, positive down [m]
+  static constexpr std::string_view settlement_permanent =
+      "settlement_permanent_m";  ///< settlement_min minus that at the end of seating [m]
+  static constexpr std::string_view settlement_resilient =
+      "settlement_resilient_m";  ///< settlement_peak minus settlement_min [m]
+  static constexpr std::string_view resilient_modulus =
+      "resilient_modulus_Pa";  ///< 1.5 r (peak - seating stress) / resilient [Pa]
+  static constexpr std::string_view energy = "energy_J";  ///< area of the load-settlement loop [J]
+  static constexpr std::string_view tiles_settlement_mean =
+      "tiles_settlement_mean_m";  ///< tiles' mean at the end of the rest, positive down [m]
+  static constexpr std::string_view tiles_settlement_max =
+      "tiles_settlement_max_m";  ///< tiles' largest at the end of the rest, positive down [m]
+  static constexpr std::array<std::string_view, 12> columns = {cycle,
+                                                               t_start,
+                                                               t_end,
+                                                               stress_peak,
+                                                               settlement_peak,
+                                                               settlement_min,
+                                                               settlement_permanent,
+                                                               settlement_resilient,
+                                                               resilient_modulus,
+                                                               energy,
+                                                               tiles_settlement_mean,
+                                                               tiles_settlement_max};
+};
+
+/// tiles_rotation.csv of a plate-load scenario with foundation.rotational: one row per tile.
+struct TilesRotationCsv {
+  static constexpr std::string_view file = "tiles_rotation.csv";
+  static constexpr std::string_view i = "i";  ///< index along x, 0..tiles_nx-1 [-]
+  static constexpr std::string_view j = "j";  ///< index along y, 0..tiles_ny-1 [-]
+  static constexpr std::string_view theta_x =
+      "theta_x_rad";  ///< rotation about x since t_ref [rad]
+  static constexpr std::string_view theta_y =
+      "theta_y_rad";                               ///< rotation about y since t_ref [rad]
+  static constexpr std::string_view Mx = "Mx_Nm";  ///< support moment about x [N m]
+  static constexpr std::string_view My = "My_Nm";  ///< support moment about y [N m]
+  static constexpr std::array<std::string_view, 6> columns = {i, j, theta_x, theta_y, Mx, My};
+};
+
 /// The header line of a CSV with these columns, comma-separated, without the newline.
 std::string csvHeader(std::span<const std::string_view> columns);
 

@@ -1,5 +1,6 @@
 // The cyclic figures' data: cycles.csv and the load-settlement series of each scenario.
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "core/error.hpp"
@@ -16,24 +17,27 @@ std::vector<CyclesScenario> readCycleResults(const fs::path& results_dir) {
   Problems pr;
   for (const char* name : {"fixed", "viscoelastic"}) {
     const fs::path dir = results_dir / name;
-    if (!fs::exists(dir / "cycles.csv")) continue;
+    if (!fs::exists(dir / io::CyclesCsv::file)) continue;
     CyclesScenario sc;
     sc.scenario = name;
-    auto c = io::readNumericCsv(dir / "cycles.csv",
-                                {"cycle", "t_start_s", "t_end_s", "settlement_permanent_m",
-                                 "settlement_resilient_m", "resilient_modulus_Pa"},
-                                pr, {.allow_non_finite = true, .allow_empty = true});
+    auto c = io::readNumericCsv(
+        dir / io::CyclesCsv::file,
+        io::columnNames(std::array{io::CyclesCsv::cycle, io::CyclesCsv::t_start,
+                                   io::CyclesCsv::t_end, io::CyclesCsv::settlement_permanent,
+                                   io::CyclesCsv::settlement_resilient,
+                                   io::CyclesCsv::resilient_modulus}),
+        pr, {.allow_non_finite = true, .allow_empty = true});
     const std::string t(io::TimeSeriesCsv::t), F(io::TimeSeriesCsv::F),
         s(io::TimeSeriesCsv::plate_settlement);
     auto ts = io::readNumericCsv(dir / io::TimeSeriesCsv::file, {t, F, s}, pr,
                                  {.allow_non_finite = true, .allow_empty = true});
     if (!pr.empty()) continue;
-    sc.cycle = c["cycle"];
-    sc.t_start = c["t_start_s"];
-    sc.t_end = c["t_end_s"];
-    sc.permanent = c["settlement_permanent_m"];
-    sc.resilient = c["settlement_resilient_m"];
-    sc.modulus = c["resilient_modulus_Pa"];
+    sc.cycle = c[std::string(io::CyclesCsv::cycle)];
+    sc.t_start = c[std::string(io::CyclesCsv::t_start)];
+    sc.t_end = c[std::string(io::CyclesCsv::t_end)];
+    sc.permanent = c[std::string(io::CyclesCsv::settlement_permanent)];
+    sc.resilient = c[std::string(io::CyclesCsv::settlement_resilient)];
+    sc.modulus = c[std::string(io::CyclesCsv::resilient_modulus)];
     sc.t = ts[t];
     sc.F = ts[F];
     sc.settlement = ts[s];

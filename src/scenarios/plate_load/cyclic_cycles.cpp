@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/output_file.hpp"
+#include "io/result_schema.hpp"
 
 namespace subgrade::scenarios {
 
@@ -68,26 +69,9 @@ std::vector<CycleRow> runCycles(const PlateLoadConfig& c, std::span<const TimeSe
                       effectiveSampleInterval(c));
 }
 
-std::vector<std::string> cyclesCsvColumns() {
-  return {"cycle",
-          "t_start_s",
-          "t_end_s",
-          "stress_peak_Pa",
-          "settlement_peak_m",
-          "settlement_min_m",
-          "settlement_permanent_m",
-          "settlement_resilient_m",
-          "resilient_modulus_Pa",
-          "energy_J",
-          "tiles_settlement_mean_m",
-          "tiles_settlement_max_m"};
-}
-
 void writeCyclesCsv(const std::filesystem::path& dir, const std::vector<CycleRow>& cycles) {
-  io::OutputFile f(dir / "cycles.csv");
-  std::string header;
-  for (const auto& col : cyclesCsvColumns()) header += (header.empty() ? "" : ",") + col;
-  f.printf("%s\n", header.c_str());
+  io::OutputFile f(dir / io::CyclesCsv::file);
+  f.printf("%s\n", io::csvHeader(io::CyclesCsv::columns).c_str());
   for (const auto& c : cycles)
     f.printf("%ld,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", c.cycle, c.t_start,
              c.t_end, c.stress_peak, c.settlement_peak, c.settlement_min, c.settlement_permanent,

@@ -44,9 +44,6 @@ std::vector<CycleRow> runCycles(const PlateLoadConfig& c, std::span<const TimeSe
 /// Writes cycles.csv (header with units, one row per complete cycle) into dir.
 void writeCyclesCsv(const std::filesystem::path& dir, const std::vector<CycleRow>& cycles);
 
-/// The column names of cycles.csv, in order.
-std::vector<std::string> cyclesCsvColumns();
-
 /// The summary's "cyclic" block (JSON text): the schedule, cycles run, permanent settlement after
 /// 1, 10, 100, 1000 cycles (those reached), resilient modulus and energy of the last cycle.
 std::string cyclicSummaryJson(const PlateLoadConfig& c, const std::vector<CycleRow>& cycles);

@@ -456,7 +456,7 @@ void PlateLoadSimulation::writeState(const std::filesystem::path& dir) const {
                             0.0 - tiles.uz[k]);  // settlement, positive down; never -0
                });
   if (m_rot_support) {  // foundation.rotational: each tile's tilt and the moment of its support
-    writeCsvRows(dir / "tiles_rotation.csv", "i,j,theta_x_rad,theta_y_rad,Mx_Nm,My_Nm",
+    writeCsvRows(dir / io::TilesRotationCsv::file, io::csvHeader(io::TilesRotationCsv::columns),
                  [&](io::OutputFile& f) {
                    for (int k = 0; k < m_rot_support->size(); ++k) {
                      const Vec3& th = m_rot_support->rotation(k);
