@@ -10,6 +10,7 @@ set_target_properties(make-packing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 
 add_executable(soft-contact soft_contact_main.cpp)
 target_link_libraries(soft-contact PRIVATE subgrade_scenarios subgrade_io CLI11::CLI11)
+target_link_libraries(soft-contact PRIVATE subgrade_render)  # --rotational's figure
 subgrade_warnings(soft-contact)
 set_target_properties(soft-contact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

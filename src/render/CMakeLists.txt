@@ -8,6 +8,7 @@ add_library(subgrade_render STATIC
   result_files.cpp
   figure_parts.cpp
   figure_soft_contact.cpp
+  figure_rotational_soft_contact.cpp
   figure_section.cpp
   figure_load_settlement.cpp
   figure_cycles.cpp

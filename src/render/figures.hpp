@@ -1,8 +1,10 @@
 #pragma once
 /// The paper's Figs. 5-7 and an overview, rendered off-screen (OSMesa) from result files.
 /// Rendering reads files only; it never runs inside the physics step.
+#include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/canvas.hpp"
@@ -92,6 +94,40 @@ RenderedFigure renderCycleModulus(const std::vector<CyclesScenario>& all);
 /// Throws InputError (nothing written) for a missing or malformed CSV.
 std::filesystem::path renderSoftContactFigure(const std::filesystem::path& csv,
                                               const std::filesystem::path& out_dir);
+
+/// rotational_soft_contact.csv of `soft-contact --rotational`: one row per output time, DEM then
+/// reference. Heights are of the sphere centre with the level face at z = 0; tilts about x,
+/// positive where the +y side rises; moments on the tile about x.
+struct RotationalSoftContactCsv {
+  static constexpr std::string_view file = "rotational_soft_contact.csv";
+  static constexpr std::array<std::string_view, 11> columns = {
+      "t_s",                    // time [s]
+      "z_sphere_m",             // sphere centre height, DEM [m]
+      "theta_tile_rad",         // tile tilt, DEM [rad]
+      "contact_force_N",        // normal contact force, DEM [N]
+      "contact_moment_Nm",      // contact moment on the tile, DEM [N m]
+      "support_moment_Nm",      // support moment on the tile, DEM [N m]
+      "z_sphere_ref_m",         // sphere centre height, reference [m]
+      "theta_tile_ref_rad",     // tile tilt, reference [rad]
+      "contact_force_ref_N",    // normal contact force, reference [N]
+      "contact_moment_ref_Nm",  // contact moment on the tile, reference [N m]
+      "support_moment_ref_Nm"   // support moment on the tile, reference [N m]
+  };
+};
+/// The rotational soft contact's series, one vector per column of RotationalSoftContactCsv.
+struct RotationalSoftContactSeries {
+  std::array<std::vector<double>, RotationalSoftContactCsv::columns.size()> col;  ///< SI units
+};
+/// Reads a rotational_soft_contact.csv; throws InputError (every problem) for a missing or
+/// malformed file.
+RotationalSoftContactSeries readRotationalSoftContactCsv(const std::filesystem::path& csv);
+/// The rotational soft contact: sphere height, tile tilt, contact force and the moments on the
+/// tile against time, DEM dashed over the reference (1800 x 1210 px).
+Image renderRotationalSoftContact(const RotationalSoftContactSeries& s);
+/// Reads the CSV and writes out_dir/fig_rotational_soft_contact.png; returns its path. Throws
+/// InputError (nothing written) for a missing or malformed CSV.
+std::filesystem::path renderRotationalSoftContactFigure(const std::filesystem::path& csv,
+                                                        const std::filesystem::path& out_dir);
 
 /// Figs. 6, 7, the overview and, when a scenario holds load_settlement.csv, Fig. 8
 /// (fig8_load_settlement.png), when a scenario holds cycles.csv the cyclic figures

@@ -7,6 +7,7 @@ subgrade_warnings(subgrade_din18134)
 add_library(subgrade_scenarios STATIC
   packing.cpp
   soft_contact.cpp
+  rotational_soft_contact.cpp
   materials.cpp
   plate_load/config.cpp
   plate_load/config_keys.cpp
