@@ -19,12 +19,13 @@ enum class TiltGeometry {
 struct RotationalSoftContactParams {
   double m = 4.18879020478639;  ///< sphere mass (r = 0.1 m, rho = 1000 kg/m^3) [kg]
   double r = 0.1;               ///< sphere radius [m]
-  double I = 0.0267333333333;   ///< tile moment of inertia about the tilt axis [kg m^2]
-  double h = 0.01;              ///< distance from the tilt axis (tile centre) to its top face [m]
-  double half_width = 0.2;      ///< half width of the top face across the axis (along y) [m]
-  double e = 0.1;               ///< eccentricity: sphere centre's y from the axis [m]
-  double k1 = 840.0;            ///< Maxwell spring of the rotational support [N m/rad]
-  double k2 = 840.0;            ///< Kelvin-Voigt spring [N m/rad]
+  double I = 2.0 * (0.4 * 0.4 + 0.02 * 0.02) /
+             12.0;          ///< tile (2 kg, 0.4 x 0.02 m) about the axis [kg m^2]
+  double h = 0.01;          ///< distance from the tilt axis (tile centre) to its top face [m]
+  double half_width = 0.2;  ///< half width of the top face across the axis (along y) [m]
+  double e = 0.1;           ///< eccentricity: sphere centre's y from the axis [m]
+  double k1 = 840.0;        ///< Maxwell spring of the rotational support [N m/rad]
+  double k2 = 840.0;        ///< Kelvin-Voigt spring [N m/rad]
   double c2 = 42.0;   ///< Kelvin-Voigt dashpot [N m s/rad]; negative: the branch is off (k1 alone)
   double k3 = 1.0e4;  ///< linear contact spring, normal to the face [N/m]
   double g = 10.0;    ///< gravitational acceleration [m/s^2]

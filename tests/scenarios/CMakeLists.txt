@@ -10,3 +10,7 @@ subgrade_test(din18134_test
 subgrade_test(cyclic_test
   SOURCES plate_load/cyclic_schedule_test.cpp plate_load/cyclic_cycles_test.cpp
   LIBS subgrade_scenarios nlohmann_json::nlohmann_json)
+# The rotational soft contact: DEM against its independent reference.
+subgrade_test(rotational_soft_contact_test
+  SOURCES rotational_soft_contact_test.cpp
+  LIBS subgrade_scenarios)
