@@ -27,12 +27,12 @@ TEST(RotationalSoftContactReference, FallsFreelyOntoAnUntouchedTileBeforeFirstTo
   ASSERT_TRUE(sol.events.front().touching);
   // Touch when u0 - g t^2 / 2 = r + h (the face is level until then).
   const double t_touch = std::sqrt(2.0 * (p.u0 - p.r - p.h) / p.g);
-  // Bracket 1e-13 s plus position round-off over an approach speed of 1 m/s.
+  // Bracket 1e-13 s plus position round-off over an approach speed of 1 m/s (measured 2.7e-14 s).
   EXPECT_NEAR(sol.events.front().t, t_touch, 1e-12);
   int checked = 0;
   for (const auto& s : sol.samples) {
     if (s.t > t_touch - 1e-6) break;
-    // RK integrates a quadratic exactly: round-off only (1e-13 m over ~1e3 steps).
+    // RK integrates a quadratic exactly: round-off only (measured 1e-16 m).
     EXPECT_NEAR(s.u, p.u0 - 0.5 * p.g * s.t * s.t, 1e-12) << "t = " << s.t;
     EXPECT_EQ(s.theta, 0.0) << "t = " << s.t;
     EXPECT_EQ(s.normal_force, 0.0) << "t = " << s.t;
@@ -78,7 +78,8 @@ TEST(RotationalSoftContactReference, InContactItIsTheTwoModeLinearOscillator) {
     worst_u = std::max(worst_u, std::abs(s.u - q(0)));
     worst_theta = std::max(worst_theta, std::abs(s.theta - q(1)));
   }
-  // Tolerances 1e-12 relative on amplitudes of ~1e-3: measured errors ~1e-12; 1e-10 leaves margin.
+  // Tolerances 1e-12 relative on amplitudes of ~1e-3 (measured 1.6e-15 m and 8.2e-14 rad): 1e-10
+  // leaves margin for other compilers.
   EXPECT_LT(worst_u, 1e-10);
   EXPECT_LT(worst_theta, 1e-10);
 }
@@ -90,7 +91,7 @@ TEST(RotationalSoftContactReference, EnergyIsConservedUpToWhatTheDashpotDissipat
   const double e0 = mechanicalEnergy(p, sol.samples.front());
   double previous_dissipated = 0.0;
   for (const auto& s : sol.samples) {
-    // E + D = E0 (6.6 J) to the integrator's tolerance summed over the run.
+    // E + D = E0 (6.7 J) to the integrator's tolerance summed over the run (measured 8.3e-13 J).
     EXPECT_NEAR(mechanicalEnergy(p, s) + s.dissipated, e0, 1e-9) << "t = " << s.t;
     EXPECT_GE(s.dissipated, previous_dissipated) << "t = " << s.t;
     previous_dissipated = s.dissipated;
