@@ -60,6 +60,7 @@ struct RotationalSoftContactEvent {
   bool touching = false;  ///< true: contact starts; false: contact ends
 };
 
+/// The sampled solution and its located contact switches.
 struct RotationalSoftContactSolution {
   std::vector<RotationalSoftContactSample> samples;  ///< at the requested times
   std::vector<RotationalSoftContactEvent> events;    ///< every contact switch in [0, t_end]

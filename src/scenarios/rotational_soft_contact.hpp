@@ -12,6 +12,7 @@
 
 namespace subgrade::scenarios {
 
+/// The scene (defaults: the case of docs/validation.md, SI units as stated per field).
 struct RotationalSoftContactConfig {
   double dt = 1.0e-5;         ///< DEM time step [s]
   double t_end = 2.0;         ///< simulated time [s]
@@ -43,6 +44,7 @@ struct RotationalSoftContactRow {
   double support_moment = 0.0;  ///< moment of the support on the tile about x [N m]
 };
 
+/// The DEM run: its samples and counters.
 struct RotationalSoftContactDem {
   std::vector<RotationalSoftContactRow> rows;  ///< every sample_dt from t = 0
   int episodes = 0;                            ///< contact episodes, counted every step
@@ -62,6 +64,7 @@ reference::RotationalSoftContactParams referenceParams(const RotationalSoftConta
 reference::RotationalSoftContactSolution runRotationalSoftContactReference(
     const RotationalSoftContactConfig& c);
 
+/// The DEM against the reference, over the common samples.
 struct RotationalSoftContactComparison {
   double max_abs_dz = 0.0;                 ///< max over samples of |z_dem - z_ref| [m]
   double t_max_abs_dz = 0.0;               ///< where it occurs [s]

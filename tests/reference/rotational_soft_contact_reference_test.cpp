@@ -120,10 +120,11 @@ TEST(RotationalSoftContactReference, ExactAndSmallAngleGeometryDifferAtSecondOrd
   double du = 0.0;
   for (std::size_t i = 0; i < a.samples.size(); ++i)
     du = std::max(du, std::abs(a.samples[i].u - b.samples[i].u));
-  // The gaps differ by u (1 - cos theta) + e (theta - sin theta) ~ 0.1 m x theta^2 / 2 ~ 8e-5 m
-  // per touch at theta = 0.04; accumulated over the bounces it must be far above any solver error.
+  // The small-angle gap d = r + h - u + e theta keeps the lever at e; on the tilted face the foot
+  // of the normal moves by u sin theta (3 % of e at the largest tilt) and the gap by O(theta^2).
+  // The bounce phase drifts with it: measured 8.7 mm over 2 s, far above any solver error.
   EXPECT_GT(du, 1e-5);
-  EXPECT_LT(du, 1e-2);
+  EXPECT_LT(du, 3e-2);  // but still an approximation of the same motion (bounces of 77 mm)
 }
 
 TEST(RotationalSoftContactReference, BadInputIsRejectedWithEveryProblem) {

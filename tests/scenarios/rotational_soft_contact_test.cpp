@@ -67,7 +67,8 @@ TEST(RotationalSoftContact, DemMeasuresTheExactTiltedFaceNotTheSmallAngleOne) {
   const auto lin = reference::solveRotationalSoftContact(p, c.t_end, c.sample_dt);
   const double exact = compare(dem, referenceSolution(), c).max_abs_dz;
   const double small_angle = compare(dem, lin, c).max_abs_dz;
-  // The small-angle gap is off by ~ 0.1 m x theta^2 / 2 per touch: far above the DEM's error.
+  // The small-angle gap keeps the lever at e; the DEM's box-sphere contact sees the foot of the
+  // normal move by u sin theta (3 % of e at the largest tilt). Measured: 8.7 mm against 2.9e-8 m.
   EXPECT_GT(small_angle, 100.0 * exact);
 }
 
