@@ -43,3 +43,8 @@ add_test(NAME cli.cyclic
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cyclic_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.cyclic PROPERTIES TIMEOUT 300)
+# soft-contact --rotational: bad input (exit 2, nothing written), the CSV's header and rows, the
+# figure and --no-render.
+add_test(NAME cli.rotational_soft_contact
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rotational_soft_contact_cli_test.sh $<TARGET_FILE:soft-contact>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
