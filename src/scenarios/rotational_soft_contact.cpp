@@ -38,7 +38,7 @@ std::vector<std::string> validate(const RotationalSoftContactConfig& c) {
     pr.add("eccentricity [m] = " + formatValue(c.eccentricity) +
            " is invalid: allowed |e| < tile_y / 2 (the sphere must land on the face)");
   pr.addAll(rheology::validate(rheology::BurgersParams{c.k1, c.c1, c.k2, c.c2}),
-            "rotational support (k [N m/rad], c [N m s/rad]): ");
+            "rotational support (k [N m/rad], c [N m s/rad] for [N/m], [N s/m]): ");
   if (pr.empty()) {
     if (c.dt > c.sample_dt)
       pr.add("dt [s] = " + formatValue(c.dt) + " is invalid: allowed <= the output interval " +

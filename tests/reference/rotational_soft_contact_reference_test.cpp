@@ -112,7 +112,7 @@ TEST(RotationalSoftContactReference, TiltStaysSmallAndTheSphereOnTheFace) {
     }
 }
 
-TEST(RotationalSoftContactReference, ExactAndSmallAngleGeometryDifferAtSecondOrderInTheTilt) {
+TEST(RotationalSoftContactReference, SmallAngleGeometryDriftsMeasurablyFromTheExactOne) {
   RotationalSoftContactParams lin;
   lin.geometry = TiltGeometry::SmallAngle;
   const auto a = defaultCase();

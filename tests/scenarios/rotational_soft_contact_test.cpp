@@ -72,7 +72,7 @@ TEST(RotationalSoftContact, DemMeasuresTheExactTiltedFaceNotTheSmallAngleOne) {
   EXPECT_GT(small_angle, 100.0 * exact);
 }
 
-TEST(RotationalSoftContact, MomentsBalanceTheTileAtRestBetweenTouches) {
+TEST(RotationalSoftContact, NothingActsOnTheTileBeforeTheTouchAndTheLeverIsAboutE) {
   const auto dem = runRotationalSoftContactDem(config(1e-5));
   // Before the first touch (0.1 s) nothing acts on the tile; in contact, the contact moment is
   // the normal force times a lever of about e = 0.1 m, pushing the +y side down.
