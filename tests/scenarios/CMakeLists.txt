@@ -14,3 +14,7 @@ subgrade_test(cyclic_test
 subgrade_test(deposition_rest_test
   SOURCES plate_load/deposition_rest_test.cpp
   LIBS subgrade_scenarios)
+# The rotational soft contact: DEM against its independent reference.
+subgrade_test(rotational_soft_contact_test
+  SOURCES rotational_soft_contact_test.cpp
+  LIBS subgrade_scenarios)
