@@ -6,18 +6,19 @@
 #   1. subgrade deposits (--scenario none) and exports SEED/deposit/specimen.txt (at t_plate);
 #   2. for eta = 0.05 and 0.5, subgrade runs the fixed scenario from that specimen.txt
 #      (SEED/subgrade_etaE/) and Yade runs bench/yade/plate_load_yade.py on it
-#      (SEED/yade_etaE_dtYADE_DT.csv);
+#      (SEED/yade_etaE_dtYADE_DT.csv; the plate one polyhedron held vertical, since the script's
+#      version after 0.4.0: delete Yade CSVs of older versions, whose plate could tilt);
 #   3. a Markdown table: the plate settlement at 17.4 kN and at t = T_END in both codes.
 # Resumable: a run whose result exists is skipped (Yade writes its CSV only when done). At most
 # JOBS (2) processes at a time, each on one thread under nice -n 10; Yade needs `yade` (a measuring
 # instrument only, never a dependency of subgrade).
 #
 # Usage: bench/yade/cross_code.sh [BUILD] [OUT] [SEEDS...]   (defaults: build out/cross-code 1 2 3)
-# Environment: YADE_DT (Yade's time step [s]; default 4.407e-5, subgrade's step on quick: 0.25 of
-# the Rayleigh step, so that a Yade run takes ~11 min of CPU instead of ~57 at the script's own
-# 8.14e-6; halving it moved nothing up to 3.9 kN, see docs/validation.md), T_END (the time the hold
-# is read at in both codes [s]; default 4.0), ETAS (default "0.05 0.5"), JOBS (default 2), YADE
-# (default yade).
+# Environment: YADE_DT (Yade's time step [s]; default 4.407e-5, 0.25 of the Rayleigh step on quick,
+# subgrade's former default: a Yade run takes ~11 min of CPU instead of ~57 at the script's own
+# 8.14e-6, and halving it moved nothing up to 3.9 kN; subgrade's default is now 2.644e-5, see
+# docs/validation.md), T_END (the time the hold is read at in both codes [s]; default 4.0), ETAS
+# (default "0.05 0.5"), JOBS (default 2), YADE (default yade).
 # Example: bench/yade/cross_code.sh build out/cross-code 1 2 3
 set -euo pipefail
 build=${1:-build} out=${2:-out/cross-code}

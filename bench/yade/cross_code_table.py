@@ -46,7 +46,7 @@ def main(argv):
     print("| seed | eta | Yade, 17.4 kN [mm] | subgrade, 17.4 kN [mm] | difference | "
           "Yade, t = %g s [mm] | subgrade, t = %g s [mm] | difference |" % (t_end, t_end))
     print("|---|---|---|---|---|---|---|---|")
-    worst = 0.0
+    worst, pairs = 0.0, 0
     for s in seeds:
         for e in etas:
             yf = os.path.join(out, "seed" + s, "yade_eta%s_dt%s.csv" % (e, dt))
@@ -59,9 +59,14 @@ def main(argv):
             g2 = at(g, 0, t_end)
             if y1 is not None and g1 is not None:
                 worst = max(worst, abs(g1 - y1) / y1)
+                pairs += 1
             print("| %s | %s | %s | %s | %s | %s | %s | %s |"
                   % (s, e, mm(y1), mm(g1), pct(g1, y1), mm(y2), mm(g2), pct(g2, y2)))
-    print("\nlargest difference at 17.4 kN: %.1f %% (acceptance 5 %%)" % (100.0 * worst))
+    if pairs == 0:
+        print("\nno pair complete yet: nothing to compare at 17.4 kN (acceptance 5 %)")
+    else:
+        print("\nlargest difference at 17.4 kN over %d of %d pairs: %.1f %% (acceptance 5 %%)"
+              % (pairs, len(seeds) * len(etas), 100.0 * worst))
 
 
 if __name__ == "__main__":
