@@ -133,7 +133,13 @@ if not T_END > T_REF:
     print("plate_load_yade: T_END = %g s is invalid: allowed > t_ref = %g s" % (T_END, T_REF), file=sys.stderr)
     sys.exit(2)
 packing = readPacking(A["packing"]) if A["packing"] else None
-DIAG = sorted(float(x) for x in A["diag"].split(",")) if A["diag"] else []
+try:
+    DIAG = sorted(float(x) for x in A["diag"].split(",")) if A["diag"] else []
+except ValueError:
+    DIAG = [float("nan")]
+if not all(math.isfinite(x) and x >= 0.0 for x in DIAG):
+    print("plate_load_yade: --diag %s is invalid: allowed comma-separated times >= 0 [s]" % A["diag"], file=sys.stderr)
+    sys.exit(2)
 T_START = T_PLATE - T_RELAX if packing else 0.0
 
 grain = O.materials.append(FrictMat(young=1.0e9, poisson=0.25, frictionAngle=0.0, density=2650.0))
