@@ -5,3 +5,6 @@ subgrade_test(world_test
 subgrade_test(rotational_support_test
   SOURCES rotational_support_test.cpp
   LIBS subgrade_world)
+subgrade_test(kelvin_chain_support_test
+  SOURCES kelvin_chain_support_test.cpp
+  LIBS subgrade_world)

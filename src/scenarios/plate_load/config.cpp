@@ -105,9 +105,36 @@ const char* typeName(const toml::node& n) {
 std::string nodeText(const toml::node& n) {
   if (n.is_table()) return "{...}";
   if (const auto* s = n.as_string()) return tomlString(s->get());
+  if (const auto* a = n.as_array()) {  // on one line, as written: [1.0e4, "x"]
+    std::string t = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + nodeText(*a->get(i));
+    return t + "]";
+  }
   std::ostringstream os;
   n.visit([&os](const auto& v) { os << v; });
   return os.str();
+}
+
+// Assigns a TOML array of numbers (no NaN) to an array key; returns the problem, or "".
+template <class WrongType>
+std::string assignArray(const Binding& b, const toml::node& n, PlateLoadConfig& c,
+                        const std::string& head, const WrongType& wrongType) {
+  const auto* a = n.as_array();
+  if (a == nullptr) return wrongType("an array of numbers, e.g. [1.0e4, 2.0e4]");
+  std::vector<double> v;
+  for (const toml::node& e : *a) {
+    if (const auto* f = e.as_floating_point()) {
+      v.push_back(f->get());
+    } else if (const auto* i = e.as_integer()) {
+      v.push_back(static_cast<double>(i->get()));
+    } else {
+      return head + " has an element of the wrong type (" + typeName(e) +
+             "): allowed an array of numbers";
+    }
+    if (std::isnan(v.back())) return head + " has a nan element: allowed an array of numbers";
+  }
+  *arrayRef(b, c) = std::move(v);
+  return {};
 }
 
 // Assigns one TOML value to its field; returns the problem, or an empty string.
@@ -164,6 +191,8 @@ std::string assignNode(const Binding& b, const toml::node& n, PlateLoadConfig& c
       c.*std::get<bool PlateLoadConfig::*>(b.field) = v->get();
       return {};
     }
+    case FieldKind::DoubleArray:
+      return assignArray(b, n, c, head, wrongType);
   }
   return {};
 }
@@ -273,6 +302,13 @@ std::string overrideProblem(PlateLoadConfig& c, const std::string& assignment) {
       if (text != "true" && text != "false") return head + " as a boolean: allowed true or false";
       c.*std::get<bool PlateLoadConfig::*>(b->field) = text == "true";
       return {};
+    case FieldKind::DoubleArray: {
+      std::string why;
+      auto v = parseNumberList(text, why);
+      if (!v) return head + " as an array of numbers (" + why + "): allowed e.g. [1e4,2e4]";
+      *arrayRef(*b, c) = std::move(*v);
+      return {};
+    }
   }
   return {};
 }
@@ -311,12 +347,13 @@ void finishSource(PlateLoadConfig& c, const std::vector<std::string>& layer) {
   auto given = [&c, &layer](const std::string& key) {
     if (!contains(layer, key)) return false;
     const Binding* b = findBinding(key);
-    return kindOf(*b) != FieldKind::Double || !std::isnan(doubleValue(*b, c));
+    const FieldKind k = kindOf(*b);
+    return (k != FieldKind::Double && k != FieldKind::DoubleArray) || !isUnset(*b, c);
   };
   for (const ExclusivePair& p : kExclusivePairs) {
     const bool direct = given(p.direct), alternative = given(p.alternative);
     if (direct && !alternative) {
-      *doubleRef(*findBinding(p.alternative), c) = std::numeric_limits<double>::quiet_NaN();
+      unset(*findBinding(p.alternative), c);
       forget(c.given_keys, p.alternative);
     } else if (alternative && !direct) {
       forget(c.given_keys, p.direct);  // its value stays, unused
@@ -417,7 +454,7 @@ const char* replacedBy(const Binding& b, const PlateLoadConfig& c) {
   for (const ExclusivePair& p : kExclusivePairs) {
     if (b.key != p.direct) continue;
     const Binding* alt = findBinding(p.alternative);
-    if (alt->printed && !std::isnan(doubleValue(*alt, c))) return p.alternative;
+    if (alt->printed && !isUnset(*alt, c)) return p.alternative;
   }
   return nullptr;
 }
@@ -525,6 +562,10 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     // particles.packing came after the fingerprints of existing folders: at its default ("") it
     // is left out, so that those folders and their settled.ckpt keep their keys.
     if (b.key == "particles.packing" && c.packing.empty()) continue;
+    // The Kelvin-chain keys came after them too: at their defaults they are left out as well.
+    if ((b.key == "foundation.model" || b.key.starts_with("foundation.chain_")) &&
+        valueText(b, c) == valueText(b, defaults))
+      continue;
     // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
     // leaves it out, and the file read back has the default there.
     feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");

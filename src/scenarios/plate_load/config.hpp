@@ -12,7 +12,8 @@
 ///                density young poisson friction rolling_friction
 ///   [materials.walls]  young poisson friction rolling_friction (no density: the walls are fixed)
 ///   [plate]      mesh mass diameter               (fields plate_mesh, plate_mass, plate_diameter)
-///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2
+///   [foundation] k1 c1 k2 c2 kb1 kb2 cb1 cb2 ... model chain_k0 chain_c0 chain_k chain_c
+///                chain_kb0 chain_cb0 chain_kb chain_cb (arrays: TOML arrays of numbers)
 ///   [loading]    protocol F_max sigma_max ramp_time t_end (protocol "ramp")
 ///                din_preload din_sigma_max din_steps din_change_time din_hold
 ///                din_failure_settlement (protocol "din18134", scenarios/din18134.hpp)
@@ -52,6 +53,7 @@
 
 #include "rheology/burgers.hpp"
 #include "rheology/hertz_mindlin.hpp"
+#include "rheology/kelvin_chain.hpp"
 
 namespace subgrade::scenarios {
 
@@ -178,6 +180,20 @@ struct PlateLoadConfig {
   double c1_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m s/rad]; negative = off
   double k2_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m/rad]; NaN = derived
   double c2_rot = std::numeric_limits<double>::quiet_NaN();  ///< [N m s/rad]; negative = off
+  /// The tiles' vertical support: "burgers" (k1, c1, k2, c2 above; the paper's) or
+  /// "kelvin_chain" (a spring chain_k0 in series with an optional Maxwell dashpot chain_c0 and
+  /// the Kelvin-Voigt units chain_k[i] || chain_c[i], rheology/kelvin_chain.hpp) [-].
+  std::string foundation_model = "burgers";
+  double chain_k0 = 12500.0;  ///< kelvin_chain: series spring [N/m]
+  double chain_c0 = -1.0;     ///< kelvin_chain: Maxwell dashpot [N s/m]; negative: off
+  std::vector<double> chain_k{6250.0};   ///< kelvin_chain: unit springs, 1..8 of them [N/m]
+  std::vector<double> chain_c{12500.0};  ///< kelvin_chain: unit dashpots, as many [N s/m]
+  /// kelvin_chain bedding forms, times the tile top area; NaN or empty = unset; a set one
+  /// replaces its per-tile key (chain_k0, chain_c0, chain_k, chain_c).
+  double chain_kb0 = std::numeric_limits<double>::quiet_NaN();  ///< [N/m^3]; NaN = unset
+  double chain_cb0 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
+  std::vector<double> chain_kb;  ///< [N/m^3]; empty = unset
+  std::vector<double> chain_cb;  ///< [N s/m^3]; empty = unset
 
   // [loading]
   /// "ramp" (the paper's: linear to F_max in ramp_time, held to t_end) or "din18134" (load
@@ -356,6 +372,14 @@ rheology::BurgersParams tileBurgersParams(const PlateLoadConfig& c);
 /// (sy about x, sx about y; the sign of a switched-off dashpot kept), each replaced by
 /// foundation.k1_rot, c1_rot, k2_rot, c2_rot where set (not NaN).
 rheology::BurgersParams tileRotationalParams(const PlateLoadConfig& c, int axis);
+
+/// The Kelvin-chain parameters of each tile's vertical support (foundation.model =
+/// "kelvin_chain") [N/m, N s/m]: chain_k0, chain_c0, chain_k, chain_c, each replaced by its
+/// bedding form times tileTopArea() where that is set (a negative dashpot stays negative).
+rheology::KelvinChainParams tileChainParams(const PlateLoadConfig& c);
+
+/// Whether the tiles' vertical supports are Kelvin chains (foundation.model = "kelvin_chain").
+bool usesKelvinChain(const PlateLoadConfig& c);
 
 /// Particle count that fills the layer: layer_thickness * box_size^2 * (1 - porosity_estimate)
 /// divided by the mean sphere volume (4/3) pi E[r^3], E[r^3] = (r_max^4 - r_min^4) /

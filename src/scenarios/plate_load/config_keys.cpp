@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <type_traits>
 
@@ -120,6 +122,8 @@ FieldKind kindOf(const Binding& b) {
           return FieldKind::String;
         else if constexpr (std::is_same_v<P, bool PlateLoadConfig::*>)
           return FieldKind::Bool;
+        else if constexpr (std::is_same_v<P, std::vector<double> PlateLoadConfig::*>)
+          return FieldKind::DoubleArray;
         else if constexpr (std::is_same_v<P, double PlateLoadConfig::*> ||
                            std::is_same_v<P, MaterialField>)
           return FieldKind::Double;  // a plain double or a material's double
@@ -138,6 +142,61 @@ double doubleValue(const Binding& b, const PlateLoadConfig& c) {
   if (const auto* p = std::get_if<double PlateLoadConfig::*>(&b.field)) return c.**p;
   const auto& m = std::get<MaterialField>(b.field);
   return (c.*m.first).*m.second;
+}
+
+std::vector<double>* arrayRef(const Binding& b, PlateLoadConfig& c) {
+  return &(c.*std::get<std::vector<double> PlateLoadConfig::*>(b.field));
+}
+const std::vector<double>& arrayValue(const Binding& b, const PlateLoadConfig& c) {
+  return c.*std::get<std::vector<double> PlateLoadConfig::*>(b.field);
+}
+bool isUnset(const Binding& b, const PlateLoadConfig& c) {
+  if (kindOf(b) == FieldKind::DoubleArray) return arrayValue(b, c).empty();
+  return std::isnan(doubleValue(b, c));
+}
+void unset(const Binding& b, PlateLoadConfig& c) {
+  if (kindOf(b) == FieldKind::DoubleArray)
+    arrayRef(b, c)->clear();
+  else
+    *doubleRef(b, c) = std::numeric_limits<double>::quiet_NaN();
+}
+
+std::optional<std::vector<double>> parseNumberList(std::string_view text, std::string& why) {
+  const auto blank = [](char ch) { return ch == ' ' || ch == '\t'; };
+  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
+  if (!text.empty() && text.front() == '[') {
+    if (text.back() != ']') {
+      why = "an unclosed '['";
+      return std::nullopt;
+    }
+    text = text.substr(1, text.size() - 2);
+  }
+  std::vector<double> out;
+  const char* p = text.data();
+  const char* end = p + text.size();
+  const auto sep = [](char ch) { return ch == ',' || ch == ' ' || ch == '\t'; };
+  while (p < end) {
+    while (p < end && sep(*p)) ++p;
+    if (p == end) break;
+    const char* q = p;
+    while (q < end && !sep(*q)) ++q;
+    double v = 0.0;
+    const auto r = std::from_chars(p, q, v);
+    if (r.ec != std::errc() || r.ptr != q || std::isnan(v)) {
+      why = "'" + std::string(p, q) + "' is not a number";
+      return std::nullopt;
+    }
+    out.push_back(v);
+    p = q;
+  }
+  return out;
+}
+
+std::string tomlArray(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + tomlDouble(v[i]);
+  return s + "]";
 }
 
 std::string choiceName(const Binding& b, const PlateLoadConfig& c) {
@@ -341,6 +400,29 @@ std::vector<Binding> makeBindings() {
       "derived",
       &C::c2_rot);
 
+  add("foundation.model", "[-]",
+      "the tiles' vertical support: burgers (k1, c1, k2, c2; the paper's) | kelvin_chain "
+      "(chain_k0 in series with chain_c0 and the units chain_k || chain_c; not in the paper)",
+      &C::foundation_model);
+  add("foundation.chain_k0", "[N/m]", "kelvin_chain: per-tile series spring, finite",
+      &C::chain_k0);
+  add("foundation.chain_c0", "[N s/m]", "kelvin_chain: per-tile Maxwell dashpot; negative = off",
+      &C::chain_c0);
+  add("foundation.chain_k", "[N/m]",
+      "kelvin_chain: per-tile Kelvin-Voigt unit springs, an array of 1 to 8 numbers", &C::chain_k);
+  add("foundation.chain_c", "[N s/m]",
+      "kelvin_chain: per-tile unit dashpots, as many as chain_k; negative = unit off", &C::chain_c);
+  add("foundation.chain_kb0", "[N/m^3]",
+      "kelvin_chain: bedding form, chain_k0 = chain_kb0 x tile top area; nan = unset",
+      &C::chain_kb0);
+  add("foundation.chain_cb0", "[N s/m^3]",
+      "kelvin_chain: bedding form, chain_c0 = chain_cb0 x tile top area; nan = unset",
+      &C::chain_cb0);
+  add("foundation.chain_kb", "[N/m^3]",
+      "kelvin_chain: bedding forms, chain_k = chain_kb x tile top area; [] = unset", &C::chain_kb);
+  add("foundation.chain_cb", "[N s/m^3]",
+      "kelvin_chain: bedding forms, chain_c = chain_cb x tile top area; [] = unset", &C::chain_cb);
+
   add("loading.protocol", "[-]",
       "ramp (the paper's, default) | din18134 (DIN 18134 load cycles, Ev1 and Ev2) | cyclic "
       "(repeated haversine pulses, cycles.csv)",
@@ -521,6 +603,8 @@ std::string valueText(const Binding& b, const PlateLoadConfig& c) {
       return tomlString(choiceName(b, c));
     case FieldKind::Bool:
       return c.*std::get<bool PlateLoadConfig::*>(b.field) ? "true" : "false";
+    case FieldKind::DoubleArray:
+      return tomlArray(arrayValue(b, c));
   }
   return {};
 }

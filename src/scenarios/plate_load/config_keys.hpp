@@ -4,6 +4,7 @@
 /// source of truth for loading, overrides, listing, validation messages (units), resetting
 /// sections and the fingerprint (of the printed keys). Internal to scenarios/plate_load.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -21,7 +22,8 @@ using FieldPtr = std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
                               std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*,
                               MaterialField, LoadingProtocol PlateLoadConfig::*,
                               PlateDofs PlateLoadConfig::*, FaceRadius PlateLoadConfig::*,
-                              rheology::RollingModel PlateLoadConfig::*, bool PlateLoadConfig::*>;
+                              rheology::RollingModel PlateLoadConfig::*, bool PlateLoadConfig::*,
+                              std::vector<double> PlateLoadConfig::*>;
 
 /// One configuration key.
 struct Binding {
@@ -46,15 +48,32 @@ inline constexpr ExclusivePair kExclusivePairs[] = {{"foundation.k1", "foundatio
                                                     {"foundation.c1", "foundation.cb1"},
                                                     {"foundation.k2", "foundation.kb2"},
                                                     {"foundation.c2", "foundation.cb2"},
-                                                    {"loading.F_max", "loading.sigma_max"}};
+                                                    {"loading.F_max", "loading.sigma_max"},
+                                                    {"foundation.chain_k0", "foundation.chain_kb0"},
+                                                    {"foundation.chain_c0", "foundation.chain_cb0"},
+                                                    {"foundation.chain_k", "foundation.chain_kb"},
+                                                    {"foundation.chain_c", "foundation.chain_cb"}};
 
 /// How a key's value is written: Choice is one of a few names (a TOML string), parsed to an enum;
-/// Bool a TOML boolean (true or false).
-enum class FieldKind { Double, Int, UInt64, String, Choice, Bool };
+/// Bool a TOML boolean (true or false); DoubleArray a TOML array of numbers ([1.0e4, 2.0e4]).
+enum class FieldKind { Double, Int, UInt64, String, Choice, Bool, DoubleArray };
 
 FieldKind kindOf(const Binding& b);                              ///< the kind of the bound member
 double* doubleRef(const Binding& b, PlateLoadConfig& c);         ///< Double keys only
 double doubleValue(const Binding& b, const PlateLoadConfig& c);  ///< Double keys only
+
+/// DoubleArray keys only: the bound vector [unit of the key].
+std::vector<double>* arrayRef(const Binding& b, PlateLoadConfig& c);
+const std::vector<double>& arrayValue(const Binding& b, const PlateLoadConfig& c);
+/// Whether the alternative of an exclusive pair is unset: a NaN double or an empty array.
+bool isUnset(const Binding& b, const PlateLoadConfig& c);
+/// Unsets the alternative of an exclusive pair (NaN or empty).
+void unset(const Binding& b, PlateLoadConfig& c);
+/// Parses "[1e4, 2e4]" (brackets optional, commas and/or blanks between the numbers); nullopt
+/// with the reason in `why` for a non-number, NaN or an unclosed bracket.
+std::optional<std::vector<double>> parseNumberList(std::string_view text, std::string& why);
+/// An array of doubles in TOML syntax: "[1.0e4, 2.0e4]".
+std::string tomlArray(const std::vector<double>& v);
 
 /// The name of a Choice key's value ("ramp").
 std::string choiceName(const Binding& b, const PlateLoadConfig& c);

@@ -15,6 +15,7 @@
 #include "scenarios/plate_load/config.hpp"
 #include "scenarios/plate_load/config_keys.hpp"
 #include "scenarios/plate_load/cyclic.hpp"
+#include "scenarios/plate_load/foundation_chain.hpp"
 #include "scenarios/plate_load/plate_load.hpp"
 
 namespace subgrade::scenarios {
@@ -107,8 +108,13 @@ void exclusiveKeys(Problems& problems, const PlateLoadConfig& c) {
     const detail::Binding& a = *detail::findBinding(p.alternative);
     const std::string dk = detail::leafOf(d.key), ak = detail::leafOf(a.key);
     const bool load = d.key == "loading.F_max";
-    problems.add(d.key + " " + d.unit + " = " + formatValue(detail::doubleValue(d, c)) + " and " +
-                 a.key + " " + a.unit + " = " + formatValue(detail::doubleValue(a, c)) +
+    auto text = [&c](const detail::Binding& b) {
+      if (detail::kindOf(b) == detail::FieldKind::DoubleArray)
+        return detail::tomlArray(detail::arrayValue(b, c));
+      return formatValue(detail::doubleValue(b, c));
+    };
+    problems.add(d.key + " " + d.unit + " = " + text(d) + " and " + a.key + " " + a.unit + " = " +
+                 text(a) +
                  " are both given: allowed one of them (" +
                  (load ? "F_max = sigma_max x pi (plate.diameter / 2)^2"
                        : dk + " = " + ak + " x tile top area, " + ak + " replacing " + dk) +
@@ -354,6 +360,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
       problems.add("foundation." + p + note);
     }
   }
+  problems.addAll(validateFoundationModel(c));
   if (c.rotational && tiles_ok && box_ok) {
     // The tilt supports: k in [N m/rad] and c in [N m s/rad] where the messages say [N/m], [N s/m].
     for (int axis = 0; axis < 2; ++axis)

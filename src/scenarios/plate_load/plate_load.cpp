@@ -184,8 +184,11 @@ void PlateLoadSimulation::beginScenario(PlateScenario s) {
     const world::DofMask tile_dofs = m_cfg.rotational ? world::DofMask{Vec3(0, 0, 1), Vec3(1, 1, 0)}
                                                       : world::DofMask::verticalOnly();
     for (BodyId t : m_tiles) w.setDofs(t, tile_dofs);
-    m_support = &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileBurgersParams(m_cfg),
-                                                          world::kVerticalAxis);
+    m_support = usesKelvinChain(m_cfg)
+                    ? &w.emplaceCallback<world::BurgersSupport>(w, m_tiles, tileChainParams(m_cfg),
+                                                                world::kVerticalAxis)
+                    : &w.emplaceCallback<world::BurgersSupport>(
+                          w, m_tiles, tileBurgersParams(m_cfg), world::kVerticalAxis);
     if (m_cfg.rotational) {
       const rheology::BurgersParams about_x = tileRotationalParams(m_cfg, 0);
       m_rot_support = &w.emplaceCallback<world::RotationalBurgersSupport>(
@@ -339,6 +342,8 @@ io::Checkpoint PlateLoadSimulation::capture(const std::string& label,
     for (int k = 0; k < m_support->size(); ++k)
       c.support_reference.push_back(m_support->reference(k));
     c.support_states = m_support->states();
+    if (m_support->isKelvinChain())
+      c.arrays.emplace_back("kelvin_chain_support_state", m_support->chainStateArray());
   }
   if (m_rot_support) {  // per tile: reference quaternion (x, y, z, w), then s, z, u_prev per axis
     std::vector<double> ref, state;
@@ -379,6 +384,12 @@ void PlateLoadSimulation::restore(const io::Checkpoint& c) {
       throw InputError({"checkpoint '" + c.label + "' has no foundation state for " +
                         std::to_string(m_support->size()) + " tiles"});
     m_support->restore(c.support_reference, c.support_states);
+    if (m_support->isKelvinChain()) {
+      const std::vector<double>* chain = io::findArray(c, "kelvin_chain_support_state");
+      if (!chain || !m_support->restoreChainState(*chain))
+        throw InputError({"checkpoint '" + c.label + "' has no Kelvin-chain foundation state for " +
+                          std::to_string(m_support->size()) + " tiles"});
+    }
     if (m_rot_support) {
       const size_t n = static_cast<size_t>(m_rot_support->size());
       const std::vector<double>* ref = io::findArray(c, "rotational_support_reference");

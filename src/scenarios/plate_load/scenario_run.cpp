@@ -15,6 +15,7 @@
 #include "io/output_file.hpp"
 #include "scenarios/plate_load/checkpoint_files.hpp"
 #include "scenarios/plate_load/cyclic_cycles.hpp"
+#include "scenarios/plate_load/foundation_chain.hpp"
 #include "scenarios/plate_load/stepper.hpp"
 #include "scenarios/plate_load/time_series_csv.hpp"
 
@@ -302,6 +303,12 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
                               cfg, std::vector<rheology::BurgersParams>(
                                        static_cast<std::size_t>(cfg.tiles_nx * cfg.tiles_ny),
                                        tileBurgersParams(cfg))))}};
+  if (m_scenario == PlateScenario::Viscoelastic) {  // the support model and, for a chain, its set
+    if (usesKelvinChain(cfg))
+      summary["foundation"]["tile_supports"] = nlohmann::json::parse(kelvinChainSupportsJson(cfg));
+    else
+      summary["foundation"]["tile_supports"]["model"] = "burgers";
+  }
   if (si.din) summary["din18134"] = nlohmann::json::parse(si.din_result.ev_json);
   if (isCyclic(cfg))
     summary["cyclic"] = nlohmann::json::parse(cyclicSummaryJson(cfg, runCycles(cfg, m_rows)));
