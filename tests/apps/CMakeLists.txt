@@ -43,3 +43,9 @@ add_test(NAME cli.cyclic
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cyclic_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.cyclic PROPERTIES TIMEOUT 300)
+# foundation.model = "kelvin_chain": N = 1 equals Burgers byte for byte, N = 3 resumes bitwise,
+# bad chain inputs exit 2.
+add_test(NAME cli.kelvin_chain
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kelvin_chain_test.sh $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.kelvin_chain PROPERTIES TIMEOUT 300)
