@@ -10,3 +10,7 @@ subgrade_test(din18134_test
 subgrade_test(cyclic_test
   SOURCES plate_load/cyclic_schedule_test.cpp plate_load/cyclic_cycles_test.cpp
   LIBS subgrade_scenarios nlohmann_json::nlohmann_json)
+# Array configuration keys and the Kelvin-chain foundation's keys.
+subgrade_test(config_array_test
+  SOURCES plate_load/config_array_test.cpp
+  LIBS subgrade_scenarios)

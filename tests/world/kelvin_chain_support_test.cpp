@@ -48,8 +48,8 @@ BoxOnSupport makeBox(const Params& p, double dt) {
   b.mass = 0.2;
   b.dofs = DofMask::verticalOnly();
   t.box = t.w->addBox(b);
-  t.support = &t.w->emplaceCallback<BurgersSupport>(*t.w, std::vector<BodyId>{t.box}, p,
-                                                    kVerticalAxis);
+  t.support =
+      &t.w->emplaceCallback<BurgersSupport>(*t.w, std::vector<BodyId>{t.box}, p, kVerticalAxis);
   const BodyId box = t.box;
   t.w->addCallback([box](DemWorld& wd) { wd.addForce(box, Vec3(0, 0, -kForce)); });
   return t;

@@ -120,6 +120,15 @@ template <class WrongType>
 std::string assignArray(const Binding& b, const toml::node& n, PlateLoadConfig& c,
                         const std::string& head, const WrongType& wrongType) {
   const auto* a = n.as_array();
+  const auto* legacy = n.as_string();
+  if (legacy != nullptr && (b.key == "loading.cyclic_peaks" || b.key == "loading.cyclic_counts")) {
+    // 0.4.0 wrote these as strings of numbers ("1e5, 2e5", "" for none): still read.
+    std::string why;
+    auto v = parseNumberList(legacy->get(), why);
+    if (!v) return head + " is invalid (" + why + "): allowed an array of numbers, e.g. [1e5, 2e5]";
+    *arrayRef(b, c) = std::move(*v);
+    return {};
+  }
   if (a == nullptr) return wrongType("an array of numbers, e.g. [1.0e4, 2.0e4]");
   std::vector<double> v;
   for (const toml::node& e : *a) {
@@ -529,7 +538,10 @@ std::string configReferenceMarkdown() {
       "paper's value where the table names one. Presets (assets/presets/) and config files give "
       "some of them; the rest keep these defaults. Keys that exclude each other: a per-tile "
       "value and its bedding modulus (`foundation.k1` and `kb1`, `c1` and `cb1`, `k2` and `kb2`, "
-      "`c2` and `cb2`), and `loading.F_max` and `loading.sigma_max`: one of each pair per file or "
+      "`c2` and `cb2`; for the Kelvin chain `chain_k0` and `chain_kb0`, `chain_c0` and "
+      "`chain_cb0`, "
+      "`chain_k` and `chain_kb`, `chain_c` and `chain_cb`), and `loading.F_max` and "
+      "`loading.sigma_max`: one of each pair per file or "
       "command line. A config.toml written by a run holds every key but the input-only ones, and "
       "leaves out a per-tile value whose bedding modulus is set.\n";
   std::string section;
@@ -568,6 +580,12 @@ std::string configFingerprint(const PlateLoadConfig& c) {
       continue;
     // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
     // leaves it out, and the file read back has the default there.
+    // The cyclic schedule's arrays were strings in 0.4.0: empty, they hash as the "" they were.
+    if ((b.key == "loading.cyclic_peaks" || b.key == "loading.cyclic_counts") &&
+        arrayValue(b, c).empty()) {
+      feed(b.key + " = \"\"\n");
+      continue;
+    }
     feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");
   }
   char hex[17];

@@ -184,16 +184,16 @@ struct PlateLoadConfig {
   /// "kelvin_chain" (a spring chain_k0 in series with an optional Maxwell dashpot chain_c0 and
   /// the Kelvin-Voigt units chain_k[i] || chain_c[i], rheology/kelvin_chain.hpp) [-].
   std::string foundation_model = "burgers";
-  double chain_k0 = 12500.0;  ///< kelvin_chain: series spring [N/m]
-  double chain_c0 = -1.0;     ///< kelvin_chain: Maxwell dashpot [N s/m]; negative: off
+  double chain_k0 = 12500.0;             ///< kelvin_chain: series spring [N/m]
+  double chain_c0 = -1.0;                ///< kelvin_chain: Maxwell dashpot [N s/m]; negative: off
   std::vector<double> chain_k{6250.0};   ///< kelvin_chain: unit springs, 1..8 of them [N/m]
   std::vector<double> chain_c{12500.0};  ///< kelvin_chain: unit dashpots, as many [N s/m]
   /// kelvin_chain bedding forms, times the tile top area; NaN or empty = unset; a set one
   /// replaces its per-tile key (chain_k0, chain_c0, chain_k, chain_c).
   double chain_kb0 = std::numeric_limits<double>::quiet_NaN();  ///< [N/m^3]; NaN = unset
   double chain_cb0 = std::numeric_limits<double>::quiet_NaN();  ///< [N s/m^3]; NaN = unset
-  std::vector<double> chain_kb;  ///< [N/m^3]; empty = unset
-  std::vector<double> chain_cb;  ///< [N s/m^3]; empty = unset
+  std::vector<double> chain_kb;                                 ///< [N/m^3]; empty = unset
+  std::vector<double> chain_cb;                                 ///< [N s/m^3]; empty = unset
 
   // [loading]
   /// "ramp" (the paper's: linear to F_max in ramp_time, held to t_end) or "din18134" (load
@@ -234,11 +234,11 @@ struct PlateLoadConfig {
   int cyclic_cycles = 100;     ///< cyclic: number of pulses [-]
   double cyclic_pulse = 0.1;   ///< cyclic: haversine pulse duration (AASHTO T 307) [s]
   double cyclic_rest = 0.9;    ///< cyclic: rest at the seating stress after each pulse [s]
-  /// cyclic: a stepped schedule, peak stresses separated by commas or spaces ("1e5, 2e5"); when
-  /// set it replaces cyclic_peak and cyclic_cycles [Pa]; "" = one stage
-  std::string cyclic_peaks;
-  /// cyclic: the pulses of each stage of cyclic_peaks, as many numbers as it has [-]
-  std::string cyclic_counts;
+  /// cyclic: a stepped schedule, peak stresses ([1e5, 2e5]; a 0.4.0 string "1e5, 2e5" is read
+  /// too); when set it replaces cyclic_peak and cyclic_cycles [Pa]; empty = one stage
+  std::vector<double> cyclic_peaks;
+  /// cyclic: the pulses of each stage of cyclic_peaks, as many integers as it has [-]
+  std::vector<double> cyclic_counts;
 
   // [time]
   double gravity = 10.0;  ///< [m/s^2]

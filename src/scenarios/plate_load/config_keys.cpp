@@ -404,8 +404,7 @@ std::vector<Binding> makeBindings() {
       "the tiles' vertical support: burgers (k1, c1, k2, c2; the paper's) | kelvin_chain "
       "(chain_k0 in series with chain_c0 and the units chain_k || chain_c; not in the paper)",
       &C::foundation_model);
-  add("foundation.chain_k0", "[N/m]", "kelvin_chain: per-tile series spring, finite",
-      &C::chain_k0);
+  add("foundation.chain_k0", "[N/m]", "kelvin_chain: per-tile series spring, finite", &C::chain_k0);
   add("foundation.chain_c0", "[N s/m]", "kelvin_chain: per-tile Maxwell dashpot; negative = off",
       &C::chain_c0);
   add("foundation.chain_k", "[N/m]",
@@ -475,11 +474,11 @@ std::vector<Binding> makeBindings() {
   add("loading.cyclic_rest", "[s]", "cyclic: rest at the seating stress after each pulse (0.9)",
       &C::cyclic_rest);
   add("loading.cyclic_peaks", "[Pa]",
-      "cyclic: stepped schedule, peak stresses \"1e5, 2e5\"; replaces cyclic_peak and "
-      "cyclic_cycles; \"\" = one stage",
+      "cyclic: stepped schedule, peak stresses [1e5, 2e5]; replaces cyclic_peak and "
+      "cyclic_cycles; [] = one stage",
       &C::cyclic_peaks);
   add("loading.cyclic_counts", "[-]",
-      "cyclic: pulses of each stage of cyclic_peaks, \"50, 50\" (as many as peaks)",
+      "cyclic: pulses of each stage of cyclic_peaks, [50, 50] (as many as peaks)",
       &C::cyclic_counts);
 
   add("time.gravity", "[m/s^2]", "gravitational acceleration, downward (paper: 10)", &C::gravity);

@@ -18,12 +18,12 @@ namespace subgrade::scenarios::detail {
 /// A material's double: the material member, then its field.
 using MaterialField = std::pair<MaterialConfig PlateLoadConfig::*, double MaterialConfig::*>;
 /// The member a key binds.
-using FieldPtr = std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
-                              std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*,
-                              MaterialField, LoadingProtocol PlateLoadConfig::*,
-                              PlateDofs PlateLoadConfig::*, FaceRadius PlateLoadConfig::*,
-                              rheology::RollingModel PlateLoadConfig::*, bool PlateLoadConfig::*,
-                              std::vector<double> PlateLoadConfig::*>;
+using FieldPtr =
+    std::variant<double PlateLoadConfig::*, int PlateLoadConfig::*,
+                 std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*, MaterialField,
+                 LoadingProtocol PlateLoadConfig::*, PlateDofs PlateLoadConfig::*,
+                 FaceRadius PlateLoadConfig::*, rheology::RollingModel PlateLoadConfig::*,
+                 bool PlateLoadConfig::*, std::vector<double> PlateLoadConfig::*>;
 
 /// One configuration key.
 struct Binding {

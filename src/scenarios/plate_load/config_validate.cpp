@@ -114,8 +114,7 @@ void exclusiveKeys(Problems& problems, const PlateLoadConfig& c) {
       return formatValue(detail::doubleValue(b, c));
     };
     problems.add(d.key + " " + d.unit + " = " + text(d) + " and " + a.key + " " + a.unit + " = " +
-                 text(a) +
-                 " are both given: allowed one of them (" +
+                 text(a) + " are both given: allowed one of them (" +
                  (load ? "F_max = sigma_max x pi (plate.diameter / 2)^2"
                        : dk + " = " + ak + " x tile top area, " + ak + " replacing " + dk) +
                  "): remove " + dk + " or " + ak + " from the file or the --set options");

@@ -3,7 +3,6 @@
 #include "scenarios/plate_load/cyclic.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -17,23 +16,12 @@ namespace {
 
 constexpr long kMaxCycles = 10'000'000;
 
-// Numbers separated by commas and/or blanks; nullopt if any item does not parse as a whole.
-template <class T>
-std::optional<std::vector<T>> parseList(const std::string& text) {
-  std::vector<T> out;
-  const char* p = text.data();
-  const char* end = p + text.size();
-  const auto sep = [](char ch) { return ch == ',' || ch == ' ' || ch == '\t'; };
-  while (p < end) {
-    while (p < end && sep(*p)) ++p;
-    if (p == end) break;
-    const char* q = p;
-    while (q < end && !sep(*q)) ++q;
-    T v{};
-    const auto r = std::from_chars(p, q, v);
-    if (r.ec != std::errc() || r.ptr != q) return std::nullopt;
-    out.push_back(v);
-    p = q;
+// The stage counts as integers; nullopt if any is not a whole number in the int range.
+std::optional<std::vector<int>> wholeCounts(const std::vector<double>& v) {
+  std::vector<int> out;
+  for (const double x : v) {
+    if (!(std::floor(x) == x && std::abs(x) <= 2.0e9)) return std::nullopt;
+    out.push_back(static_cast<int>(x));
   }
   return out;
 }
@@ -41,7 +29,7 @@ std::optional<std::vector<T>> parseList(const std::string& text) {
 std::string problem(const std::string& key, const std::string& value, const std::string& allowed) {
   return key + " " + detail::unitOf(key) + " = " + value + " is invalid: allowed " + allowed;
 }
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::vector<double>& v) { return detail::tomlArray(v); }
 
 }  // namespace
 
@@ -79,10 +67,10 @@ CyclicSchedule cyclicSchedule(const PlateLoadConfig& c) {
   s.seating_time = c.cyclic_seating_time;
   s.pulse = c.cyclic_pulse;
   s.rest = c.cyclic_rest;
-  const auto peaks = parseList<double>(c.cyclic_peaks);
-  const auto counts = parseList<int>(c.cyclic_counts);
-  if (peaks && counts && !peaks->empty() && peaks->size() == counts->size()) {
-    for (std::size_t i = 0; i < peaks->size(); ++i) s.stages.push_back({(*peaks)[i], (*counts)[i]});
+  const std::vector<double>& peaks = c.cyclic_peaks;
+  const auto counts = wholeCounts(c.cyclic_counts);
+  if (counts && !peaks.empty() && peaks.size() == counts->size()) {
+    for (std::size_t i = 0; i < peaks.size(); ++i) s.stages.push_back({peaks[i], (*counts)[i]});
   } else {
     s.stages.push_back({c.cyclic_peak, c.cyclic_cycles});
   }
@@ -115,27 +103,27 @@ std::vector<std::string> cyclicProblems(const PlateLoadConfig& c) {
       out.push_back(problem("loading.cyclic_cycles", std::to_string(c.cyclic_cycles), count_range));
     return out;
   }
-  const auto peaks = parseList<double>(c.cyclic_peaks);
-  const auto counts = parseList<int>(c.cyclic_counts);
-  if (!peaks || peaks->empty())
+  const std::vector<double>& peaks = c.cyclic_peaks;
+  const auto counts = wholeCounts(c.cyclic_counts);
+  if (peaks.empty())
     out.push_back(problem("loading.cyclic_peaks", quoted(c.cyclic_peaks),
-                          "one or more numbers separated by commas, with loading.cyclic_counts"));
+                          "an array of one or more numbers, with loading.cyclic_counts"));
   if (!counts || counts->empty())
     out.push_back(problem("loading.cyclic_counts", quoted(c.cyclic_counts),
-                          "one or more integers separated by commas, with loading.cyclic_peaks"));
-  if (!peaks || !counts || peaks->empty() || counts->empty()) return out;
-  if (peaks->size() != counts->size()) {
+                          "an array of one or more integers, with loading.cyclic_peaks"));
+  if (!counts || peaks.empty() || counts->empty()) return out;
+  if (peaks.size() != counts->size()) {
     out.push_back(problem("loading.cyclic_counts", quoted(c.cyclic_counts),
                           "as many counts as loading.cyclic_peaks has peaks (" +
-                              std::to_string(peaks->size()) + ", not " +
+                              std::to_string(peaks.size()) + ", not " +
                               std::to_string(counts->size()) + ")"));
     return out;
   }
-  for (std::size_t i = 0; i < peaks->size(); ++i) {
-    if (!peakOk((*peaks)[i]))
+  for (std::size_t i = 0; i < peaks.size(); ++i) {
+    if (!peakOk(peaks[i]))
       out.push_back(problem("loading.cyclic_peaks", quoted(c.cyclic_peaks),
                             "each " + above + " (item " + std::to_string(i + 1) + " is " +
-                                formatValue((*peaks)[i]) + ")"));
+                                formatValue(peaks[i]) + ")"));
     if ((*counts)[i] < 1)
       out.push_back(problem("loading.cyclic_counts", quoted(c.cyclic_counts),
                             "each " + count_range + " (item " + std::to_string(i + 1) + " is " +

@@ -34,8 +34,8 @@ bool dashpotOk(double v) { return std::isfinite(v) && v != 0.0; }
 
 // The checks on one array key: 1..kMaxKelvinUnits numbers, each spring or dashpot valid; returns
 // whether it passed.
-bool checkArray(std::vector<std::string>& out, const std::string& key,
-                const std::vector<double>& v, bool dashpot) {
+bool checkArray(std::vector<std::string>& out, const std::string& key, const std::vector<double>& v,
+                bool dashpot) {
   const std::string text = detail::tomlArray(v);
   if (v.empty() || v.size() > static_cast<std::size_t>(rheology::kMaxKelvinUnits)) {
     out.push_back(fail(key, text,
@@ -45,9 +45,9 @@ bool checkArray(std::vector<std::string>& out, const std::string& key,
   }
   for (double x : v)
     if (dashpot ? !dashpotOk(x) : !springOk(x)) {
-      out.push_back(fail(key, text,
-                         dashpot ? "finite numbers, > 0 (unit on) or < 0 (unit off)"
-                                 : "finite numbers > 0"));
+      out.push_back(
+          fail(key, text,
+               dashpot ? "finite numbers, > 0 (unit on) or < 0 (unit off)" : "finite numbers > 0"));
       return false;
     }
   return true;
@@ -120,7 +120,9 @@ std::vector<std::string> validateFoundationModel(const PlateLoadConfig& c) {
 
 std::string kelvinChainSupportsJson(const PlateLoadConfig& c) {
   const rheology::KelvinChainParams p = tileChainParams(c);
-  auto orNull = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  auto orNull = [](double v) {
+    return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+  };
   nlohmann::json units = nlohmann::json::array();
   for (int i = 0; i < p.n; ++i)
     units.push_back({{"k_N_per_m", p.k[static_cast<std::size_t>(i)]},
@@ -139,8 +141,9 @@ std::string kelvinChainSupportsJson(const PlateLoadConfig& c) {
         {"chain_cb0_N_s_per_m3", orNull(c.chain_cb0)},
         {"chain_kb_N_per_m3", c.chain_kb},
         {"chain_cb_N_s_per_m3", c.chain_cb},
-        {"note", "per-tile value = form x tile_top_area_m2; null or []: the per-tile value was "
-                 "given (foundation.chain_k0, chain_c0, chain_k, chain_c)"}}}};
+        {"note",
+         "per-tile value = form x tile_top_area_m2; null or []: the per-tile value was "
+         "given (foundation.chain_k0, chain_c0, chain_k, chain_c)"}}}};
   return j.dump();
 }
 

@@ -99,10 +99,9 @@ std::vector<std::string> timeStepProblems(const PlateLoadConfig& c, bool foundat
            " contact at the overlap limit of the health check (" + g4(overlap / c.r_min * 100.0) +
            " % of r_min = " + g4(c.r_min) + " m): allowed at most that" + advice);
   if (foundation) {
-    const double k =
-        usesKelvinChain(c)
-            ? rheology::KelvinChainStepper(tileChainParams(c), dt).effectiveStiffness()
-            : rheology::BurgersStepper(tileBurgersParams(c), dt).effectiveStiffness();
+    const double k = usesKelvinChain(c)
+                         ? rheology::KelvinChainStepper(tileChainParams(c), dt).effectiveStiffness()
+                         : rheology::BurgersStepper(tileBurgersParams(c), dt).effectiveStiffness();
     const double dt_s = world::criticalTimeStep(k / m_tile);
     if (dt > dt_s)
       pr.add(what + " is above the critical time step " + g4(dt_s) + " s of a tile (" + g4(m_tile) +

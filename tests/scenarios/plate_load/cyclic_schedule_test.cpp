@@ -61,8 +61,8 @@ TEST(CyclicSchedule, FollowsTheScheduleToTheStep) {
   // of them (the step at the pulse start is at the seating stress), the largest is the peak to
   // the haversine's curvature over half a step, and every rest step is at the seating stress.
   PlateLoadConfig c = cyclicConfig();
-  c.cyclic_peaks = "1e5, 3e5";
-  c.cyclic_counts = "1 2";
+  c.cyclic_peaks = {1e5, 3e5};
+  c.cyclic_counts = {1, 2};
   const sc::CyclicSchedule s = sc::cyclicSchedule(c);
   ASSERT_EQ(s.cycles(), 3);
   const double dt = 1.0 / 4096;  // exact: 512 steps per pulse
@@ -137,25 +137,30 @@ TEST(CyclicSchedule, BadSchedulesGetOneLineEach) {
       {"negative seating stress", problemsOf([](auto& c) { c.cyclic_seating_stress = -5; }),
        "loading.cyclic_seating_stress [Pa] = -5 is invalid"},
       {"lengths differ", problemsOf([](auto& c) {
-         c.cyclic_peaks = "1e5, 2e5";
-         c.cyclic_counts = "50";
+         c.cyclic_peaks = {1e5, 2e5};
+         c.cyclic_counts = {50};
        }),
        "as many counts as loading.cyclic_peaks has peaks (2, not 1)"},
-      {"counts missing", problemsOf([](auto& c) { c.cyclic_peaks = "1e5"; }),
-       "loading.cyclic_counts [-] = \"\" is invalid"},
-      {"peak not a number", problemsOf([](auto& c) {
-         c.cyclic_peaks = "1e5, lots";
-         c.cyclic_counts = "1 1";
+      {"counts missing", problemsOf([](auto& c) { c.cyclic_peaks = {1e5}; }),
+       "loading.cyclic_counts [-] = [] is invalid"},
+      {"peak not a number", problemsOf([nan](auto& c) {
+         c.cyclic_peaks = {1e5, nan};
+         c.cyclic_counts = {1, 1};
        }),
-       "loading.cyclic_peaks [Pa] = \"1e5, lots\" is invalid"},
+       "loading.cyclic_peaks [Pa] = [1e5, nan] is invalid"},
+      {"count not whole", problemsOf([](auto& c) {
+         c.cyclic_peaks = {1e5};
+         c.cyclic_counts = {1.5};
+       }),
+       "loading.cyclic_counts [-] = [1.5] is invalid"},
       {"stage peak below seating", problemsOf([](auto& c) {
-         c.cyclic_peaks = "1e5 1e3";
-         c.cyclic_counts = "1 1";
+         c.cyclic_peaks = {1e5, 1e3};
+         c.cyclic_counts = {1, 1};
        }),
        "(item 2 is 1000)"},
       {"zero count in a stage", problemsOf([](auto& c) {
-         c.cyclic_peaks = "1e5 2e5";
-         c.cyclic_counts = "1 0";
+         c.cyclic_peaks = {1e5, 2e5};
+         c.cyclic_counts = {1, 0};
        }),
        "(item 2 is 0)"},
   };
