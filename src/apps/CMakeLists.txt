@@ -19,6 +19,6 @@ subgrade_warnings(plate-load)
 set_target_properties(plate-load PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 add_executable(fit-foundation fit_foundation_main.cpp)
-target_link_libraries(fit-foundation PRIVATE subgrade_rheology subgrade_io CLI11::CLI11)
+target_link_libraries(fit-foundation PRIVATE subgrade_rheology subgrade_io subgrade_render CLI11::CLI11)
 subgrade_warnings(fit-foundation)
 set_target_properties(fit-foundation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

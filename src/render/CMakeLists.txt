@@ -16,6 +16,7 @@ add_library(subgrade_render STATIC
   figure_ensemble_data.cpp
   figure_ensemble.cpp
   figure_sweep.cpp
+  figure_fit.cpp
   figures.cpp
 )
 target_link_libraries(subgrade_render

@@ -64,6 +64,20 @@ Rgb loadSettlementColor(const std::string& scenario);
 /// px).
 Image renderOverview(const PlateLoadScenario& sc);
 
+/// fit-foundation's data and fit: samples at times t of the measured and fitted displacement.
+struct CreepFitFigure {
+  std::vector<double> t;           ///< [s]
+  std::vector<double> u;           ///< measured displacement, positive along the load [m]
+  std::vector<double> u_fit;       ///< fitted displacement at the same times [m]
+  std::string title;               ///< first line ("Creep fit: data.csv")
+  std::string subtitle;            ///< second line (model, load, rms residual)
+  std::vector<std::string> notes;  ///< short lines beside the legend (fitted parameters)
+};
+/// fit-foundation's figure (1600 x 1200 px): data (squares) against the fit (line) in mm over
+/// t [s], the residual data - fit in micrometres below on the same time axis; the plot rectangle
+/// and data range returned are the upper panel's.
+RenderedFigure renderCreepFit(const CreepFitFigure& d);
+
 /// One scenario of a cyclic run (loading.protocol = cyclic): its cycles.csv and the load and
 /// plate settlement of its timeseries.csv.
 struct CyclesScenario {

@@ -25,6 +25,53 @@ struct Layout {
   int tau(int i) const { return 1 + (maxwell ? 1 : 0) + n_units + i; }
 };
 
+// The terms of the compliance: 1 (elastic, a0), t (Maxwell, b0), 1 - exp(-t/tau) (a unit, a_i)
+// and that unit's derivative with respect to tau.
+enum class Term { Elastic, Maxwell, Unit, UnitDTau };
+
+// The creep function g(x) of a term for x = t - t' >= 0 and its integral G(x) = int_0^x g.
+double creepOf(Term k, double x, double tau) {
+  switch (k) {
+    case Term::Elastic:
+      return 1.0;
+    case Term::Maxwell:
+      return x;
+    case Term::Unit:
+      return -std::expm1(-x / tau);
+    case Term::UnitDTau:
+      return -x / (tau * tau) * std::exp(-x / tau);
+  }
+  return 0.0;
+}
+double integralOf(Term k, double x, double tau) {
+  switch (k) {
+    case Term::Elastic:
+      return x;
+    case Term::Maxwell:
+      return 0.5 * x * x;
+    case Term::Unit:
+      return x + tau * std::expm1(-x / tau);
+    case Term::UnitDTau:
+      return std::expm1(-x / tau) + x / tau * std::exp(-x / tau);
+  }
+  return 0.0;
+}
+
+// The response at sample j of one term to the load F sampled at t, linear between samples and
+// zero before the first: the step F_0 at t_0 gives F_0 g(t_j - t_0), each segment m of rate r_m
+// gives r_m (G(t_j - t_m) - G(t_j - t_{m+1})), exact (Boltzmann superposition).
+double historyResponse(const std::vector<double>& t, const std::vector<double>& F, int j, Term k,
+                       double tau) {
+  const auto sj = static_cast<size_t>(j);
+  const double tj = t[sj];
+  double v = F[0] * creepOf(k, tj - t[0], tau);
+  for (size_t m = 0; m < sj; ++m) {
+    const double r = (F[m + 1] - F[m]) / (t[m + 1] - t[m]);
+    if (r != 0.0) v += r * (integralOf(k, tj - t[m], tau) - integralOf(k, tj - t[m + 1], tau));
+  }
+  return v;
+}
+
 // Levenberg-Marquardt functor: residuals (J(t_j) - y_j) / scale, analytic Jacobian.
 struct ComplianceFunctor {
   using Scalar = double;
@@ -38,6 +85,9 @@ struct ComplianceFunctor {
   Layout lay;
   const std::vector<double>* fixed_tau;
   double scale;
+  // The load at each sample for a load history (piecewise linear between the samples, zero
+  // before the first); nullptr: a constant load, y = u / load.
+  const std::vector<double>* F = nullptr;
 
   int inputs() const { return lay.size(); }
   int values() const { return static_cast<int>(y->size()); }
@@ -45,6 +95,7 @@ struct ComplianceFunctor {
     return lay.free_times ? std::exp(x[lay.tau(i)]) : (*fixed_tau)[static_cast<size_t>(i)];
   }
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    if (F != nullptr) return historyValues(x, f);
     for (int j = 0; j < values(); ++j) {
       const double tj = (*t)[static_cast<size_t>(j)];
       double v = std::exp(x[0]);
@@ -56,6 +107,7 @@ struct ComplianceFunctor {
     return 0;
   }
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) const {
+    if (F != nullptr) return historyJacobian(x, jac);
     for (int j = 0; j < values(); ++j) {
       const double tj = (*t)[static_cast<size_t>(j)];
       jac(j, 0) = std::exp(x[0]) / scale;
@@ -64,6 +116,33 @@ struct ComplianceFunctor {
         const double tau = tauOf(x, i), ai = std::exp(x[lay.a(i)]), e = std::exp(-tj / tau);
         jac(j, lay.a(i)) = ai * (1.0 - e) / scale;
         if (lay.free_times) jac(j, lay.tau(i)) = -ai * e * tj / tau / scale;
+      }
+    }
+    return 0;
+  }
+  // Under a load history u(t_j) = sum over the terms of coefficient x response, each response
+  // the superposition of historyResponse (above).
+  int historyValues(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    for (int j = 0; j < values(); ++j) {
+      double v = std::exp(x[0]) * historyResponse(*t, *F, j, Term::Elastic, 0.0);
+      if (lay.maxwell) v += std::exp(x[1]) * historyResponse(*t, *F, j, Term::Maxwell, 0.0);
+      for (int i = 0; i < lay.n_units; ++i)
+        v += std::exp(x[lay.a(i)]) * historyResponse(*t, *F, j, Term::Unit, tauOf(x, i));
+      f[j] = (v - (*y)[j]) / scale;
+    }
+    return 0;
+  }
+  int historyJacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) const {
+    for (int j = 0; j < values(); ++j) {
+      jac(j, 0) = std::exp(x[0]) * historyResponse(*t, *F, j, Term::Elastic, 0.0) / scale;
+      if (lay.maxwell)
+        jac(j, 1) = std::exp(x[1]) * historyResponse(*t, *F, j, Term::Maxwell, 0.0) / scale;
+      for (int i = 0; i < lay.n_units; ++i) {
+        const double tau = tauOf(x, i), ai = std::exp(x[lay.a(i)]);
+        jac(j, lay.a(i)) = ai * historyResponse(*t, *F, j, Term::Unit, tau) / scale;
+        // d/d(log tau) = tau d/dtau.
+        if (lay.free_times)
+          jac(j, lay.tau(i)) = ai * tau * historyResponse(*t, *F, j, Term::UnitDTau, tau) / scale;
       }
     }
     return 0;
@@ -82,7 +161,7 @@ std::vector<double> logSpacedTimes(int n, double t_max) {
 
 }  // namespace
 
-CreepData readCreepCsv(const std::filesystem::path& file) {
+CreepData readCreepCsv(const std::filesystem::path& file, bool load_history) {
   std::ifstream in(file);
   if (!in) throw IoError("cannot read " + file.string());
   Problems pr;
@@ -132,7 +211,13 @@ CreepData readCreepCsv(const std::filesystem::path& file) {
     if (d.t.size() < 2)
       pr.add(name + ": " + std::to_string(d.t.size()) +
              " data rows are too few: allowed at least 2 (more than the fitted parameters)");
-    else if (!(loads[0] != 0.0))
+    else if (load_history) {
+      if (std::all_of(loads.begin(), loads.end(), [](double f) { return f == 0.0; }))
+        pr.add(name +
+               ": load_N = 0 on every row is invalid: allowed a load history that is "
+               "not zero throughout");
+      d.F = loads;
+    } else if (!(loads[0] != 0.0))
       pr.add(name + ": load_N = 0 is invalid: allowed a non-zero constant load");
     else
       for (size_t k = 1; k < loads.size(); ++k)
@@ -165,8 +250,11 @@ CreepFit fitCreep(const CreepData& data, const CreepFitOptions& o) {
   pr.addAll(validate(o, data));
   pr.throwIfAny();
   const int n = static_cast<int>(data.t.size());
+  // A load history fits the displacement itself; a constant load the compliance u / load.
+  const bool history = !data.F.empty();
+  const double per_load = history ? 1.0 : data.load;
   Eigen::VectorXd y(n);
-  for (int j = 0; j < n; ++j) y[j] = data.u[static_cast<size_t>(j)] / data.load;
+  for (int j = 0; j < n; ++j) y[j] = data.u[static_cast<size_t>(j)] / per_load;
   const double scale = std::max(y.cwiseAbs().maxCoeff(), 1e-300);
   const std::vector<double> tau0 = logSpacedTimes(o.units, data.t.back());
 
@@ -175,6 +263,14 @@ CreepFit fitCreep(const CreepData& data, const CreepFitOptions& o) {
   Eigen::MatrixXd a(n, fixed.size());
   for (int j = 0; j < n; ++j) {
     const double tj = data.t[static_cast<size_t>(j)];
+    if (history) {
+      a(j, 0) = historyResponse(data.t, data.F, j, Term::Elastic, 0.0);
+      if (o.maxwell) a(j, 1) = historyResponse(data.t, data.F, j, Term::Maxwell, 0.0);
+      for (int i = 0; i < o.units; ++i)
+        a(j, fixed.a(i)) =
+            historyResponse(data.t, data.F, j, Term::Unit, tau0[static_cast<size_t>(i)]);
+      continue;
+    }
     a(j, 0) = 1.0;
     if (o.maxwell) a(j, 1) = tj;
     for (int i = 0; i < o.units; ++i)
@@ -191,7 +287,7 @@ CreepFit fitCreep(const CreepData& data, const CreepFitOptions& o) {
   if (o.free_times)
     for (int i = 0; i < o.units; ++i) x[lay.tau(i)] = std::log(tau0[static_cast<size_t>(i)]);
 
-  ComplianceFunctor f{&data.t, &y, lay, &tau0, scale};
+  ComplianceFunctor f{&data.t, &y, lay, &tau0, scale, history ? &data.F : nullptr};
   Eigen::LevenbergMarquardt<ComplianceFunctor> lm(f);
   lm.parameters.xtol = 1e-14;
   lm.parameters.ftol = 1e-14;
@@ -230,7 +326,7 @@ CreepFit fitCreep(const CreepData& data, const CreepFitOptions& o) {
   fit.u_fit.resize(static_cast<size_t>(n));
   double ss = 0.0;
   for (int j = 0; j < n; ++j) {
-    fit.u_fit[static_cast<size_t>(j)] = (r[j] * scale + y[j]) * data.load;
+    fit.u_fit[static_cast<size_t>(j)] = (r[j] * scale + y[j]) * per_load;
     const double e = fit.u_fit[static_cast<size_t>(j)] - data.u[static_cast<size_t>(j)];
     ss += e * e;
   }

@@ -1,6 +1,7 @@
 #pragma once
 /// Fitting a Burgers element or a generalized Kelvin chain to a creep curve (displacement against
-/// time under a constant load) by least squares on the creep compliance
+/// time under a constant load, or under a piecewise-linear load history by Boltzmann
+/// superposition of J over the load increments) by least squares on the creep compliance
 ///   J(t) = 1/k0 + t/c0 + sum_i (1 - exp(-t/tau_i)) / k_i,   tau_i = c_i / k_i,
 /// either on fixed log-spaced retardation times (linear least squares) or on free ones
 /// (Levenberg-Marquardt from that linear start). No Bullet, no I/O beyond the CSV reader.
@@ -16,13 +17,18 @@ namespace subgrade::rheology {
 struct CreepData {
   std::vector<double> t;  ///< [s], strictly increasing, >= 0
   std::vector<double> u;  ///< [m], positive in the direction of the load
-  double load = 0.0;      ///< [N], non-zero
+  double load = 0.0;      ///< [N], non-zero (a load history: its first sample)
+  /// A load history: the load at each sample [N], linear between samples and zero before the
+  /// first (a step there if F[0] != 0); empty: the constant `load` from t = 0.
+  std::vector<double> F;
 };
 
 /// Reads a CSV with the header t_s,displacement_m,load_N (SI) and one row per sample. Throws
 /// InputError listing every problem (unknown header, malformed or non-finite value, t not
 /// strictly increasing, fewer rows than needed, a load that is zero or not constant).
-CreepData readCreepCsv(const std::filesystem::path& file);
+/// With load_history, the load column is a history instead (any values, not all zero): the
+/// fit then superposes the creep compliance over its piecewise-linear increments.
+CreepData readCreepCsv(const std::filesystem::path& file, bool load_history = false);
 
 /// What to fit.
 struct CreepFitOptions {

@@ -49,3 +49,7 @@ add_test(NAME cli.kelvin_chain
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kelvin_chain_test.sh $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.kelvin_chain PROPERTIES TIMEOUT 300)
+# fit-foundation: fit.png (a 1600 x 1200 PNG), the kelvin_chain fragment, --load-history.
+add_test(NAME cli.fit_foundation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_foundation_test.sh $<TARGET_FILE:fit-foundation> $<TARGET_FILE:plate-load>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -7,3 +7,6 @@ subgrade_test(kelvin_chain_test
 subgrade_test(creep_fit_test
   SOURCES creep_fit_test.cpp
   LIBS subgrade_rheology)
+subgrade_test(creep_history_test
+  SOURCES creep_history_test.cpp
+  LIBS subgrade_rheology)
