@@ -18,3 +18,7 @@ subgrade_test(deposition_rest_test
 subgrade_test(rotational_soft_contact_test
   SOURCES rotational_soft_contact_test.cpp
   LIBS subgrade_scenarios)
+# Array configuration keys and the Kelvin-chain foundation's keys.
+subgrade_test(config_array_test
+  SOURCES plate_load/config_array_test.cpp
+  LIBS subgrade_scenarios)

@@ -105,9 +105,45 @@ const char* typeName(const toml::node& n) {
 std::string nodeText(const toml::node& n) {
   if (n.is_table()) return "{...}";
   if (const auto* s = n.as_string()) return tomlString(s->get());
+  if (const auto* a = n.as_array()) {  // on one line, as written: [1.0e4, "x"]
+    std::string t = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + nodeText(*a->get(i));
+    return t + "]";
+  }
   std::ostringstream os;
   n.visit([&os](const auto& v) { os << v; });
   return os.str();
+}
+
+// Assigns a TOML array of numbers (no NaN) to an array key; returns the problem, or "".
+template <class WrongType>
+std::string assignArray(const Binding& b, const toml::node& n, PlateLoadConfig& c,
+                        const std::string& head, const WrongType& wrongType) {
+  const auto* a = n.as_array();
+  const auto* legacy = n.as_string();
+  if (legacy != nullptr && (b.key == "loading.cyclic_peaks" || b.key == "loading.cyclic_counts")) {
+    // 0.4.0 wrote these as strings of numbers ("1e5, 2e5", "" for none): still read.
+    std::string why;
+    auto v = parseNumberList(legacy->get(), why);
+    if (!v) return head + " is invalid (" + why + "): allowed an array of numbers, e.g. [1e5, 2e5]";
+    *arrayRef(b, c) = std::move(*v);
+    return {};
+  }
+  if (a == nullptr) return wrongType("an array of numbers, e.g. [1.0e4, 2.0e4]");
+  std::vector<double> v;
+  for (const toml::node& e : *a) {
+    if (const auto* f = e.as_floating_point()) {
+      v.push_back(f->get());
+    } else if (const auto* i = e.as_integer()) {
+      v.push_back(static_cast<double>(i->get()));
+    } else {
+      return head + " has an element of the wrong type (" + typeName(e) +
+             "): allowed an array of numbers";
+    }
+    if (std::isnan(v.back())) return head + " has a nan element: allowed an array of numbers";
+  }
+  *arrayRef(b, c) = std::move(v);
+  return {};
 }
 
 // Assigns one TOML value to its field; returns the problem, or an empty string.
@@ -164,6 +200,8 @@ std::string assignNode(const Binding& b, const toml::node& n, PlateLoadConfig& c
       c.*std::get<bool PlateLoadConfig::*>(b.field) = v->get();
       return {};
     }
+    case FieldKind::DoubleArray:
+      return assignArray(b, n, c, head, wrongType);
   }
   return {};
 }
@@ -273,6 +311,13 @@ std::string overrideProblem(PlateLoadConfig& c, const std::string& assignment) {
       if (text != "true" && text != "false") return head + " as a boolean: allowed true or false";
       c.*std::get<bool PlateLoadConfig::*>(b->field) = text == "true";
       return {};
+    case FieldKind::DoubleArray: {
+      std::string why;
+      auto v = parseNumberList(text, why);
+      if (!v) return head + " as an array of numbers (" + why + "): allowed e.g. [1e4,2e4]";
+      *arrayRef(*b, c) = std::move(*v);
+      return {};
+    }
   }
   return {};
 }
@@ -311,12 +356,13 @@ void finishSource(PlateLoadConfig& c, const std::vector<std::string>& layer) {
   auto given = [&c, &layer](const std::string& key) {
     if (!contains(layer, key)) return false;
     const Binding* b = findBinding(key);
-    return kindOf(*b) != FieldKind::Double || !std::isnan(doubleValue(*b, c));
+    const FieldKind k = kindOf(*b);
+    return (k != FieldKind::Double && k != FieldKind::DoubleArray) || !isUnset(*b, c);
   };
   for (const ExclusivePair& p : kExclusivePairs) {
     const bool direct = given(p.direct), alternative = given(p.alternative);
     if (direct && !alternative) {
-      *doubleRef(*findBinding(p.alternative), c) = std::numeric_limits<double>::quiet_NaN();
+      unset(*findBinding(p.alternative), c);
       forget(c.given_keys, p.alternative);
     } else if (alternative && !direct) {
       forget(c.given_keys, p.direct);  // its value stays, unused
@@ -417,7 +463,7 @@ const char* replacedBy(const Binding& b, const PlateLoadConfig& c) {
   for (const ExclusivePair& p : kExclusivePairs) {
     if (b.key != p.direct) continue;
     const Binding* alt = findBinding(p.alternative);
-    if (alt->printed && !std::isnan(doubleValue(*alt, c))) return p.alternative;
+    if (alt->printed && !isUnset(*alt, c)) return p.alternative;
   }
   return nullptr;
 }
@@ -492,7 +538,10 @@ std::string configReferenceMarkdown() {
       "paper's value where the table names one. Presets (assets/presets/) and config files give "
       "some of them; the rest keep these defaults. Keys that exclude each other: a per-tile "
       "value and its bedding modulus (`foundation.k1` and `kb1`, `c1` and `cb1`, `k2` and `kb2`, "
-      "`c2` and `cb2`), and `loading.F_max` and `loading.sigma_max`: one of each pair per file or "
+      "`c2` and `cb2`; for the Kelvin chain `chain_k0` and `chain_kb0`, `chain_c0` and "
+      "`chain_cb0`, "
+      "`chain_k` and `chain_kb`, `chain_c` and `chain_cb`), and `loading.F_max` and "
+      "`loading.sigma_max`: one of each pair per file or "
       "command line. A config.toml written by a run holds every key but the input-only ones, and "
       "leaves out a per-tile value whose bedding modulus is set.\n";
   std::string section;
@@ -529,6 +578,16 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     if (c.settle_until == "time" &&
         (b.key == "particles.settle_until" || b.key.rfind("particles.rest_", 0) == 0))
       continue;
+    // The Kelvin-chain keys came after them too: at their defaults they are left out as well.
+    if ((b.key == "foundation.model" || b.key.starts_with("foundation.chain_")) &&
+        valueText(b, c) == valueText(b, defaults))
+      continue;
+    // The cyclic schedule's arrays were strings in 0.4.0: empty, they hash as the "" they were.
+    if ((b.key == "loading.cyclic_peaks" || b.key == "loading.cyclic_counts") &&
+        arrayValue(b, c).empty()) {
+      feed(b.key + " = \"\"\n");
+      continue;
+    }
     // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
     // leaves it out, and the file read back has the default there.
     feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");
