@@ -333,8 +333,9 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   ck.nonNegative("particles.rest_kinetic_energy", c.rest_kinetic_energy);
   ck.nonNegative("particles.rest_unbalanced_force", c.rest_unbalanced_force);
   ck.positive("particles.rest_check_interval", c.rest_check_interval);
-  if (ck.nonNegative("particles.rest_min_time", c.rest_min_time) && std::isfinite(c.t_plate) &&
-      c.rest_min_time > c.t_plate)
+  // rest_min_time matters only if the deposition may end at rest: with "time" any t_plate is fine.
+  if (ck.nonNegative("particles.rest_min_time", c.rest_min_time) && c.settle_until != "time" &&
+      std::isfinite(c.t_plate) && c.rest_min_time > c.t_plate)
     ck.fail("particles.rest_min_time", c.rest_min_time,
             "<= time.t_plate = " + formatValue(c.t_plate));
   ck.nonNegative("materials.kr", c.kr);
