@@ -25,6 +25,7 @@ add_library(subgrade_scenarios STATIC
   plate_load/cyclic.cpp
   plate_load/cyclic_cycles.cpp
   plate_load/deposition_rest.cpp
+  plate_load/strike_off.cpp
 )
 target_link_libraries(subgrade_scenarios
   PUBLIC subgrade_core subgrade_world subgrade_reference subgrade_io subgrade_din18134

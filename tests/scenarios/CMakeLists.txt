@@ -14,3 +14,7 @@ subgrade_test(cyclic_test
 subgrade_test(deposition_rest_test
   SOURCES plate_load/deposition_rest_test.cpp
   LIBS subgrade_scenarios)
+# The strike-off of an imported specimen (particles.strike_off) on a hand-made packing and tiny.
+subgrade_test(strike_off_test
+  SOURCES plate_load/strike_off_test.cpp
+  LIBS subgrade_scenarios)

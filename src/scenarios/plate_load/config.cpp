@@ -529,6 +529,8 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     if (c.settle_until == "time" &&
         (b.key == "particles.settle_until" || b.key.rfind("particles.rest_", 0) == 0))
       continue;
+    // particles.strike_off came later as well: at its default (0) it is left out.
+    if (b.key == "particles.strike_off" && c.strike_off == 0.0) continue;
     // An unused per-tile value (its bedding modulus is set) counts as its default: toToml()
     // leaves it out, and the file read back has the default there.
     feed(b.key + " = " + valueText(b, replacedBy(b, c) ? defaults : c) + "\n");

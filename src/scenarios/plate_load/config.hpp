@@ -131,6 +131,10 @@ struct PlateLoadConfig {
   double rest_unbalanced_force = 0.01;
   double rest_check_interval = 0.02;  ///< "rest": simulated time between two checks [s]
   double rest_min_time = 0.3;         ///< "rest": no check before this time (the cloud lands) [s]
+  /// Strike-off of an imported specimen (particles.packing) before the plate is placed: the
+  /// particles whose centres lie above (mean top surface) - strike_off within plate.diameter / 2
+  /// + 2 r_max of the box's axis are removed (strike_off.hpp); 0 = none [m]
+  double strike_off = 0.0;
 
   // [materials.particles], [materials.tiles], [materials.plate], [materials.walls]
   MaterialConfig particles{};

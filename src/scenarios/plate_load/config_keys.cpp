@@ -267,6 +267,12 @@ std::vector<Binding> makeBindings() {
   add("particles.rest_min_time", "[s]",
       "rest: no check before this time, so that the cloud has landed (<= t_plate)",
       &C::rest_min_time);
+  add("particles.strike_off", "[m]",
+      "strike-off of an imported specimen (needs particles.packing) before the plate is placed: "
+      "the particles whose centres lie above (mean top surface) - strike_off within plate.diameter "
+      "/ 2 + 2 r_max of the box's axis are removed, as a test spot is levelled (not in the paper; "
+      "0: none)",
+      &C::strike_off);
 
   add("materials.restitution", "[-]",
       "normal coefficient of restitution of every contact (not in the paper)", &C::restitution);

@@ -332,6 +332,16 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
       c.rest_min_time > c.t_plate)
     ck.fail("particles.rest_min_time", c.rest_min_time,
             "<= time.t_plate = " + formatValue(c.t_plate));
+  if (ck.nonNegative("particles.strike_off", c.strike_off) && c.strike_off > 0.0) {
+    // A levelling takes off the top grains, not the layer: at most half its target thickness.
+    if (std::isfinite(c.layer_thickness) && c.strike_off > 0.5 * c.layer_thickness)
+      ck.fail("particles.strike_off", c.strike_off,
+              "<= particles.layer_thickness / 2 = " + formatValue(0.5 * c.layer_thickness));
+    if (c.packing.empty())
+      ck.fail("particles.strike_off", c.strike_off,
+              "0 unless particles.packing is set (the strike-off levels a settled specimen: "
+              "deposit it with --scenario none, then import its specimen.txt)");
+  }
   ck.nonNegative("materials.kr", c.kr);
   ck.nonNegative("materials.ktw", c.ktw);
   ck.nonNegative("materials.eta", c.eta);

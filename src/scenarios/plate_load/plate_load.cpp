@@ -20,6 +20,7 @@
 #include "scenarios/packing.hpp"
 #include "scenarios/plate_load/checkpoint_files.hpp"
 #include "scenarios/plate_load/preflight.hpp"
+#include "scenarios/plate_load/strike_off.hpp"
 
 namespace subgrade::scenarios {
 
@@ -76,6 +77,8 @@ PlateLoadSimulation::PlateLoadSimulation(const PlateLoadConfig& cfg, const Trian
     spheres = generateLoosePacking(pp);
   } else {
     spheres = loadPacking(cfg);
+    // The levelled test spot: the struck particles are never placed.
+    if (cfg.strike_off > 0.0) spheres = strikeOff(spheres, cfg).kept;
   }
   double z_top = 0.0;
   for (const Sphere& s : spheres) z_top = std::max(z_top, s.center.z() + s.radius);

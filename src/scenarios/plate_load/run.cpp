@@ -23,6 +23,7 @@
 #include "scenarios/plate_load/preflight.hpp"
 #include "scenarios/plate_load/scenario_run.hpp"
 #include "scenarios/plate_load/stepper.hpp"
+#include "scenarios/plate_load/strike_off.hpp"
 
 namespace fs = std::filesystem;
 
@@ -42,6 +43,18 @@ void prepareFolder(const PlateLoadConfig& cfg, const PlateLoadRunOptions& opt,
   io::OutputFile f(opt.out_dir / "config.toml");
   f.printf("%s", toToml(cfg).c_str());
   f.commit();
+}
+
+/// particles.strike_off > 0: what it removed from the imported specimen, in words.
+std::string strikeOffText(const PlateLoadConfig& cfg) {
+  const StrikeOff so = strikeOff(loadPacking(cfg), cfg);
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "strike-off %.6g m: %d of %zu particles removed (centres above z = %.6g m, the "
+                "mean top surface %.6g m - %.6g m, within %.6g m of the plate's axis)",
+                cfg.strike_off, so.removed, so.kept.size() + static_cast<size_t>(so.removed),
+                so.z_cut, so.surface, cfg.strike_off, so.footprint_radius);
+  return buf;
 }
 
 /// The specimen as a packing file, beside settled.ckpt.
@@ -64,6 +77,7 @@ void writeSpecimenFile(const PlateLoadConfig& cfg, const PlateLoadSimulation& si
   header.push_back(cfg.packing.empty() ? "seed " + std::to_string(cfg.seed)
                                        : "imported from " + cfg.packing + " (nothing deposited)");
   if (dep.rest_mode) header.push_back("deposition ended " + dep.reason(cfg));
+  if (cfg.strike_off > 0.0) header.push_back(strikeOffText(cfg));
   header.push_back("t_plate " + formatValue(cfg.t_plate) + " s");
   header.push_back("particles " + std::to_string(sim.particleCount()));
   header.push_back("layer thickness " + num("%.6g", layer.thickness) + " m");
@@ -174,6 +188,8 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
                      "plate-load: specimen %s (%d spheres) placed at rest at t_plate = %.6g s; "
                      "nothing deposited\n",
                      cfg.packing.c_str(), sim.particleCount(), sim.time());
+      if (opt.progress && cfg.strike_off > 0.0)
+        std::fprintf(opt.progress, "plate-load: %s\n", strikeOffText(cfg).c_str());
     }
   }
   const long ref_step = stepIndex(cfg.t_ref, sim.dt());
