@@ -15,7 +15,9 @@
 #include "io/output_file.hpp"
 #include "scenarios/plate_load/checkpoint_files.hpp"
 #include "scenarios/plate_load/cyclic_cycles.hpp"
+#include "scenarios/plate_load/preflight.hpp"
 #include "scenarios/plate_load/stepper.hpp"
+#include "scenarios/plate_load/strike_off.hpp"
 #include "scenarios/plate_load/time_series_csv.hpp"
 
 namespace fs = std::filesystem;
@@ -290,6 +292,18 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
     // An imported specimen: the file as given and the hash of its spheres (its specimen key).
     summary["specimen"]["packing"] = cfg.packing;
     summary["specimen"]["packing_hash"] = info.packing_hash;
+  }
+  if (cfg.strike_off > 0.0) {
+    // particles.strike_off: what the levelling took from the imported specimen (the layer above
+    // is measured after it).
+    const StrikeOff so = strikeOff(loadPacking(cfg), cfg);
+    summary["layer"]["preparation"]["strike_off"] = {
+        {"depth_m", cfg.strike_off},
+        {"mean_top_surface_before_m", so.surface},
+        {"z_cut_m", so.z_cut},
+        {"footprint_radius_m", so.footprint_radius},
+        {"particles_before", static_cast<int>(so.kept.size()) + so.removed},
+        {"removed", so.removed}};
   }
   if (info.deposition.rest_mode) {
     // particles.settle_until = "rest": when and why the deposition ended (absent for "time").

@@ -155,5 +155,8 @@ TEST(StrikeOff, ARunOnAStruckSpecimenCompletesTheSameAtOneAndTwoThreads) {
   const std::string header = slurp(out[0] / "specimen.txt");
   EXPECT_NE(header.find("strike-off"), std::string::npos);
   EXPECT_EQ(io::readPackingFileLines(out[0] / "specimen.txt").spheres.size(), so.kept.size());
+  const std::string summary = slurp(out[0] / "fixed" / "summary.json");
+  EXPECT_NE(summary.find("\"strike_off\""), std::string::npos);
+  EXPECT_NE(summary.find("\"removed\": " + std::to_string(so.removed)), std::string::npos);
   fs::remove_all(dir);
 }
