@@ -22,3 +22,7 @@ subgrade_test(rotational_soft_contact_test
 subgrade_test(config_array_test
   SOURCES plate_load/config_array_test.cpp
   LIBS subgrade_scenarios)
+# The strike-off of an imported specimen (particles.strike_off) on a hand-made packing and tiny.
+subgrade_test(strike_off_test
+  SOURCES plate_load/strike_off_test.cpp
+  LIBS subgrade_scenarios)

@@ -578,6 +578,8 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     if (c.settle_until == "time" &&
         (b.key == "particles.settle_until" || b.key.rfind("particles.rest_", 0) == 0))
       continue;
+    // particles.strike_off came later as well: at its default (0) it is left out.
+    if (b.key == "particles.strike_off" && c.strike_off == 0.0) continue;
     // The Kelvin-chain keys came after them too: at their defaults they are left out as well.
     if ((b.key == "foundation.model" || b.key.starts_with("foundation.chain_")) &&
         valueText(b, c) == valueText(b, defaults))
