@@ -22,6 +22,10 @@ namespace subgrade::scenarios {
 
 namespace {
 
+// Times typed in decimal (t_end = 3.78 for t_ref 2.0 + ramp_time 1.78) must pass comparisons of
+// sums that round up by an ulp; 1 ns is far below any time step.
+constexpr double kTimeTolerance = 1e-9;  // [s]
+
 using detail::unitOf;
 
 // ---------------------------------------------------------------------------------------------
@@ -448,7 +452,7 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   if (tr_ok && te_ok) {
     if (!(c.t_end > c.t_ref)) {
       ck.fail("loading.t_end", c.t_end, "> time.t_ref = " + formatValue(c.t_ref) + order);
-    } else if (ramp_ok && !(c.t_end >= finalHoldStart(c))) {
+    } else if (ramp_ok && !(c.t_end >= finalHoldStart(c) - kTimeTolerance)) {
       ck.fail("loading.t_end", c.t_end,
               ">= time.t_ref + loading.ramp_time" +
                   std::string(c.seating_stress > 0.0 ? " + loading.seating_time" : "") + " = " +

@@ -305,6 +305,10 @@ TEST(PlateLoadConfig, ValidateCatchesBadTimes) {
   c = PlateLoadConfig{};
   c.t_end = 3.0;  // F_max is reached at 2 + 1.78 s
   EXPECT_TRUE(anyContains(sc::validate(c), "t_ref + loading.ramp_time"));
+  c.t_end = 3.78;  // the end of the ramp as typed: 2.0 + 1.78 rounds to 3.7800000000000002
+  EXPECT_TRUE(sc::validate(c).empty()) << joined(sc::validate(c));
+  c.t_end = 3.7799;
+  EXPECT_TRUE(anyContains(sc::validate(c), "t_ref + loading.ramp_time"));
   c = PlateLoadConfig{};
   c.seating_stress = 3e5;  // above the final 250 kPa
   EXPECT_TRUE(
