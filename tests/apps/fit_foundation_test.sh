@@ -28,7 +28,7 @@ grep -q '^k1 = ' "$tmp/a/foundation.toml" || fail "one unit: no Burgers foundati
 [ -e "$tmp/b/fit.png" ] && fail "--no-render wrote fit.png"
 grep -q '^model = "kelvin_chain"' "$tmp/b/foundation.toml" || fail "two units: no kelvin_chain fragment"
 grep -q '^chain_k = \[.*, .*\]' "$tmp/b/foundation.toml" || fail "two units: chain_k is not a two-number array"
-"$pl" --config "$tmp/b/foundation.toml" --check >/dev/null 2>"$tmp/check.log" ||
+"$pl" --config "$tmp/b/foundation.toml" --check --out "$tmp/check" >/dev/null 2>"$tmp/check.log" ||
   { cat "$tmp/check.log"; fail "plate-load refuses the kelvin_chain fragment"; }
 
 # A 1 s ramp to 100 N then a hold, the same element: the superposition (exact for a

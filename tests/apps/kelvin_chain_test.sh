@@ -51,7 +51,7 @@ bad() {  # bad WHAT EXPECTED-TEXT ARGS...
   local what=$1 expect=$2
   shift 2
   local out rc
-  out=$("$pl" --preset tiny --check "$@" 2>&1 >/dev/null)
+  out=$("$pl" --preset tiny --check --out "$tmp/check" "$@" 2>&1 >/dev/null)
   rc=$?
   [ "$rc" -eq 2 ] || fail "$what: exit status $rc, expected 2"
   echo "$out" | grep -v "plate.mesh" | grep -qF -- "$expect" || fail "$what: no line with '$expect' in: $out"
@@ -73,7 +73,7 @@ bad "rotational" "foundation.rotational [-] = true is invalid" --set foundation.
 bad "zero dashpot" "foundation.chain_c [N s/m] = [0.0] is invalid" --set foundation.model=kelvin_chain \
   --set 'foundation.chain_c=[0]'
 printf '[foundation]\nmodel = "kelvin_chain"\nchain_k = "1e4, 2e4"\n' >"$tmp/string.toml"
-out=$("$pl" --config "$tmp/string.toml" --check 2>&1 >/dev/null)
+out=$("$pl" --config "$tmp/string.toml" --check --out "$tmp/check" 2>&1 >/dev/null)
 [ $? -eq 2 ] && echo "$out" | grep -q 'foundation.chain_k \[N/m\] = "1e4, 2e4" in .* has the wrong type (string): expected an array of numbers' ||
   fail "string for an array: $out"
 
