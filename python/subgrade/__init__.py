@@ -5,7 +5,17 @@ soft-contact validation and the plate load test, with results as numpy arrays. U
 throughout (m, s, N, Pa). Documentation: docs/python.md.
 """
 
-from ._subgrade import (  # noqa: F401
+import os as _os
+
+# A short OpenMP spin before a waiting thread sleeps, as the plate-load command uses: libgomp's
+# default spins for milliseconds and slows two threads several times over when another program
+# competes for the cores (docs/performance.md, "Under load"). libgomp reads it when it is loaded,
+# so it takes effect only if no module loaded libgomp before this one; a policy the user chose is
+# left alone.
+if "OMP_WAIT_POLICY" not in _os.environ and "GOMP_SPINCOUNT" not in _os.environ:
+    _os.environ["GOMP_SPINCOUNT"] = "1000"
+
+from ._subgrade import (  # noqa: E402, F401
     Burgers,
     BurgersState,
     InputError,
@@ -15,8 +25,8 @@ from ._subgrade import (  # noqa: F401
     __version__,
     soft_contact,
 )
-from ._subgrade import _PlateLoad
-from .results import Results, ScenarioResults, read_csv, read_results  # noqa: F401
+from ._subgrade import _PlateLoad  # noqa: E402
+from .results import Results, ScenarioResults, read_csv, read_results  # noqa: E402, F401
 
 __all__ = [
     "Burgers",

@@ -13,6 +13,7 @@
 
 #include "apps/exit_codes.hpp"
 #include "apps/guarded_main.hpp"
+#include "apps/openmp_wait.hpp"
 #include "apps/sweep_command.hpp"
 #include "bench/bench_scene.hpp"
 #include "core/data_files.hpp"
@@ -152,6 +153,7 @@ void printEstimate(const scenarios::RunEstimate& e, const scenarios::CheckedFold
 }  // namespace
 
 int main(int argc, char** argv) {
+  apps::useShortOpenMpSpin(argv);
   // plate-load sweep | sweep-task | collect: parameter studies (apps/sweep_command.hpp).
   if (const auto status = apps::sweepCommand(argc, argv)) return *status;
   CLI::App app{
@@ -250,8 +252,11 @@ int main(int argc, char** argv) {
     }
     if (*bench_cmd) {
       const auto r = bench::runBench(bench, stderr);
-      std::printf("bench: %d particles, L = %g m, %d thread(s), dt = %g s, W = %ld, T = %ld\n",
-                  r.particles, bench.box, bench.threads, bench.dt, bench.warmup, bench.steps);
+      std::printf(
+          "bench: %d particles, L = %g m, %d thread(s), dt = %g s, W = %ld, T = %ld, threads "
+          "wait: %s\n",
+          r.particles, bench.box, bench.threads, bench.dt, bench.warmup, bench.steps,
+          apps::openMpWaitPolicy().c_str());
       std::printf(
           "bench: %.4g particle-steps/s (timed %.2f s), %.2f contacts per particle, %ld broadphase "
           "runs "

@@ -58,3 +58,9 @@ set_tests_properties(cli.kelvin_chain PROPERTIES TIMEOUT 300)
 add_test(NAME cli.fit_foundation
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_foundation_test.sh $<TARGET_FILE:fit-foundation> $<TARGET_FILE:plate-load>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The OpenMP wait policy: plate-load sets GOMP_SPINCOUNT=1000 for itself unless the environment
+# chose a policy; the policy changes no result.
+add_test(NAME cli.openmp_wait
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openmp_wait_test.sh $<TARGET_FILE:plate-load>
+                 ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
