@@ -23,6 +23,9 @@
 #   PLATE_LOAD=<repo>/build/plate-load   LIGGGHTS_BIN=liggghts   LAMMPS_BIN=lmp   MPIRUN=mpirun
 #   MPIRUN_FLAGS="--allow-run-as-root --oversubscribe --bind-to none"
 #   NICE=""                              prefix for every program, e.g. NICE="nice -n 19"
+#   BUSY=0                               competing busy loops (`while :; do :; done`) kept running
+#                                        for the whole sitting: BUSY=1 measures each program under
+#                                        the load of one other job on the machine
 #
 # Writes OUTDIR/results.csv (program, threads, repeat, particles, warmup_s, timed_s,
 # particle_steps_per_s, contacts_per_particle; program is subgrade, liggghts or lammps), each
@@ -59,6 +62,7 @@ mpirun_flags=${MPIRUN_FLAGS:---allow-run-as-root --oversubscribe --bind-to none}
 nice_cmd=${NICE:-}
 programs_list=${PROGRAMS:-"subgrade liggghts lammps"}
 allow_missing=${ALLOW_MISSING:-0}
+busy=${BUSY:-0}
 
 [ -f "$packing" ] || die "PACKING $packing: no such file"
 is_num() { python3 -c 'import math,sys; v=float(sys.argv[1]); sys.exit(0 if math.isfinite(v) and v > 0 else 1)' "$1" 2>/dev/null; }
@@ -102,6 +106,8 @@ uses_mpi=0
 for p in "${programs[@]}"; do [ "$p" = subgrade ] || uses_mpi=1; done
 [ $uses_mpi = 0 ] || command -v "$mpirun" >/dev/null || die "$mpirun is not on PATH (needed by LIGGGHTS and LAMMPS)"
 
+[[ $busy =~ ^[0-9]+$ ]] || die "BUSY = '$busy' is invalid: allowed an integer >= 0 (busy loops)"
+
 mkdir -p "$outdir"
 outdir=$(cd "$outdir" && pwd)
 packing=$(cd "$(dirname "$packing")" && pwd)/$(basename "$packing")
@@ -128,7 +134,16 @@ has() { [[ " ${programs[*]} " == *" $1 "* ]]; }
   echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "packing: $packing, L = $L m, W = $warmup, T = $steps, dt = $dt s, repeats = $repeats, threads: ${threads[*]}"
   echo "skins: LIGGGHTS $lskin m, LAMMPS $mskin m, subgrade ${sskin:-default (0.25 r_min)}; mpirun flags: $mpirun_flags; nice: ${nice_cmd:-none}"
+  echo "competing busy loops: $busy"
 } >"$outdir/meta.txt"
+
+busy_pids=()
+stop_busy() { [ ${#busy_pids[@]} -eq 0 ] || kill "${busy_pids[@]}" 2>/dev/null || true; }
+trap stop_busy EXIT
+for ((b = 0; b < busy; b++)); do
+  sh -c 'while :; do :; done' &
+  busy_pids+=($!)
+done
 
 # Parsers: print "particles warmup_s timed_s particle_steps_per_s contacts_per_particle".
 parse_subgrade() {
