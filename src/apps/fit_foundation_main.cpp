@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
                o.maxwell ? " + Maxwell dashpot" : "", o.free_times ? "free" : "fixed log-spaced");
     txt.printf("# rms residual %.4g m (%.3g %% of the largest displacement), %d LM iterations\n",
                f.rms_residual, 100.0 * f.rms_residual / std::abs(d.u.back()), f.iterations);
+    for (const std::string& w : f.warnings) txt.printf("# warning: %s\n", w.c_str());
     line("k0", p.k0, f.se_k0, "N/m", tile_area);
     if (o.maxwell) line("c0", p.c0, f.se_c0, "N s/m", tile_area);
     for (int i = 0; i < p.n; ++i) {
@@ -136,6 +137,8 @@ int main(int argc, char** argv) {
       subgrade::render::writePng(subgrade::render::renderCreepFit(fig).image,
                                  std::filesystem::path(out) / "fit.png");
     }
+    for (const std::string& w : f.warnings)
+      std::fprintf(stderr, "fit-foundation: warning: %s\n", w.c_str());
     std::printf("%s", "fit-foundation: ");
     std::printf("k0 = %.6g N/m, c0 = %.6g N s/m", p.k0, p.c0);
     for (int i = 0; i < p.n; ++i)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <unsupported/Eigen/NonLinearOptimization>
@@ -148,6 +149,39 @@ struct ComplianceFunctor {
     return 0;
   }
 };
+
+// The warnings of CreepFit: units that carry almost none of the compliance at t_max, and
+// parameters whose standard error exceeds their value.
+void noteUndetermined(CreepFit& fit, double t_max, bool maxwell) {
+  const KelvinChainParams& p = fit.params;
+  const double j_end = creepCompliance(p, t_max);
+  char buf[256];
+  const auto loose = [&](const char* name, double v, double se, const char* unit) {
+    if (!(se <= std::abs(v))) {
+      std::snprintf(buf, sizeof buf,
+                    "%s = %.4g %s is not determined by the data: its standard error %.3g %s "
+                    "exceeds it",
+                    name, v, unit, se, unit);
+      fit.warnings.emplace_back(buf);
+    }
+  };
+  if (maxwell) loose("c0", p.c0, fit.se_c0, "N s/m");
+  for (int i = 0; i < p.n; ++i) {
+    const double k = p.k[static_cast<size_t>(i)], c = p.c[static_cast<size_t>(i)];
+    const double share = -std::expm1(-t_max * k / c) / k / j_end;
+    if (share < kNegligibleShare) {
+      std::snprintf(buf, sizeof buf,
+                    "unit %d (k%d = %.4g N/m, c%d = %.4g N s/m) carries %.2g of the compliance at "
+                    "the last sample (t = %.4g s): the data need fewer units",
+                    i + 1, i + 1, k, i + 1, c, share, t_max);
+      fit.warnings.emplace_back(buf);
+      continue;
+    }
+    const std::string ki = "k" + std::to_string(i + 1), ci = "c" + std::to_string(i + 1);
+    loose(ki.c_str(), k, fit.se_k[static_cast<size_t>(i)], "N/m");
+    loose(ci.c_str(), c, fit.se_c[static_cast<size_t>(i)], "N s/m");
+  }
+}
 
 std::vector<double> logSpacedTimes(int n, double t_max) {
   // From a fiftieth to a third of the record: the times a record of that length resolves.
@@ -331,6 +365,7 @@ CreepFit fitCreep(const CreepData& data, const CreepFitOptions& o) {
     ss += e * e;
   }
   fit.rms_residual = std::sqrt(ss / n);
+  noteUndetermined(fit, data.t.back(), o.maxwell);
   const std::vector<std::string> bad = validate(p);
   if (!bad.empty()) {
     Problems q;

@@ -47,7 +47,14 @@ struct CreepFit {
   std::vector<double> u_fit;       ///< fitted displacement at each sample [m]
   double rms_residual = 0.0;       ///< root mean square of u - u_fit [m]
   int iterations = 0;              ///< Levenberg-Marquardt iterations (0: linear fit only) [-]
+  /// Parameters the data do not determine, one line each: a unit that carries almost none of
+  /// the compliance at the last sample (below kNegligibleShare), or a parameter whose standard
+  /// error exceeds its value. The fit stands; fewer units (or no Maxwell dashpot) would do.
+  std::vector<std::string> warnings;
 };
+
+/// A unit carrying less than this share of the fitted compliance at the last sample [-].
+inline constexpr double kNegligibleShare = 1e-4;
 
 /// Every problem with the options and data sizes (empty: fit can run).
 std::vector<std::string> validate(const CreepFitOptions& o, const CreepData& d);

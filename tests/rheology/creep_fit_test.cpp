@@ -91,6 +91,26 @@ TEST(CreepFit, RecoversATwoUnitChainWithinTheStandardErrors) {
   }
 }
 
+TEST(CreepFit, WellPosedFitsHaveNoWarnings) {
+  const KelvinChainParams truth = burgers();
+  const CreepFit f = fitCreep(synthetic(truth, 10.0, 400, 0.01, 7), CreepFitOptions{1, true, true});
+  EXPECT_TRUE(f.warnings.empty()) << f.warnings.front();
+}
+
+TEST(CreepFit, UnitsTheDataDoNotNeedAreFlagged) {
+  // Three units on fixed log-spaced times fitted to a one-unit curve: the units the data cannot
+  // tell apart come out with a negligible share of the compliance or a standard error above their
+  // value, and each such parameter gets a warning naming it.
+  const KelvinChainParams truth = burgers();
+  const CreepFit f =
+      fitCreep(synthetic(truth, 10.0, 400, 0.01, 7), CreepFitOptions{3, true, false});
+  ASSERT_FALSE(f.warnings.empty());
+  for (const std::string& w : f.warnings)
+    EXPECT_TRUE(w.find("not determined") != std::string::npos ||
+                w.find("fewer units") != std::string::npos)
+        << w;
+}
+
 TEST(CreepFit, NoiseFreeBurgersIsFittedToRoundOff) {
   const KelvinChainParams truth = burgers();
   const CreepFit f = fitCreep(synthetic(truth, 10.0, 200, 0.0, 1), CreepFitOptions{});
