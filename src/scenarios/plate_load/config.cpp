@@ -575,7 +575,7 @@ std::string configFingerprint(const PlateLoadConfig& c) {
     // is left out, so that those folders and their settled.ckpt keep their keys.
     if (b.key == "particles.packing" && c.packing.empty()) continue;
     // The rest criterion came later too: with settle_until = "time" its keys change nothing.
-    if (c.settle_until == "time" &&
+    if (c.settle_until == SettleUntil::Time &&
         (b.key == "particles.settle_until" || b.key.rfind("particles.rest_", 0) == 0))
       continue;
     // particles.strike_off came later as well: at its default (0) it is left out.

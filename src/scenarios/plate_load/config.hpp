@@ -77,12 +77,29 @@ enum class FaceRadius {
   Yade    ///< "yade": Yade's refR convention, R/2 on a box and 2R/3 on a facet (softer contacts)
 };
 
+/// particles.settle_until: when the deposition ends.
+enum class SettleUntil {
+  Time,  ///< "time": at t_plate (the paper's)
+  Rest   ///< "rest": at the first rest check where both thresholds hold (deposition_rest.hpp)
+};
+
+/// foundation.model: the tiles' vertical support.
+enum class FoundationModel {
+  Burgers,     ///< "burgers": k1, c1, k2, c2 (the paper's)
+  KelvinChain  ///< "kelvin_chain": chain_k0 with chain_c0 in series with chain_k || chain_c
+};
+
 /// The name config files use for a choice ("ramp", "din18134").
 const char* loadingProtocolName(LoadingProtocol p);
 /// The name config files use for a choice ("guided", "free", "vertical").
 const char* plateDofsName(PlateDofs d);
 /// The name config files use for a choice ("hertz", "yade").
 const char* faceRadiusName(FaceRadius f);
+
+/// The name config files use for a choice ("time", "rest").
+const char* settleUntilName(SettleUntil s);
+/// The name config files use for a choice ("burgers", "kelvin_chain").
+const char* foundationModelName(FoundationModel m);
 
 /// The protocol named by loading.protocol ("ramp", "din18134"), or nullopt.
 std::optional<LoadingProtocol> parseLoadingProtocol(std::string_view name);
@@ -126,7 +143,7 @@ struct PlateLoadConfig {
   /// When the deposition ends (not in the paper): "time" = at t_plate; "rest" = at the first
   /// check after rest_min_time where both rest thresholds hold, the layer then put at rest and
   /// the clock moved on to t_plate (as an imported specimen) [-]
-  std::string settle_until = "time";
+  SettleUntil settle_until = SettleUntil::Time;
   /// "rest": kinetic energy of the particles over sum(m g r) below which they count as at rest [-]
   double rest_kinetic_energy = 1.0e-4;
   /// "rest": mean |net force| / mean |contact force| below which the layer is in balance [-]
@@ -197,7 +214,7 @@ struct PlateLoadConfig {
   /// The tiles' vertical support: "burgers" (k1, c1, k2, c2 above; the paper's) or
   /// "kelvin_chain" (a spring chain_k0 in series with an optional Maxwell dashpot chain_c0 and
   /// the Kelvin-Voigt units chain_k[i] || chain_c[i], rheology/kelvin_chain.hpp) [-].
-  std::string foundation_model = "burgers";
+  FoundationModel foundation_model = FoundationModel::Burgers;
   double chain_k0 = 12500.0;             ///< kelvin_chain: series spring [N/m]
   double chain_c0 = -1.0;                ///< kelvin_chain: Maxwell dashpot [N s/m]; negative: off
   std::vector<double> chain_k{6250.0};   ///< kelvin_chain: unit springs, 1..8 of them [N/m]

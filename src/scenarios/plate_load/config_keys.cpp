@@ -24,11 +24,16 @@ constexpr FaceRadius kFaceRadii[] = {FaceRadius::Hertz, FaceRadius::Yade};
 constexpr rheology::RollingModel kRollingModels[] = {rheology::RollingModel::YadeMindlin,
                                                      rheology::RollingModel::Epsd2,
                                                      rheology::RollingModel::None};
+constexpr SettleUntil kSettleUntils[] = {SettleUntil::Time, SettleUntil::Rest};
+constexpr FoundationModel kFoundationModels[] = {FoundationModel::Burgers,
+                                                 FoundationModel::KelvinChain};
 
 const char* nameOf(LoadingProtocol v) { return loadingProtocolName(v); }
 const char* nameOf(PlateDofs v) { return plateDofsName(v); }
 const char* nameOf(FaceRadius v) { return faceRadiusName(v); }
 const char* nameOf(rheology::RollingModel v) { return rheology::rollingModelName(v); }
+const char* nameOf(SettleUntil v) { return settleUntilName(v); }
+const char* nameOf(FoundationModel v) { return foundationModelName(v); }
 
 template <class E, std::size_t N>
 std::optional<E> parseChoice(const E (&values)[N], std::string_view name) {
@@ -48,7 +53,8 @@ std::string allowedText(const E (&values)[N]) {
 template <class E>
 constexpr bool kIsChoice =
     std::is_same_v<E, LoadingProtocol> || std::is_same_v<E, PlateDofs> ||
-    std::is_same_v<E, FaceRadius> || std::is_same_v<E, rheology::RollingModel>;
+    std::is_same_v<E, FaceRadius> || std::is_same_v<E, rheology::RollingModel> ||
+    std::is_same_v<E, SettleUntil> || std::is_same_v<E, FoundationModel>;
 
 template <class E>
 const auto& choiceValues() {
@@ -58,6 +64,10 @@ const auto& choiceValues() {
     return kPlateDofs;
   else if constexpr (std::is_same_v<E, FaceRadius>)
     return kFaceRadii;
+  else if constexpr (std::is_same_v<E, SettleUntil>)
+    return kSettleUntils;
+  else if constexpr (std::is_same_v<E, FoundationModel>)
+    return kFoundationModels;
   else
     return kRollingModels;
 }
@@ -92,6 +102,24 @@ const char* faceRadiusName(FaceRadius f) {
       return "hertz";
     case FaceRadius::Yade:
       return "yade";
+  }
+  return "?";
+}
+const char* settleUntilName(SettleUntil s) {
+  switch (s) {
+    case SettleUntil::Time:
+      return "time";
+    case SettleUntil::Rest:
+      return "rest";
+  }
+  return "?";
+}
+const char* foundationModelName(FoundationModel m) {
+  switch (m) {
+    case FoundationModel::Burgers:
+      return "burgers";
+    case FoundationModel::KelvinChain:
+      return "kelvin_chain";
   }
   return "?";
 }

@@ -23,6 +23,7 @@ using FieldPtr =
                  std::uint64_t PlateLoadConfig::*, std::string PlateLoadConfig::*, MaterialField,
                  LoadingProtocol PlateLoadConfig::*, PlateDofs PlateLoadConfig::*,
                  FaceRadius PlateLoadConfig::*, rheology::RollingModel PlateLoadConfig::*,
+                 SettleUntil PlateLoadConfig::*, FoundationModel PlateLoadConfig::*,
                  bool PlateLoadConfig::*, std::vector<double> PlateLoadConfig::*>;
 
 /// One configuration key.

@@ -332,14 +332,13 @@ std::vector<std::string> validate(const PlateLoadConfig& c) {
   }
   ck.nonNegative("particles.deposition_friction", c.deposition_friction);
   ck.nonNegative("particles.deposition_rolling_friction", c.deposition_rolling_friction);
-  if (c.settle_until != "time" && c.settle_until != "rest")
-    ck.fail("particles.settle_until", "\"" + c.settle_until + "\"", "\"time\" or \"rest\"");
   ck.nonNegative("particles.rest_kinetic_energy", c.rest_kinetic_energy);
   ck.nonNegative("particles.rest_unbalanced_force", c.rest_unbalanced_force);
   ck.positive("particles.rest_check_interval", c.rest_check_interval);
   // rest_min_time matters only if the deposition may end at rest: with "time" any t_plate is fine.
-  if (ck.nonNegative("particles.rest_min_time", c.rest_min_time) && c.settle_until != "time" &&
-      std::isfinite(c.t_plate) && c.rest_min_time > c.t_plate)
+  if (ck.nonNegative("particles.rest_min_time", c.rest_min_time) &&
+      c.settle_until != SettleUntil::Time && std::isfinite(c.t_plate) &&
+      c.rest_min_time > c.t_plate)
     ck.fail("particles.rest_min_time", c.rest_min_time,
             "<= time.t_plate = " + formatValue(c.t_plate));
   if (ck.nonNegative("particles.strike_off", c.strike_off) && c.strike_off > 0.0) {

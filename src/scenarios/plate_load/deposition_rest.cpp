@@ -14,12 +14,6 @@
 
 namespace subgrade::scenarios {
 
-const char* settleUntilName(SettleUntil s) { return s == SettleUntil::Rest ? "rest" : "time"; }
-
-SettleUntil settleUntil(const PlateLoadConfig& cfg) {
-  return cfg.settle_until == "rest" ? SettleUntil::Rest : SettleUntil::Time;
-}
-
 RestSample sampleRest(const PlateLoadSimulation& sim) {
   SUBGRADE_ASSERT(!sim.hasPlate(), "the rest criterion samples the deposition, before the plate");
   const world::DemWorld& w = sim.world();

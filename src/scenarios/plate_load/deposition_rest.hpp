@@ -15,13 +15,6 @@ namespace subgrade::scenarios {
 
 class PlateLoadSimulation;
 
-/// When the deposition ends.
-enum class SettleUntil { Time, Rest };
-/// "time" or "rest".
-const char* settleUntilName(SettleUntil s);
-/// The value of particles.settle_until (validated: "time" or "rest").
-SettleUntil settleUntil(const PlateLoadConfig& cfg);
-
 /// The depositing layer at one check, at forceTime().
 struct RestSample {
   double t = 0.0;                      ///< forceTime() [s]

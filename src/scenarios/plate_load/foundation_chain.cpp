@@ -55,7 +55,9 @@ bool checkArray(std::vector<std::string>& out, const std::string& key, const std
 
 }  // namespace
 
-bool usesKelvinChain(const PlateLoadConfig& c) { return c.foundation_model == "kelvin_chain"; }
+bool usesKelvinChain(const PlateLoadConfig& c) {
+  return c.foundation_model == FoundationModel::KelvinChain;
+}
 
 rheology::KelvinChainParams tileChainParams(const PlateLoadConfig& c) {
   const double a = tileTopArea(c);
@@ -70,11 +72,6 @@ rheology::KelvinChainParams tileChainParams(const PlateLoadConfig& c) {
 
 std::vector<std::string> validateFoundationModel(const PlateLoadConfig& c) {
   std::vector<std::string> out;
-  if (c.foundation_model != "burgers" && !usesKelvinChain(c)) {
-    out.push_back(fail("foundation.model", detail::tomlString(c.foundation_model),
-                       "burgers or kelvin_chain"));
-    return out;
-  }
   if (!usesKelvinChain(c)) return out;
   if (c.rotational)
     out.push_back(fail("foundation.rotational", "true",

@@ -155,7 +155,7 @@ bool settle(const PlateLoadConfig& cfg, const TriangleMesh& mesh, const PlateLoa
   // its checkpoint), so that a checkpoint holds every check up to its step and a resumed run
   // checks where a straight one does; `rest_stop` ends the stepping after the check that held.
   DepositionEnd& dep = info.deposition;
-  dep.rest_mode = cfg.packing.empty() && settleUntil(cfg) == SettleUntil::Rest;
+  dep.rest_mode = cfg.packing.empty() && cfg.settle_until == SettleUntil::Rest;
   dep.plate_step = plate_step;
   const RestSchedule schedule = restSchedule(cfg, sim.dt());
   RestLog rest_log;

@@ -114,11 +114,7 @@ TEST(ConfigArrays, KelvinChainKeysAreValidated) {
     EXPECT_EQ(p.size(), 1u) << k.expect << ":\n" << joined(p);
     EXPECT_TRUE(anyContains(p, k.expect)) << k.expect << ":\n" << joined(p);
   }
-  PlateLoadConfig c;
-  sc::applyOverrides(c, {"foundation.model=kelvn"});
-  EXPECT_TRUE(anyContains(sc::validate(c),
-                          "foundation.model [-] = \"kelvn\" is invalid: allowed burgers or "
-                          "kelvin_chain"));
+  // A model not allowed is refused where it is read (config_choices_test).
 }
 
 TEST(ConfigArrays, BeddingFormsGiveThePerTileChain) {

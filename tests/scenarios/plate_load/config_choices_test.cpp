@@ -63,6 +63,10 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
   sc::applyOverride(c, "plate.dofs=vertical");
   sc::applyOverride(c, "materials.face_radius=yade");
   sc::applyOverride(c, "materials.rolling_model=epsd2");
+  sc::applyOverride(c, "particles.settle_until=rest");
+  sc::applyOverride(c, "foundation.model=kelvin_chain");
+  EXPECT_EQ(c.settle_until, sc::SettleUntil::Rest);
+  EXPECT_EQ(c.foundation_model, sc::FoundationModel::KelvinChain);
   EXPECT_EQ(c.protocol, sc::LoadingProtocol::Din18134);
   EXPECT_EQ(c.plate_dofs, sc::PlateDofs::Vertical);
   EXPECT_EQ(c.face_radius, sc::FaceRadius::Yade);
@@ -73,6 +77,8 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
   EXPECT_NE(text.find("dofs = \"vertical\""), std::string::npos) << text;
   EXPECT_NE(text.find("face_radius = \"yade\""), std::string::npos) << text;
   EXPECT_NE(text.find("rolling_model = \"epsd2\""), std::string::npos) << text;
+  EXPECT_NE(text.find("settle_until = \"rest\""), std::string::npos) << text;
+  EXPECT_NE(text.find("model = \"kelvin_chain\""), std::string::npos) << text;
   EXPECT_EQ(sc::toToml(sc::loadPlateLoadConfig(writeTemp("choices", text))), text);
   for (const auto d : {sc::PlateDofs::Guided, sc::PlateDofs::Free, sc::PlateDofs::Vertical})
     EXPECT_EQ(sc::parsePlateDofs(sc::plateDofsName(d)), d);
@@ -89,6 +95,10 @@ TEST(PlateLoadConfig, ChoicesAreParsedWhereTheyAreRead) {
        "materials.face_radius [-] = \"Yade\" is invalid: allowed hertz or yade"},
       {"materials.rolling_model=yadee",
        "materials.rolling_model [-] = \"yadee\" is invalid: allowed yade, epsd2 or none"},
+      {"particles.settle_until=soon",
+       "particles.settle_until [-] = \"soon\" is invalid: allowed time or rest"},
+      {"foundation.model=kelvn",
+       "foundation.model [-] = \"kelvn\" is invalid: allowed burgers or kelvin_chain"},
   };
   for (const auto& [assignment, expected] : bad) {
     PlateLoadConfig d = c;
@@ -139,6 +149,8 @@ TEST(PlateLoadConfig, WithSectionsResetEqualsTheTextRouteForEveryKey) {
                               : k.key == "plate.dofs"              ? "free"
                               : k.key == "materials.face_radius"   ? "yade"
                               : k.key == "materials.rolling_model" ? "none"
+                              : k.key == "particles.settle_until"  ? "rest"
+                              : k.key == "foundation.model"        ? "kelvin_chain"
                               : k.key == "foundation.rotational"   ? "true"
                                                                    : "3";
     sc::applyOverride(c, k.key + "=" + other);

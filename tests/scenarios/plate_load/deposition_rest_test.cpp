@@ -31,7 +31,7 @@ namespace {
 /// at 0.36 s, so that the stop comes before t_plate; the mechanism is what is tested here.
 PlateLoadConfig restConfig(int threads) {
   PlateLoadConfig c = tinyConfig(threads);
-  c.settle_until = "rest";
+  c.settle_until = SettleUntil::Rest;
   c.rest_kinetic_energy = 0.05;
   c.rest_unbalanced_force = 0.9;
   c.rest_min_time = 0.1;
@@ -178,7 +178,7 @@ TEST(DepositionRest, TheScheduleChecksEveryIntervalFromTheMinimumTimeBeforeTPlat
 
 TEST(DepositionRest, BadKeysAreEachReportedWithTheirValue) {
   PlateLoadConfig c = tinyConfig(1);
-  c.settle_until = "soon";
+  c.settle_until = SettleUntil::Rest;
   c.rest_kinetic_energy = -1.0;
   c.rest_unbalanced_force = std::numeric_limits<double>::quiet_NaN();
   c.rest_check_interval = 0.0;
@@ -189,12 +189,11 @@ TEST(DepositionRest, BadKeysAreEachReportedWithTheirValue) {
       if (s.find(key) != std::string::npos && s.find(what) != std::string::npos) return true;
     return false;
   };
-  EXPECT_TRUE(has("particles.settle_until", "soon")) << ::testing::PrintToString(p);
   EXPECT_TRUE(has("particles.rest_kinetic_energy", "-1")) << ::testing::PrintToString(p);
   EXPECT_TRUE(has("particles.rest_unbalanced_force", "nan")) << ::testing::PrintToString(p);
   EXPECT_TRUE(has("particles.rest_check_interval", "0")) << ::testing::PrintToString(p);
   EXPECT_TRUE(has("particles.rest_min_time", "t_plate")) << ::testing::PrintToString(p);
-  EXPECT_EQ(p.size(), 5u) << ::testing::PrintToString(p);
+  EXPECT_EQ(p.size(), 4u) << ::testing::PrintToString(p);
 }
 
 TEST(DepositionRest, TimeIgnoresTheCriterionsKeysAndKeepsTheFingerprint) {
@@ -204,6 +203,6 @@ TEST(DepositionRest, TimeIgnoresTheCriterionsKeysAndKeepsTheFingerprint) {
   other.rest_min_time = 0.2;
   EXPECT_EQ(configFingerprint(base), configFingerprint(other));
   PlateLoadConfig rest = base;
-  rest.settle_until = "rest";
+  rest.settle_until = SettleUntil::Rest;
   EXPECT_NE(specimenFingerprint(base), specimenFingerprint(rest));
 }
