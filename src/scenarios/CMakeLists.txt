@@ -11,6 +11,7 @@ add_library(subgrade_scenarios STATIC
   materials.cpp
   plate_load/config.cpp
   plate_load/config_keys.cpp
+  plate_load/config_choices.cpp
   plate_load/config_validate.cpp
   plate_load/plate_load.cpp
   plate_load/run.cpp

@@ -1,6 +1,7 @@
 #pragma once
 /// The table of configuration keys, shared by the files of the config (config.cpp: loading,
-/// overrides, TOML text; config_validate.cpp: units in messages): one row per key, the single
+/// overrides, TOML text; config_validate.cpp: units in messages; config_choices.cpp: the choices'
+/// names and their accessors): one row per key, the single
 /// source of truth for loading, overrides, listing, validation messages (units), resetting
 /// sections and the fingerprint (of the printed keys). Internal to scenarios/plate_load.
 #include <cstdint>
