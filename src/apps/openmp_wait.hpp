@@ -8,7 +8,8 @@
 /// A short spin (GOMP_SPINCOUNT = 1000, tens of microseconds) keeps the quiet rate and about
 /// doubles the loaded one (docs/performance.md, "Under load"). libgomp reads the variable once,
 /// when it is loaded, before main(); so the program sets it and executes itself again. A policy
-/// the user has chosen (OMP_WAIT_POLICY or GOMP_SPINCOUNT in the environment) is left alone.
+/// the user has chosen (OMP_WAIT_POLICY or GOMP_SPINCOUNT in the environment) is left alone, and
+/// setting one also skips the re-execution (under a tool that wraps the process, e.g. valgrind).
 /// Results do not depend on it: it changes how threads wait, not what they compute.
 #include <unistd.h>
 
