@@ -30,14 +30,17 @@ struct TimeSeriesCsv {
   static constexpr std::string_view kinetic_energy = "kinetic_energy_J";  ///< of all bodies [J]
   static constexpr std::string_view unbalanced_force =
       "unbalanced_force_1";  ///< mean net / mean contact force [-]
-  static constexpr std::array<std::string_view, 8> columns = {t,
+  /// Angle of the plate's axis from the vertical [rad]: DIN 18134 assumes a level plate
+  static constexpr std::string_view plate_tilt = "plate_tilt_rad";
+  static constexpr std::array<std::string_view, 9> columns = {t,
                                                               F,
                                                               plate_settlement,
                                                               tiles_force,
                                                               tiles_mean_settlement,
                                                               tiles_max_settlement,
                                                               kinetic_energy,
-                                                              unbalanced_force};
+                                                              unbalanced_force,
+                                                              plate_tilt};
 };
 
 /// tiles.csv of a plate-load scenario: one row per bottom tile.

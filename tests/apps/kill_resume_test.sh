@@ -51,11 +51,13 @@ finish() {
   return 1
 }
 
-for i in $(seq 1 "$trials"); do
-  d="$tmp/kill$i"
+# Trial i: SIGKILL at a random moment, or (every third, and the extra trials below) as soon as a
+# checkpoint is being written; then --resume must give the uninterrupted outputs.
+trial() {
+  local i=$1 at_write=$2 d="$tmp/kill$1"
   "$pl" "${common[@]}" --out "$d" >/dev/null 2>&1 &
   pid=$!
-  if [ $((i % 3)) -eq 0 ]; then
+  if [ "$at_write" = 1 ]; then
     # Wait for a checkpoint being written (its temporary file), then kill at once.
     deadline=$(( $(date +%s) + 60 ))
     until compgen -G "$d/*.partial" >/dev/null || compgen -G "$d/viscoelastic/*.partial" >/dev/null; do
@@ -79,8 +81,16 @@ for i in $(seq 1 "$trials"); do
   else
     passes=$((passes + 1))
   fi
+}
+for i in $(seq 1 "$trials"); do trial "$i" $((i % 3 == 0)); done
+# A write takes milliseconds, and the file may be renamed between seeing it and the kill: a
+# few more targeted trials until one lands inside a write (not a fixed count of lucky kills).
+extra=0
+while [ "$during_write" -eq 0 ] && [ $extra -lt 8 ]; do
+  extra=$((extra + 1))
+  trial "x$extra" 1
 done
-echo "kill trials: $trials, killed while a checkpoint or its rows were being written: $during_write"
+echo "kill trials: $trials + $extra, killed while a checkpoint or its rows were being written: $during_write"
 [ "$during_write" -ge 1 ] || fail "no trial killed the run during a checkpoint write"
 
 # Damaged checkpoints: stop mid-loading, damage the newest checkpoint, resume.
@@ -110,7 +120,13 @@ for sig in INT TERM; do
   d="$tmp/sig$sig"
   "$pl" "${common[@]}" --out "$d" >/dev/null 2>"$d.log" &
   pid=$!
-  sleep "$(echo "scale=3; $wall * $( [ $sig = INT ] && echo 0.7 || echo 0.15 )" | bc)"
+  if [ $sig = INT ]; then
+    # During the loading: once its first checkpoint exists (a sleep of 0.7 of the reference
+    # run's wall time missed the run when the reference ran slower beside other tests).
+    while kill -0 $pid 2>/dev/null && [ ! -e "$d/viscoelastic/checkpoint.ckpt" ]; do sleep 0.01; done
+  else
+    sleep "$(echo "scale=3; $wall * 0.15" | bc)"
+  fi
   kill -$sig $pid
   wait $pid
   status=$?

@@ -42,7 +42,7 @@ void writeScenario(const fs::path& dir, double perm, double modulus) {
   for (int i = 0; i <= 400; ++i) {
     const double time = 0.9 + 0.01 * i, phase = std::fmod(time - 1.0 + 10.0, 1.0);
     const double F = phase < 0.1 ? 17000.0 * std::pow(std::sin(M_PI * phase / 0.1), 2) : 1700.0;
-    t << time << "," << F << "," << perm * (time - 0.9) + F * 1e-7 << ",0,0,0,0,0\n";
+    t << time << "," << F << "," << perm * (time - 0.9) + F * 1e-7 << ",0,0,0,0,0,0\n";
   }
 }
 

@@ -277,8 +277,13 @@ TimeSeriesRow PlateLoadSimulation::sample() const {
   TimeSeriesRow r;
   r.t = w.forceTime();
   r.F = plateLoad(r.t);
-  if (hasPlate())
+  if (hasPlate()) {
     r.plate_settlement = referencePosition(m_plate).z() - w.positionAtForces(m_plate).z();
+    // The orientation is the step's end (one step after forceTime(): a tilt rate of 1e-3 rad/s
+    // moves it by 1e-8 rad); atan2 keeps small angles exact, where acos(n_z) would not.
+    const Vec3 axis = w.orientation(m_plate) * Vec3::UnitZ();
+    r.plate_tilt = std::atan2(std::hypot(axis.x(), axis.y()), std::abs(axis.z()));
+  }
   double sum_uz = 0.0;
   for (BodyId t : m_tiles) {
     r.tiles_force_z += -w.contactForce(t).z();

@@ -36,6 +36,9 @@ struct TimeSeriesRow {
       0.0;  ///< displacement of the tile that moved most (signed, negative down) [m]
   double kinetic_energy = 0.0;    ///< of all bodies [J]
   double unbalanced_force = 0.0;  ///< mean |net force| on particles / mean |contact force| [-]
+  /// Angle of the plate's axis from the vertical [rad] (0 without a plate; NaN in rows of a run
+  /// resumed from a time series that had no such column)
+  double plate_tilt = 0.0;
 };
 
 /// Measured properties of the settled layer.

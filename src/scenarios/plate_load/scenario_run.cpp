@@ -275,6 +275,7 @@ std::string ScenarioRun::summary(const ScenarioMetrics& m) const {
         {"final_load_N", finalPlateLoad(cfg)},
         {"final_load_reached_at_s", m.final_load_reached_at},
         {"settlement_end_m", fr.plate_settlement},
+        {"tilt_end_rad", fr.plate_tilt},
         {"creep_window_s", m.creep_window},
         {"creep_m", m.creep_end_of_hold},
         {"settlement_over_layer_thickness", m.settlement_over_layer_thickness}}},

@@ -2,6 +2,7 @@
 #include "scenarios/plate_load/time_series_csv.hpp"
 
 #include <fstream>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -17,18 +18,21 @@ namespace subgrade::scenarios {
 void writeTimeSeries(const fs::path& file, const std::vector<TimeSeriesRow>& rows, bool exact) {
   io::OutputFile f(file);
   f.printf("%s\n", io::csvHeader(io::TimeSeriesCsv::columns).c_str());
-  const char* fmt = exact ? "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
-                          : "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g\n";
+  const char* fmt = exact ? "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
+                          : "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g\n";
   for (const auto& r : rows)
     // The tiles' displacements (z up) are written as settlements, positive down; 0.0 - x
     // negates exactly and writes a zero as 0, not -0.
     f.printf(fmt, r.t, r.F, r.plate_settlement, r.tiles_force_z, 0.0 - r.tiles_mean_uz,
-             0.0 - r.tiles_max_uz, r.kinetic_energy, r.unbalanced_force);
+             0.0 - r.tiles_max_uz, r.kinetic_energy, r.unbalanced_force, r.plate_tilt);
   f.commit();
 }
 
 std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
-  static const std::vector<std::string> kColumns = io::columnNames(io::TimeSeriesCsv::columns);
+  static const std::vector<std::string> kAll = io::columnNames(io::TimeSeriesCsv::columns);
+  // A time series of 0.4.0 (a checkpoint's copy of a run being resumed) has no plate_tilt_rad:
+  // its rows are read with the tilt NaN, not recorded.
+  std::vector<std::string> kColumns = kAll;
   // The header before the unit suffixes, whose tile columns were negative down: said as such
   // rather than as a missing column.
   static constexpr std::string_view kUnsuffixed =
@@ -41,6 +45,7 @@ std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
       throw InputError({file.string() +
                         " has the columns of a subgrade version before the unit suffixes "
                         "(t,F,...,tiles_mean_uz with its tiles negative down): it is not read"});
+    if (header.find(io::TimeSeriesCsv::plate_tilt) == std::string::npos) kColumns.pop_back();
   }
   Problems pr;
   auto cols =
@@ -56,7 +61,9 @@ std::vector<TimeSeriesRow> readTimeSeries(const fs::path& file) {
                         &r.tiles_mean_uz,
                         &r.tiles_max_uz,
                         &r.kinetic_energy,
-                        &r.unbalanced_force};
+                        &r.unbalanced_force,
+                        &r.plate_tilt};
+    r.plate_tilt = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t c = 0; c < kColumns.size(); ++c) *fields[c] = cols[kColumns[c]][k];
     r.tiles_mean_uz = 0.0 - r.tiles_mean_uz;  // the file's settlements back to z-up values
     r.tiles_max_uz = 0.0 - r.tiles_max_uz;
